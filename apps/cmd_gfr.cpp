@@ -7,6 +7,7 @@
 #include <chrono>
 #include <memory>
 
+#include "closed_loop.hpp"
 #include "command.hpp"
 #include "core/config.hpp"
 #include "core/datadir.hpp"
@@ -41,6 +42,7 @@ struct GfrInputs {
   gfr::Coefficients reference;
   gfr::PairOrbit orbit;
   std::vector<double> noise;  ///< line-of-sight noise per epoch [m/s^2]; empty: noise-free
+  gfr::NoisePsd noise_psd;    ///< the noise file's line-of-sight target PSD (empty: none)
 };
 
 GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, const fs::path& noise,
@@ -52,7 +54,14 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
     in.reference = gfr::reference_from_icgem(gravity::IcgemModel::read(in.reference_path));
     in.orbit = gfr::read_pair_orbit(orbit, settings.model == gfr::FunctionalModel::with_centrifugal);
     gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path, in.reference.max_degree);
-    if (!noise.empty()) in.noise = gfr::line_of_sight_noise(in.orbit, gfr::read_noise(noise));
+    if (!noise.empty()) {
+      const gfr::NoiseSeries series = gfr::read_noise(noise);
+      in.noise = gfr::line_of_sight_noise(in.orbit, series);
+      in.noise_psd = series.target_psd;
+    }
+    if (settings.stochastic == gfr::StochasticModel::budget && in.noise_psd.empty())
+      throw InputError(settings.stochastic_at, "stochastic_model budget needs a noise file with target spectra (/targets); " +
+                                                   (noise.empty() ? std::string("none was given") : noise.string() + " has none"));
   });
   return in;
 }
@@ -72,7 +81,7 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
                  params.min_degree(), params.max_degree(), in.orbit.size(), world.size(), grid.nprow(), grid.npcol(),
                  gfr::to_string(settings.model));
   gfr::Observations obs = gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world);
-  gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs);
+  gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
   if (!result.ok()) return result.problem;
   for (const auto& it : result.iterations)
     if (world.rank() == 0)
@@ -139,3 +148,16 @@ app::Registration reg("gfr", "Gravity field recovery from the orbit and noise fi
 });
 
 }  // namespace
+
+namespace graceloop::app {
+
+std::string recovery_to_file(const config::Node& settings, const std::filesystem::path& orbit,
+                             const std::filesystem::path& noise, const std::filesystem::path& output,
+                             const parallel::Comm& world) {
+  GfrJob job;
+  parallel::collective(world, [&] { job = gfr_job(settings, input_identity({orbit, noise})); });
+  if (io::is_complete_output(output, sha256_hex(job.resolved))) return "";
+  return run_gfr(job, orbit, noise, output, world);
+}
+
+}  // namespace graceloop::app

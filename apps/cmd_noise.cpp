@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 
+#include "closed_loop.hpp"
 #include "command.hpp"
 #include "core/hash.hpp"
 #include "stages.hpp"
@@ -225,6 +226,7 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
   io::Writer w(output, io::make_provenance("noise-series", job.resolved), world);
   const std::vector<double> f_axis = log_axis(1e-5, 0.5 / s.sampling_s, 300);
   w.write("/targets/frequency_hz", f_axis, "Hz", "frequency axis of the target ASDs");
+  w.attribute("/targets", "f_floor_hz", s.f_floor_hz);
   for (const SeriesPlan& p : plans) {
     write_series(w, p, n, world);
     std::vector<double> target(f_axis.size());
@@ -312,3 +314,15 @@ app::Registration reg("noise", "Instrument noise: SGRS/LRI budgets (budget) and 
 });
 
 }  // namespace
+
+namespace graceloop::app {
+
+bool noise_to_file(const config::Node& settings, const std::filesystem::path& output, const parallel::Comm& world) {
+  NoiseJob job;
+  parallel::collective(world, [&] { job = noise_job(settings, ""); });
+  if (io::is_complete_output(output, sha256_hex(job.resolved))) return true;
+  write_noise(job, output, world);
+  return false;
+}
+
+}  // namespace graceloop::app

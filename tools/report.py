@@ -52,7 +52,7 @@ SPEED_OF_LIGHT_M_S = 299792458.0
 DAY_S = 86400.0
 FIGURES = ("srp_standard.png", "srp_differences.png", "altitude_standard.png", "altitude_differences.png",
            "distance.png", "area.png", "asd_sgrs.png", "asd_lri.png", "degree_rms_single.png",
-           "degree_rms_double.png", "degree_rms_cd_study.png")
+           "degree_rms_double.png", "degree_rms_cd_study.png", "stochastic_model.png")
 DECAY_METHOD = ("For each satellite, a straight line h(t) = a + b t is fitted by least squares to the mean "
                 "geodetic height per revolution (/satellites/X/height_m averaged between /diagnostics/X/"
                 "revolution_start_t_s and revolution_end_t_s of the orbit file, at the revolutions' mid "
@@ -229,7 +229,11 @@ def load_gfr(path):
         return {"degree": f["/degree_rms/degree"][:].astype(int), "rms_m": f["/degree_rms/geoid_height_m"][:],
                 "min_degree": int(f.attrs["min_degree"]), "max_degree": int(f.attrs["max_degree"]),
                 "sigma0": [float(v) for v in np.atleast_1d(f["/sigma0"][:])],
-                "model": text(f.attrs.get("functional_model", ""))}
+                "formal_m": f["/degree_rms/formal_geoid_height_m"][:] if "/degree_rms/formal_geoid_height_m" in f else None,
+                "model": text(f.attrs.get("functional_model", "")),
+                "stochastic_model": text(f.attrs.get("stochastic_model", "paper")),
+                "stochastic": {k: f["/stochastic/" + k][:] for k in ("frequency_hz", "model_asd", "residual_asd",
+                                                                      "target_asd") if "/stochastic/" + k in f}}
 
 
 LOADERS = {"lut": load_lut, "orbit": load_orbit, "noise": load_noise, "gfr": load_gfr}
@@ -307,11 +311,11 @@ def decay_m(sat, span_s):
     return float(-slope * span_s)
 
 
-def degree_rms_at(gfr, n):
-    if gfr is None or n < gfr["min_degree"] or n > gfr["max_degree"]:
+def degree_rms_at(gfr, n, key="rms_m"):
+    if gfr is None or gfr.get(key) is None or n < gfr["min_degree"] or n > gfr["max_degree"]:
         return None
     idx = np.nonzero(gfr["degree"] == n)[0]
-    return float(gfr["rms_m"][idx[0]]) if idx.size else None
+    return float(gfr[key][idx[0]]) if idx.size else None
 
 
 def summary_row(sc, std):
@@ -326,8 +330,10 @@ def summary_row(sc, std):
                                      if orbit and std_orbit and sc is not std else None)
     row["sigma0_m_s2"] = gfr["sigma0"] if gfr else None
     row["sigma0_last_m_s2"] = gfr["sigma0"][-1] if gfr and gfr["sigma0"] else None
+    row["stochastic_model"] = gfr["stochastic_model"] if gfr else None
     for n in TABLE_DEGREES:
         row[f"degree_rms_{n}_m"] = degree_rms_at(gfr, n)
+        row[f"formal_rms_{n}_m"] = degree_rms_at(gfr, n, "formal_m")
     walls = {st: sc["provenance"].get(st, {}).get("wall_time_s") for st in STAGES}
     for st in STAGES:
         row[f"wall_time_{st}_s"] = walls[st]
@@ -376,7 +382,7 @@ class Writer:
 
     def __init__(self, out_dir):
         self.out_dir = out_dir
-        self.figures, self.skipped = [], []
+        self.figures, self.skipped, self.inapplicable = [], [], []
 
     def temp(self, name):
         return os.path.join(self.out_dir, ".partial-" + name)
@@ -396,7 +402,16 @@ class Writer:
         self.commit(name)
 
     def skip(self, name, reason):
+        """A figure the campaign should have but cannot be drawn (missing or failed stage files)."""
         self.skipped.append({"file": name, "reason": reason})
+        self.remove(name)
+
+    def not_applicable(self, name, reason):
+        """A figure this campaign cannot have (e.g. a c_D study without two c_D values)."""
+        self.inapplicable.append({"file": name, "reason": reason})
+        self.remove(name)
+
+    def remove(self, name):
         stale = os.path.join(self.out_dir, name)
         if os.path.exists(stale):
             os.remove(stale)
@@ -584,15 +599,25 @@ def degree_rms_figures(w, scenarios, std, col):
     ref = [std] if std is not None and std in runs else []
     single = [sc for sc in runs if (sc["shape"] or "").startswith("single")]
     double = [sc for sc in runs if (sc["shape"] or "").startswith("double")]
+    has_single = any((sc["shape"] or "").startswith("single") for sc in scenarios)
+    has_double = any((sc["shape"] or "").startswith("double") for sc in scenarios)
+    cd_values = {}
+    for sc in scenarios:
+        if (sc["shape"] or "").startswith("double"):
+            cd_values.setdefault(sc["shape"], set()).add(sc["c_d"])
     note = "Degree RMS of estimated minus reference coefficients in geoid height (solid), formal errors (dashed), "\
         "reference signal (grey)."
-    if not (single and degree_rms_figure(w, "degree_rms_single.png", [("standard vs single panels", ref + single, col)],
-                                         "Gravity field recovery: standard shape against single panels", note)):
+    if not has_single:
+        w.not_applicable("degree_rms_single.png", "the campaign has no single-panel scenario")
+    elif not (single and degree_rms_figure(w, "degree_rms_single.png", [("standard vs single panels", ref + single, col)],
+                                           "Gravity field recovery: standard shape against single panels", note)):
         w.skip("degree_rms_single.png", "no gfr file of a single-panel scenario")
     at3 = [sc for sc in double if sc["c_d"] is not None and abs(sc["c_d"] - 3.0) < 1e-9] or double
-    if not (double and degree_rms_figure(w, "degree_rms_double.png", [("standard vs double panels", ref + at3, col)],
-                                         "Gravity field recovery: standard shape against double panels",
-                                         note + " Double-panel scenarios with c_D 3.0 where there are any.")):
+    if not has_double:
+        w.not_applicable("degree_rms_double.png", "the campaign has no double-panel scenario")
+    elif not (double and degree_rms_figure(w, "degree_rms_double.png", [("standard vs double panels", ref + at3, col)],
+                                           "Gravity field recovery: standard shape against double panels",
+                                           note + " Double-panel scenarios with c_D 3.0 where there are any.")):
         w.skip("degree_rms_double.png", "no gfr file of a double-panel scenario")
     by_shape = {}
     for sc in double:
@@ -601,15 +626,53 @@ def degree_rms_figures(w, scenarios, std, col):
               {sc["name"]: plt.get_cmap("viridis")(i / max(len(v) - 1, 1) * 0.85) for i, sc in
                enumerate(sorted(v, key=lambda sc: sc["c_d"] or 0.0))})
              for s, v in by_shape.items() if len({sc["c_d"] for sc in v}) > 1]
-    if not degree_rms_figure(w, "degree_rms_cd_study.png", study, "Double-panel shapes: drag coefficient study",
-                             note + " One panel per double-panel shape with more than one c_D."):
+    if not any(len(v) > 1 for v in cd_values.values()):
+        w.not_applicable("degree_rms_cd_study.png", "the campaign has no double-panel shape at two or more c_D values")
+    elif not degree_rms_figure(w, "degree_rms_cd_study.png", study, "Double-panel shapes: drag coefficient study",
+                               note + " One panel per double-panel shape with more than one c_D."):
         w.skip("degree_rms_cd_study.png", "no double-panel shape with gfr files at two or more c_D")
+    stochastic_figure(w, runs, col)
+
+
+def stochastic_figure(w, runs, col):
+    """Per scenario: the noise ASD each iteration's weighting assumed, the last residuals' Welch ASD, the target."""
+    runs = [sc for sc in runs if "model_asd" in sc["data"]["gfr"]["stochastic"]]
+    if not runs:
+        w.skip("stochastic_model.png", "no gfr file with /stochastic (written since the stochastic models exist)")
+        return
+    cols = min(3, len(runs))
+    rows_ = (len(runs) + cols - 1) // cols
+    fig, axs = plt.subplots(rows_, cols, figsize=(5.5 * cols, 4.2 * rows_), squeeze=False)
+    for ax in axs.flat[len(runs):]:
+        ax.set_visible(False)
+    for ax, sc in zip(axs.flat, runs):
+        g = sc["data"]["gfr"]
+        st = g["stochastic"]
+        f = st["frequency_hz"]
+        its = st["model_asd"].shape[0]
+        for i in range(its):
+            ax.loglog(f, st["model_asd"][i], color=plt.get_cmap("viridis")(i / max(its - 1, 1) * 0.85), lw=1.2,
+                      label=f"model, iteration {i}")
+        ax.loglog(f, st["residual_asd"][-1], color="0.6", lw=0.8, label="residuals (last iteration)")
+        if "target_asd" in st:
+            ax.loglog(f, st["target_asd"], "k--", lw=1.2, label="noise target (LRI + 2 SGRS)")
+        ax.set_title(f"{label_of(sc)}: {g['stochastic_model']}")
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylabel("ASD [m/s$^2$/$\\sqrt{Hz}$]")
+        ax.grid(True, which="both", alpha=0.3)
+    axs.flat[0].legend(fontsize=7)
+    fig.tight_layout()
+    w.figure(fig, "stochastic_model.png", "Stochastic model of the gravity recovery per scenario: the noise ASD that "
+             "each iteration's weighting assumes (sigma0 times the AR model of its filter; iteration 0 white), the "
+             "Welch ASD of the last iteration's post-fit residuals (one Hann segment per arc) and the noise target "
+             "(/stochastic of the gfr file). A model that tells the truth lies on the target in the gravity band.")
 
 
 # ---------------------------------------------------------------- tables and HTML
 
 CSV_COLUMNS = ["scenario", "shape", "c_d", "area_A_m2", "area_B_m2", "decay_A_m", "decay_B_m", "extra_decay_A_m",
-               "extra_decay_B_m", "sigma0_last_m_s2", "sigma0_m_s2"] + [f"degree_rms_{n}_m" for n in TABLE_DEGREES] \
+               "extra_decay_B_m", "stochastic_model", "sigma0_last_m_s2", "sigma0_m_s2"] \
+    + [f"degree_rms_{n}_m" for n in TABLE_DEGREES] + [f"formal_rms_{n}_m" for n in TABLE_DEGREES] \
     + [f"wall_time_{st}_s" for st in STAGES] + ["wall_time_total_s"]
 
 
@@ -636,8 +699,10 @@ HTML_COLUMNS = [("scenario", "scenario", "s"), ("shape", "shape", "s"), ("c_d", 
                 ("decay_A_m", "decay A [m]", ".1f"), ("decay_B_m", "decay B [m]", ".1f"),
                 ("extra_decay_A_m", "extra decay A vs standard [m]", ".1f"),
                 ("extra_decay_B_m", "extra decay B vs standard [m]", ".1f"),
+                ("stochastic_model", "stochastic model", "s"),
                 ("sigma0_m_s2", "&sigma;<sub>0</sub> per iteration [m/s<sup>2</sup>] (last in bold)", None)] \
     + [(f"degree_rms_{n}_m", f"degree RMS n={n} [m]", ".3e") for n in TABLE_DEGREES] \
+    + [(f"formal_rms_{n}_m", f"formal RMS n={n} [m]", ".3e") for n in TABLE_DEGREES] \
     + [(f"wall_time_{st}_s", f"wall {st} [s]", ".1f") for st in STAGES] + [("wall_time_total_s", "wall total [s]", ".1f")]
 
 
@@ -679,6 +744,9 @@ def html_page(title, campaign, run_dir, rows, scenarios, std, w, generated):
         if w.skipped:
             p.append("<p>Figures not drawn:</p><ul>"
                      + "".join(f"<li><code>{e(s['file'])}</code>: {e(s['reason'])}</li>" for s in w.skipped) + "</ul>")
+    if w.inapplicable:
+        p.append("<p>Not applicable for this campaign:</p><ul>"
+                 + "".join(f"<li><code>{e(s['file'])}</code>: {e(s['reason'])}</li>" for s in w.inapplicable) + "</ul>")
     p.append("<h2>Summary per scenario</h2><table><tr>" + "".join(f"<th>{h}</th>" for _, h, _ in HTML_COLUMNS) + "</tr>")
     for r in rows:
         p.append("<tr>" + "".join(f"<td>{html_cell(r, k, s, std['name'] if std else None)}</td>"
@@ -753,7 +821,7 @@ def main(argv=None):
                "standard_scenario": std["name"] if std else None, "decay_method": DECAY_METHOD,
                "scenarios": [dict(r, missing=sc["missing"], problems=sc["problems"], provenance=sc["provenance"])
                              for r, sc in zip(rows, scenarios)],
-               "figures": w.figures, "skipped_figures": w.skipped,
+               "figures": w.figures, "skipped_figures": w.skipped, "not_applicable_figures": w.inapplicable,
                "missing_files": [m for sc in scenarios for m in sc["missing"]]}
     w.text("summary.csv", csv_text(rows))
     w.text("summary.json", json.dumps(summary, indent=1) + "\n")

@@ -1,3 +1,3 @@
 graceloop_library(gfr
-  SOURCES parameters.cpp orbit.cpp observations.cpp stochastic.cpp normals.cpp settings.cpp recovery.cpp
-  DEPS graceloop::core graceloop::io graceloop::parallel graceloop::gravity Eigen3::Eigen spdlog::spdlog)
+  SOURCES parameters.cpp orbit.cpp observations.cpp stochastic.cpp noise_model.cpp normals.cpp settings.cpp recovery.cpp
+  DEPS graceloop::core graceloop::io graceloop::parallel graceloop::gravity graceloop::spectra graceloop::sensors PkgConfig::FFTW Eigen3::Eigen spdlog::spdlog)

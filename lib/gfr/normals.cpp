@@ -1,5 +1,6 @@
 #include "gfr/normals.hpp"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 
@@ -26,6 +27,36 @@ bool is_prefix(const std::vector<int>& which) {
   return true;
 }
 
+/// The per-arc polynomial's share of the normal equations, accumulated batch by batch.
+class ArcElimination {
+ public:
+  ArcElimination(const ArcWeighting& weighting, Eigen::Index columns)
+      : weighting_(weighting), whitener_(weighting.filter(), weighting.arc_parameters()),
+        c_(Eigen::MatrixXd::Zero(columns, weighting.arc_parameters())),
+        d_(Eigen::MatrixXd::Zero(weighting.arc_parameters(), weighting.arc_parameters())) {}
+
+  /// Adds the batch [first, first + z.rows()) of the arc [lo, hi): z the whitened [A l] rows.
+  void add(const Eigen::MatrixXd& z, std::size_t lo, std::size_t hi, std::size_t first, bool identity) {
+    if (weighting_.arc_parameters() == 0) return;
+    const Eigen::MatrixXd b = weighting_.polynomial_rows(lo, hi, first, static_cast<std::size_t>(z.rows()));
+    const Eigen::MatrixXd& bw = identity ? b : whitener_.next(b);
+    c_.noalias() += z.transpose() * bw;
+    d_.noalias() += bw.transpose() * bw;
+  }
+
+  /// G = L^-1 C^T (arc_parameters() x columns), D = L L^T: N -= G_A^T G_A and so on.
+  Eigen::MatrixXd reduction() const {
+    Eigen::LLT<Eigen::MatrixXd> llt(d_);
+    GRACELOOP_REQUIRE(llt.info() == Eigen::Success, "the arc polynomial's normal matrix is not positive definite");
+    return llt.matrixL().solve(c_.transpose());
+  }
+
+ private:
+  const ArcWeighting& weighting_;
+  ArcWhitener whitener_;
+  Eigen::MatrixXd c_, d_;
+};
+
 }  // namespace
 
 std::vector<std::size_t> arc_starts(std::size_t epochs, std::size_t arc_epochs) {
@@ -40,7 +71,7 @@ std::vector<std::size_t> arc_starts(std::size_t epochs, std::size_t arc_epochs) 
 
 AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& basis, const Parameters& params,
                         const PairOrbit& orbit, std::span<const double> l, const std::vector<std::size_t>& arcs,
-                        const PredictionErrorFilter& filter, int block_size, int batch_size) {
+                        const ArcWeighting& weighting, int block_size, int batch_size) {
   using clock = std::chrono::steady_clock;
   GRACELOOP_REQUIRE(l.size() == orbit.size(), "one observation per orbit epoch expected");
   GRACELOOP_REQUIRE(batch_size > 0, "batch size must be positive");
@@ -53,12 +84,14 @@ AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& ba
   const auto rows = ne.n.layout().global_rows();
   const auto cols = ne.n.layout().global_cols();
   const bool rows_direct = is_prefix(rows), same = rows == cols;
+  const PredictionErrorFilter& filter = weighting.filter();
   const bool identity = filter.order() == 0 && filter.error_variance(0) == 1.0;
   DesignRows design(basis, params, orbit);
   Eigen::MatrixXd picked_rows, picked_cols;
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : orbit.size();
     ArcWhitener whitener(filter, np + 1);
+    ArcElimination elimination(weighting, np + 1);
     for (std::size_t first = lo; first < hi; first += static_cast<std::size_t>(batch_size)) {
       std::size_t count = std::min(hi - first, static_cast<std::size_t>(batch_size));
       auto t0 = clock::now();
@@ -83,7 +116,27 @@ AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& ba
       parallel::add_cross(ne.w, a_rows, z.col(np).data(), k);
       for (int i = 0; i < k; ++i) ne.lpl += z(i, np) * z(i, np);
       ne.observations += k;
+      elimination.add(z, lo, hi, first, identity);
       out.timing.update_s += seconds_since(t2);
+    }
+    if (weighting.arc_parameters() > 0) {
+      auto t0 = clock::now();
+      const Eigen::MatrixXd g = elimination.reduction();
+      const int kp = static_cast<int>(g.rows());
+      const double* g_rows = g.data();
+      if (!rows_direct) {
+        pick_columns(g, rows, picked_rows);
+        g_rows = picked_rows.data();
+      }
+      const double* g_cols = g_rows;
+      if (!same) {
+        pick_columns(g, cols, picked_cols);
+        g_cols = picked_cols.data();
+      }
+      parallel::add_gram(ne.n, g_rows, g_cols, kp, 1024, -1.0);
+      parallel::add_cross(ne.w, g_rows, g.col(np).data(), kp, -1.0);
+      ne.lpl -= g.col(np).squaredNorm();
+      out.timing.update_s += seconds_since(t0);
     }
   }
   out.timing.total_s = seconds_since(t_start);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gfr/observations.hpp"
+#include "gfr/noise_model.hpp"
 #include "gfr/stochastic.hpp"
 #include "parallel/block_cyclic.hpp"
 
@@ -42,10 +43,13 @@ struct AssemblyResult {
 /// joins the last full arc (so a span sampled at both ends keeps whole arcs).
 std::vector<std::size_t> arc_starts(std::size_t epochs, std::size_t arc_epochs);
 
-/// Assembles N and w for observations l (one per orbit epoch) with the filter (identity: P = I).
+/// Assembles N and w for observations l (one per orbit epoch) with the weighting's filter
+/// (identity: P = I) and its per-arc polynomial eliminated at the end of each arc:
+/// with C = [A l]_w^T B_w and D = B_w^T B_w = L L^T accumulated over the arc's batches,
+/// G = L^-1 C^T, N -= G_A^T G_A, w -= G_A^T g_l, l^T P l -= g_l^T g_l (the Schur complement).
 /// Collective over the grid's processes.
 AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& basis, const Parameters& params,
                         const PairOrbit& orbit, std::span<const double> l, const std::vector<std::size_t>& arcs,
-                        const PredictionErrorFilter& filter, int block_size, int batch_size);
+                        const ArcWeighting& weighting, int block_size, int batch_size);
 
 }  // namespace graceloop::gfr

@@ -77,6 +77,34 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   return o;
 }
 
+namespace {
+
+/// The summed target PSDs of the series present in the file (empty without /targets).
+NoisePsd read_target_psd(const io::Reader& r, const std::string& path, std::initializer_list<const char*> series) {
+  NoisePsd psd;
+  if (!r.has("/targets/frequency_hz")) return psd;
+  psd.frequency_hz = r.read("/targets/frequency_hz").values;
+  psd.psd.assign(psd.frequency_hz.size(), 0.0);
+  for (const char* name : series) {
+    if (!r.has(name)) continue;
+    const std::string target = std::string("/targets") + name;
+    if (!r.has(target)) throw InputError({path, 0, target}, "missing: the file has /targets but no target of " + std::string(name));
+    const std::vector<double> asd = r.read(target).values;
+    if (asd.size() != psd.frequency_hz.size())
+      throw InputError({path, 0, target}, std::to_string(asd.size()) + " values, expected one per /targets/frequency_hz (" +
+                                              std::to_string(psd.frequency_hz.size()) + ")");
+    for (std::size_t i = 0; i < asd.size(); ++i) psd.psd[i] += asd[i] * asd[i];
+  }
+  for (std::size_t i = 0; i < psd.psd.size(); ++i)
+    if (!(psd.psd[i] > 0) || !(psd.frequency_hz[i] > 0) || (i > 0 && !(psd.frequency_hz[i] > psd.frequency_hz[i - 1])))
+      throw InputError({path, 0, "/targets"}, "target spectrum at index " + std::to_string(i) +
+                                                  ": expected increasing frequencies > 0 and ASDs > 0");
+  psd.floor_hz = r.has_attribute("/targets", "f_floor_hz") ? r.attribute_number("/targets", "f_floor_hz") : psd.frequency_hz.front();
+  return psd;
+}
+
+}  // namespace
+
 NoiseSeries read_noise(const std::string& path) {
   io::Reader r(path);
   NoiseSeries s;
@@ -101,6 +129,7 @@ NoiseSeries read_noise(const std::string& path) {
   }
   if (r.has(acc_a)) s.acc_a_srf_m_s2 = read_vectors(r, acc_a, n, "m/s^2");
   if (r.has(acc_b)) s.acc_b_srf_m_s2 = read_vectors(r, acc_b, n, "m/s^2");
+  s.target_psd = read_target_psd(r, path, {lri, acc_a, acc_b});
   return s;
 }
 

@@ -12,6 +12,8 @@
 //              /lri/range_acceleration_m_s2 (n)                  LRI range-acceleration noise
 //              /satellites/{A,B}/accelerometer/a_srf_m_s2 (n x 3) accelerometer noise, SRF axes
 //              (each noise dataset is optional; at least one must be present)
+//              /targets/frequency_hz, /targets/<dataset> target ASDs of each series (optional;
+//              attribute /targets f_floor_hz): their PSDs summed give the line-of-sight budget
 #pragma once
 
 #include <Eigen/Core>
@@ -20,6 +22,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "gfr/noise_model.hpp"
 
 namespace graceloop::gfr {
 
@@ -41,6 +45,9 @@ struct NoiseSeries {
   std::vector<double> t_s;                                 ///< epochs [s]
   std::vector<double> lri_m_s2;                            ///< LRI range-acceleration noise [m/s^2] (may be empty)
   std::vector<Eigen::Vector3d> acc_a_srf_m_s2, acc_b_srf_m_s2;  ///< accelerometer noise, SRF axes [m/s^2] (may be empty)
+  /// The line-of-sight noise PSD of the targets: LRI plus both accelerometers (each axis has
+  /// the same target, so any projection has it too); empty when the file has no targets.
+  NoisePsd target_psd;
 };
 
 /// Reads an orbit file; `inertial` also requires the GCRF positions and velocities (read

@@ -7,6 +7,7 @@
 
 #include "parallel/gram.hpp"
 #include "parallel/scalapack.hpp"
+#include "sensors/noise.hpp"
 
 // BLAS (Fortran interface): the matrix-vector products with the design rows.
 extern "C" void dgemv_(const char* trans, const int* m, const int* n, const double* alpha, const double* a,
@@ -100,14 +101,14 @@ Eigen::VectorXd transposed_product(const parallel::Comm& comm, DesignRows& desig
   return Eigen::Map<const Eigen::VectorXd>(g.data(), unknowns);
 }
 
-/// P v arc by arc (the arcs are uncorrelated): W^T W v with the arc's filter.
+/// P v arc by arc (the arcs are uncorrelated): W^T (I - Q) W v with the arc's weighting.
 Eigen::VectorXd weighted(const std::vector<double>& v, const std::vector<std::size_t>& arcs,
-                         const PredictionErrorFilter& filter) {
+                         const ArcWeighting& weighting) {
   Eigen::VectorXd u(static_cast<Eigen::Index>(v.size()));
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : v.size();
     u.segment(static_cast<Eigen::Index>(lo), static_cast<Eigen::Index>(hi - lo)) =
-        filter.weight(std::span<const double>(v).subspan(lo, hi - lo));
+        weighting.weight(std::span<const double>(v).subspan(lo, hi - lo));
   }
   return u;
 }
@@ -116,10 +117,12 @@ Eigen::VectorXd weighted(const std::vector<double>& v, const std::vector<std::si
 
 Eigen::VectorXd refinement_rhs(const parallel::Comm& comm, DesignRows& design, const std::vector<double>& l,
                                const Eigen::VectorXd& x, const std::vector<std::size_t>& arcs,
-                               const PredictionErrorFilter& filter, int batch_size) {
-  if (filter.order() == 0) return white_refinement_rhs(comm, design, l, x, filter.error_variance(0), batch_size);
-  return transposed_product(comm, design, weighted(residuals(comm, design, l, x, batch_size), arcs, filter), batch_size,
-                            x.size());
+                               const ArcWeighting& weighting, int batch_size) {
+  const PredictionErrorFilter& filter = weighting.filter();
+  if (filter.order() == 0 && weighting.arc_parameters() == 0)
+    return white_refinement_rhs(comm, design, l, x, filter.error_variance(0), batch_size);
+  return transposed_product(comm, design, weighted(residuals(comm, design, l, x, batch_size), arcs, weighting),
+                            batch_size, x.size());
 }
 
 namespace {
@@ -147,10 +150,10 @@ struct Refined {
 Refined refine(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
                            const parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>& factor,
                            DesignRows& design, const std::vector<double>& l, const std::vector<std::size_t>& arcs,
-                           const PredictionErrorFilter& filter, const Settings& s, Eigen::VectorXd x) {
+                           const ArcWeighting& weighting, const Settings& s, Eigen::VectorXd x) {
   std::vector<double> norms;
   for (int k = 0; k < s.refinement_steps; ++k) {
-    Eigen::VectorXd g = refinement_rhs(comm, design, l, x, arcs, filter, s.batch_size);
+    Eigen::VectorXd g = refinement_rhs(comm, design, l, x, arcs, weighting, s.batch_size);
     Eigen::VectorXd dx = parallel::solve(factor, parallel::distribute(grid, g, factor.layout().nb)).gather(comm).col(0);
     x += dx;
     norms.push_back(norm(dx));
@@ -159,27 +162,94 @@ Refined refine(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
   return {std::move(x), std::move(norms)};
 }
 
-/// v^T P v: the squared norm of the arc-wise whitened residuals.
-double weighted_square(const std::vector<double>& v, const std::vector<std::size_t>& arcs,
-                       const PredictionErrorFilter& filter) {
-  double sum = 0;
+/// What the post-fit residuals v = l - A x of an iteration say, arc by arc under its weighting.
+struct PostFit {
+  double vpv = 0;                   ///< v^T P v = sum |(I - Q) W v|^2 [(m/s^2)^2 / unit of P]
+  std::vector<double> v;            ///< v - B y: the residuals after the arc polynomials [m/s^2]
+  std::vector<double> arc_params;   ///< y per arc, row-major [m/s^2]
+};
+
+PostFit post_fit(const std::vector<double>& v, const std::vector<std::size_t>& arcs, const ArcWeighting& weighting) {
+  PostFit out;
+  out.v = v;
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : v.size();
-    Eigen::VectorXd z = filter.whiten(std::span<const double>(v).subspan(lo, hi - lo));
-    for (double zi : z) sum += zi * zi;
+    ArcWeighting::ArcFit fit = weighting.fit(std::span<const double>(v).subspan(lo, hi - lo));
+    out.vpv += fit.whitened.squaredNorm();
+    for (std::size_t i = lo; i < hi; ++i) out.v[i] -= fit.fitted(static_cast<Eigen::Index>(i - lo));
+    out.arc_params.insert(out.arc_params.end(), fit.parameters.data(), fit.parameters.data() + fit.parameters.size());
   }
-  return sum;
+  return out;
 }
 
-/// The decorrelation filter of the next iteration from the residuals: Levinson-Durbin on the
-/// pooled biased autocorrelation r_i / r_0 (so that P is an inverse correlation).
-std::optional<PredictionErrorFilter> next_filter(const std::vector<double>& v, const std::vector<std::size_t>& arcs,
-                                                 int order) {
-  std::vector<double> r = pooled_autocovariance(v, arcs, order);
+/// Levinson-Durbin on r_i / r_0 (so that P is an inverse correlation).
+std::optional<PredictionErrorFilter> correlation_filter(std::vector<double> r, int order) {
   if (!(r[0] > 0)) return std::nullopt;
   const double r0 = r[0];
   for (double& x : r) x /= r0;
   return PredictionErrorFilter::from_autocovariance(r, order);
+}
+
+/// The tapered autocovariance of the noise that the solution absorbed, E[r(A delta)] with
+/// delta ~ N(0, sigma0^2 N^-1), by `draws` Monte-Carlo draws: delta_j = sigma0 R^-1 xi_j (N = R^T R,
+/// PDTRTRS), xi_j standard normal from Philox streams keyed by iteration and draw (the same
+/// on every rank), A delta_j from one pass of design rows, the arc polynomial removed as from
+/// the residuals. Post-fit residuals v = (I - H) e lack this part of the noise e: E[v v^T] =
+/// C - A N^-1 A^T sigma0^2 for the right P (e.g. Koch, Parameter Estimation and Hypothesis
+/// Testing in Linear Models, 1999, sec. 3.3), which is concentrated in the gravity band (at
+/// 4 days and d/o 30 about a quarter of the residuals' degrees of freedom there).
+std::vector<double> absorbed_autocovariance(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
+                                            const parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>& factor,
+                                            DesignRows& design, std::size_t epochs, const std::vector<std::size_t>& arcs,
+                                            const ArcWeighting& weighting, double sigma0, int draws, int iteration,
+                                            int order, int batch_size) {
+  const Eigen::Index u = factor.layout().rows;
+  Eigen::MatrixXd xi(u, draws);
+  for (int j = 0; j < draws; ++j) {
+    sensors::GaussianStream stream({static_cast<std::uint64_t>(iteration), "gfr", "absorbed-noise", "draw", std::to_string(j)});
+    const std::vector<double> z = stream.samples(0, static_cast<long>(u));
+    xi.col(j) = Eigen::Map<const Eigen::VectorXd>(z.data(), u);
+  }
+  const Eigen::MatrixXd delta =
+      sigma0 * parallel::triangular_solve(factor, parallel::distribute(grid, xi, factor.layout().nb)).gather(comm);
+  std::vector<double> predicted(epochs * static_cast<std::size_t>(draws), 0.0);  // epoch-major: [j][epoch]
+  for_my_batches(comm, design, epochs, batch_size, [&](std::size_t first, const Eigen::MatrixXd& a) {
+    const Eigen::MatrixXd ad = a.leftCols(u) * delta;
+    for (int j = 0; j < draws; ++j)
+      for (Eigen::Index i = 0; i < ad.rows(); ++i)
+        predicted[static_cast<std::size_t>(j) * epochs + first + static_cast<std::size_t>(i)] = ad(i, j);
+  });
+  comm.sum_in_place(predicted);
+  std::vector<double> r(static_cast<std::size_t>(order) + 1, 0.0);
+  for (int j = 0; j < draws; ++j) {
+    const std::vector<double> col(predicted.begin() + static_cast<std::ptrdiff_t>(j * epochs),
+                                  predicted.begin() + static_cast<std::ptrdiff_t>((j + 1) * epochs));
+    const std::vector<double> rj = tapered_autocovariance(post_fit(col, arcs, weighting).v, arcs, order);
+    for (std::size_t k = 0; k < r.size(); ++k) r[k] += rj[k] / draws;
+  }
+  return r;
+}
+
+/// The autocovariance estimate of the noise from the residuals (after the arc polynomials),
+/// pooled over arcs: the paper's biased one, or the tapered one plus what was absorbed.
+std::vector<double> noise_autocovariance(StochasticModel model, const std::vector<double>& v,
+                                         const std::vector<std::size_t>& arcs, int order,
+                                         const std::vector<double>& absorbed) {
+  if (model == StochasticModel::paper) return pooled_autocovariance(v, arcs, order);
+  std::vector<double> r = tapered_autocovariance(v, arcs, order);
+  for (std::size_t k = 0; k < absorbed.size() && k < r.size(); ++k) r[k] += absorbed[k];
+  return r;
+}
+
+/// The budget model's filter: the a-priori PSD's autocorrelation (InputError without a PSD).
+PredictionErrorFilter budget_filter(const Settings& s, const NoisePsd& budget, int order) {
+  if (budget.empty())
+    throw InputError(s.stochastic_at, "stochastic_model budget needs the noise PSD: a noise file with /targets "
+                                      "(written by `graceloop noise series`)");
+  auto f = correlation_filter(autocovariance_from_psd(budget, s.sampling_s, order), order);
+  if (!f) throw InputError(s.stochastic_at, "the noise budget's autocovariance is not positive definite at order " +
+                                                std::to_string(order) + " (lower filter_order)");
+  return std::move(*f);
 }
 
 }  // namespace
@@ -210,23 +280,34 @@ void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degre
 }
 
 Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& s, const GradientBasis& basis,
-                 const Parameters& params, const PairOrbit& orbit, const Observations& obs) {
+                 const Parameters& params, const PairOrbit& orbit, const Observations& obs, const NoisePsd& budget) {
   Recovery out;
   const auto arcs = arc_starts(orbit.size(), static_cast<std::size_t>(std::llround(s.arc_length_s / s.sampling_s)));
   std::size_t shortest = orbit.size();
   for (std::size_t a = 0; a < arcs.size(); ++a)
     shortest = std::min(shortest, (a + 1 < arcs.size() ? arcs[a + 1] : orbit.size()) - arcs[a]);
   const int order = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(s.filter_order), shortest - 1));
-  const long redundancy = static_cast<long>(orbit.size()) - params.size();
-  PredictionErrorFilter filter;  // iteration 0: P = I
+  const bool fixed = s.stochastic == StochasticModel::budget;
+  const int iterations = fixed ? 1 : s.iterations;
+  if (fixed && s.iterations > 1 && comm.rank() == 0)
+    spdlog::info("gfr: stochastic model budget is fixed: one solution ({} iterations requested)", s.iterations);
+  ArcWeighting weighting(fixed ? budget_filter(s, budget, order) : PredictionErrorFilter(), s.arc_polynomial_degree);
+  out.arc_parameter_count = weighting.arc_parameters();
+  const long redundancy = static_cast<long>(orbit.size()) - params.size() -
+                          static_cast<long>(arcs.size()) * weighting.arc_parameters();
+  out.spectrum_hz = spectrum_axis(s.sampling_s);
+  if (!budget.empty())
+    for (double f : out.spectrum_hz) out.target_psd.push_back(budget.at(f));
   DesignRows design(basis, params, orbit);  // for residuals and refinement (buffers reused)
   std::optional<parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>> factor;
-  for (int it = 0; it < s.iterations; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     IterationSummary sum;
-    sum.filter_order = filter.order();
-    AssemblyResult assembled = assemble(grid, basis, params, orbit, obs.l_m_s2, arcs, filter, s.block_size, s.batch_size);
+    sum.filter_order = weighting.filter().order();
+    sum.redundancy = redundancy;
+    AssemblyResult assembled =
+        assemble(grid, basis, params, orbit, obs.l_m_s2, arcs, weighting, s.block_size, s.batch_size);
     sum.assembly = assembled.timing;
-    bool last = it + 1 == s.iterations;
+    bool last = it + 1 == iterations;
     if (last && s.write_normals) out.normals = assembled.normals;
     auto t0 = Clock::now();
     parallel::CholeskyResult chol = parallel::cholesky(std::move(assembled.normals.n));
@@ -240,31 +321,50 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     auto x_dist = parallel::solve(*chol.factor, std::move(assembled.normals.w));
     sum.solve_s = since(t0);
     t0 = Clock::now();
-    Refined refined = refine(comm, grid, *chol.factor, design, obs.l_m_s2, arcs, filter, s, x_dist.gather(comm).col(0));
+    Refined refined = refine(comm, grid, *chol.factor, design, obs.l_m_s2, arcs, weighting, s, x_dist.gather(comm).col(0));
     sum.refinement_s = since(t0);
     sum.refinement_dx = std::move(refined.dx_norms);
     const Eigen::VectorXd& x = refined.x;
     out.x.assign(x.data(), x.data() + x.size());
-    out.residuals_m_s2 = residuals(comm, design, obs.l_m_s2, x, s.batch_size);
-    sum.vpv = weighted_square(out.residuals_m_s2, arcs, filter);
+    PostFit fit = post_fit(residuals(comm, design, obs.l_m_s2, x, s.batch_size), arcs, weighting);
+    out.residuals_m_s2 = std::move(fit.v);
+    out.arc_parameters = std::move(fit.arc_params);
+    sum.vpv = fit.vpv;
     sum.sigma0_m_s2 = std::sqrt(sum.vpv / static_cast<double>(redundancy));
-    spdlog::info("gfr iteration {}: sigma0 {:.4e} m/s^2 (filter order {}), assembly {:.2f} s, solve {:.2f} s, "
-                 "{} refinement steps {:.2f} s",
-                 it, sum.sigma0_m_s2, sum.filter_order, sum.assembly.total_s, sum.solve_s, sum.refinement_dx.size(),
-                 sum.refinement_s);
+    sum.model_psd = filter_psd(weighting.filter(), sum.sigma0_m_s2 * sum.sigma0_m_s2, s.sampling_s, out.spectrum_hz);
+    sum.residual_psd = arc_welch_psd(out.residuals_m_s2, arcs, s.sampling_s, out.spectrum_hz);
+    spdlog::info("gfr iteration {}: sigma0 {:.4e} m/s^2 (model {}, filter order {}, {} arc parameters), assembly {:.2f} s, "
+                 "solve {:.2f} s, {} refinement steps {:.2f} s",
+                 it, sum.sigma0_m_s2, to_string(s.stochastic), sum.filter_order,
+                 arcs.size() * static_cast<std::size_t>(weighting.arc_parameters()), sum.assembly.total_s, sum.solve_s,
+                 sum.refinement_dx.size(), sum.refinement_s);
     out.iterations.push_back(sum);
     if (last) {
       factor = std::move(chol.factor);
       break;
     }
-    auto next = next_filter(out.residuals_m_s2, arcs, order);
+    std::vector<double> absorbed;
+    // The draws assume that this iteration's weighting is the noise's covariance: from
+    // iteration 2 on, whose filter was re-estimated from coloured-model residuals (P = I's
+    // residuals of iteration 0 overstate the gravity band up to 100x, and iteration 1's
+    // model with them; the correction would carry that over).
+    if (s.stochastic == StochasticModel::welch && s.absorbed_noise_draws > 0 && it >= 2) {
+      t0 = Clock::now();
+      absorbed = absorbed_autocovariance(comm, grid, *chol.factor, design, orbit.size(), arcs, weighting,
+                                         sum.sigma0_m_s2, s.absorbed_noise_draws, it, order, s.batch_size);
+      out.iterations.back().absorbed_s = since(t0);
+      if (comm.rank() == 0)
+        spdlog::info("gfr iteration {}: absorbed noise {:.3e} m/s^2 RMS ({} draws, {:.2f} s)", it, std::sqrt(absorbed[0]),
+                     s.absorbed_noise_draws, out.iterations.back().absorbed_s);
+    }
+    auto next = correlation_filter(noise_autocovariance(s.stochastic, out.residuals_m_s2, arcs, order, absorbed), order);
     if (!next) {
       out.failed_iteration = it;
       out.problem = "the residuals of iteration " + std::to_string(it) +
                     " give no positive definite autocovariance (all residuals zero?): cannot re-weight";
       return out;
     }
-    filter = std::move(*next);
+    weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree);
   }
   if (s.formal_errors) {
     auto t0 = Clock::now();
@@ -339,6 +439,40 @@ void write_normal_matrix(io::Writer& out, const parallel::Comm& comm, const Norm
   out.write("/normals/lPl", std::vector<double>{ne.lpl}, "1", "l^T P l of the last iteration");
 }
 
+/// ASDs of a list of PSDs as one [rows][f] dataset.
+std::vector<double> asd_rows(const std::vector<const std::vector<double>*>& rows) {
+  std::vector<double> flat;
+  for (const auto* r : rows)
+    for (double p : *r) flat.push_back(std::sqrt(p));
+  return flat;
+}
+
+/// The stochastic model of every iteration next to the residuals' spectrum and the target.
+void write_stochastic(io::Writer& out, const Recovery& r) {
+  const hsize_t nf = r.spectrum_hz.size(), ni = r.iterations.size();
+  out.write("/stochastic/frequency_hz", r.spectrum_hz, "Hz", "frequency axis of the stochastic model's spectra");
+  std::vector<const std::vector<double>*> model, resid;
+  for (const auto& it : r.iterations) {
+    model.push_back(&it.model_psd);
+    resid.push_back(&it.residual_psd);
+  }
+  out.write("/stochastic/model_asd", asd_rows(model), std::vector<hsize_t>{ni, nf}, "m/s^2/sqrt(Hz)",
+            "noise ASD the weighting of each iteration assumes: sigma0 times the filter's AR model [iteration][f]");
+  out.write("/stochastic/residual_asd", asd_rows(resid), std::vector<hsize_t>{ni, nf}, "m/s^2/sqrt(Hz)",
+            "Welch ASD of each iteration's post-fit residuals, one Hann segment per arc, averaged in log bins [iteration][f]");
+  if (!r.target_psd.empty())
+    out.write("/stochastic/target_asd", asd_rows({&r.target_psd}), "m/s^2/sqrt(Hz)",
+              "a-priori line-of-sight noise ASD: LRI plus both accelerometers, from the noise file's targets");
+  std::vector<double> redundancy;
+  for (const auto& it : r.iterations) redundancy.push_back(static_cast<double>(it.redundancy));
+  out.write("/iterations/redundancy", redundancy, "1", "observations minus unknowns minus arc parameters (sigma0's degrees of freedom)");
+  if (r.arc_parameter_count > 0) {
+    const hsize_t k = static_cast<hsize_t>(r.arc_parameter_count);
+    out.write("/arc_parameters/values", r.arc_parameters, std::vector<hsize_t>{r.arc_parameters.size() / k, k}, "m/s^2",
+              "per-arc Legendre polynomial coefficients in time (P_0 bias, P_1 drift over the arc) of the last iteration [arc][j]");
+  }
+}
+
 }  // namespace
 
 void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings& settings, const Parameters& params,
@@ -389,6 +523,7 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   }
   out.write("/sigma0", sigma0, "m/s^2", "a-posteriori sigma0 per iteration (iteration 0: P = I)");
   out.write("/iterations/filter_order", order, "1", "order of the decorrelation filter per iteration (0: P = I)");
+  write_stochastic(out, r);
   if (settings.refinement_steps > 0) {
     std::vector<double> dx;
     for (const auto& it : r.iterations) dx.insert(dx.end(), it.refinement_dx.begin(), it.refinement_dx.end());
@@ -411,6 +546,8 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   out.attribute("/", "radius_m", reference.radius_m);
   out.attribute("/", "ranks", static_cast<double>(comm.size()));
   out.attribute("/", "refinement_steps", static_cast<double>(settings.refinement_steps));
+  out.attribute("/", "stochastic_model", to_string(settings.stochastic));
+  out.attribute("/", "arc_polynomial_degree", static_cast<double>(settings.arc_polynomial_degree));
 }
 
 }  // namespace graceloop::gfr

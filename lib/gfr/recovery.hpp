@@ -2,14 +2,18 @@
 // coefficients from range accelerations, with the empirical stochastic model of the seed
 // paper (sec. "Gravity field recovery"):
 //
-//   iteration 0:  P = I
-//   iteration i:  P = R^-1, R the Toeplitz correlation of the biased autocovariance of the
-//                 residuals of iteration i-1 (pooled over arcs), applied as the
-//                 Levinson-Durbin prediction-error filter of order p
+//   iteration 0:  P = I (stochastic model `budget`: the instrument budgets' correlation, and
+//                 no further iteration)
+//   iteration i:  P = R^-1, R the Toeplitz correlation of the autocovariance of the residuals
+//                 of iteration i-1 (Hann-tapered per arc for `welch`, biased and untapered for
+//                 `paper`; pooled over arcs), applied as the Levinson-Durbin prediction-error
+//                 filter of order p; a per-arc polynomial (bias, drift) co-estimated and
+//                 eliminated arc by arc (gfr/noise_model.hpp)
 //   every one:    x = N^-1 w (PDPOTRF/PDPOTRS), refined `refinement_steps` times by the
 //                 corrected semi-normal equations (x += N^-1 A^T P (l - A x), residuals from
 //                 the observations; Bjorck 1996, sec. 2.5 and 6.6.5), v = l - A x,
-//                 sigma0^2 = v^T P v / (s - r)                       (seed paper, eq. for sigma0)
+//                 sigma0^2 = v^T P v / (s - r - arcs (d + 1))        (seed paper, eq. for sigma0,
+//                 with the arc parameters counted)
 //
 // P is the inverse correlation (not covariance), so sigma0 stays in m/s^2 in every
 // iteration; formal errors are sigma0 sqrt(diag N^-1) of the last iteration (PDPOTRI).
@@ -35,6 +39,10 @@ struct IterationSummary {
   double solve_s = 0;      ///< PDPOTRF + PDPOTRS [s]
   std::vector<double> refinement_dx;  ///< |dx| of each refinement step [1]
   double refinement_s = 0;            ///< all refinement steps [s]
+  long redundancy = 0;                ///< s - r - arc parameters [1]
+  double absorbed_s = 0;              ///< the absorbed-noise draws after this solution [s]
+  std::vector<double> model_psd;      ///< sigma0^2 times the model's correlation PSD on Recovery::spectrum_hz [(m/s^2)^2/Hz]
+  std::vector<double> residual_psd;   ///< Welch PSD of the post-fit residuals (one Hann segment per arc) [(m/s^2)^2/Hz]
 };
 
 struct Recovery {
@@ -44,7 +52,11 @@ struct Recovery {
   std::vector<double> x;        ///< estimated parameters, in Parameters order [1]
   std::vector<double> formal;   ///< formal errors [1] (empty when not requested)
   std::vector<IterationSummary> iterations;
-  std::vector<double> residuals_m_s2;      ///< post-fit residuals of the last iteration [m/s^2]
+  std::vector<double> residuals_m_s2;      ///< post-fit residuals of the last iteration, arc polynomials removed [m/s^2]
+  int arc_parameter_count = 0;             ///< empirical parameters per arc (0: none) [1]
+  std::vector<double> arc_parameters;      ///< their estimates of the last iteration, arcs x count row-major [m/s^2]
+  std::vector<double> spectrum_hz;         ///< frequency axis of the iterations' PSDs [Hz]
+  std::vector<double> target_psd;          ///< the a-priori noise PSD on that axis (empty when unknown) [(m/s^2)^2/Hz]
   std::optional<NormalEquations> normals;  ///< N and w of the last iteration (write_normals)
   double formal_s = 0;                     ///< PDPOTRI time [s]
   bool ok() const { return problem.empty(); }
@@ -59,17 +71,19 @@ void check_inputs(const Settings& settings, const PairOrbit& orbit, int referenc
 
 /// The right-hand side of one refinement step, g = A^T P (l - A x): the residuals from the
 /// observations (design rows recomputed batch by batch, shared round-robin over the ranks,
-/// accumulated in long double), weighted arc by arc with the filter (P = W^T W), multiplied
-/// by A^T. Collective over comm; the result on every rank. [1/(m/s^2) units of N x]
+/// accumulated in long double), weighted arc by arc (P = W^T (I - Q) W: the filter with the
+/// arc polynomial eliminated), multiplied by A^T. Collective over comm; the result on every
+/// rank. [1/(m/s^2) units of N x]
 Eigen::VectorXd refinement_rhs(const parallel::Comm& comm, DesignRows& design, const std::vector<double>& l,
                                const Eigen::VectorXd& x, const std::vector<std::size_t>& arcs,
-                               const PredictionErrorFilter& filter, int batch_size);
+                               const ArcWeighting& weighting, int batch_size);
 
 /// Runs the iterations on all processes of grid (collective over comm, whose ranks form
-/// the grid). Observations from synthesise().
+/// the grid). Observations from synthesise(); `budget` is the a-priori PSD of the noise
+/// (required by the `budget` model, drawn next to the others when known; may be empty).
 Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& settings,
                  const GradientBasis& basis, const Parameters& params, const PairOrbit& orbit,
-                 const Observations& observations);
+                 const Observations& observations, const NoisePsd& budget = {});
 
 /// Degree RMS in geoid height: R sqrt(sum_m (dC_nm^2 + dS_nm^2) / (2n + 1)) per degree
 /// n = 0..params.max_degree() (zero for degrees not estimated). [m]

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/config.hpp"
+#include "gfr/noise_model.hpp"
 #include "gfr/observations.hpp"
 
 namespace graceloop::gfr {
@@ -20,10 +21,13 @@ struct Settings {
   int iterations = 3;              ///< solutions computed: iteration 0 with P = I, then re-weighted [1]
   int refinement_steps = 2;        ///< iterative refinement steps per solution (0: none) [1]
   FunctionalModel model = FunctionalModel::with_centrifugal;
+  StochasticModel stochastic = StochasticModel::welch;  ///< where each iteration's filter comes from
+  int absorbed_noise_draws = 8;    ///< Monte-Carlo draws of the noise the solution absorbed (welch; 0: none) [1]
+  int arc_polynomial_degree = 1;   ///< per-arc empirical polynomial (-1 none, 0 bias, 1 bias + drift) [1]
   std::string reference_field = "gravity/eigen-6s.gfc";  ///< ICGEM file, relative to the data dir
   bool formal_errors = true;       ///< compute formal errors (PDPOTRI)
   bool write_normals = false;      ///< write N and w of the last iteration
-  InputLocation max_degree_at, sampling_at, arc_length_at;  ///< where the keys were (for errors)
+  InputLocation max_degree_at, sampling_at, arc_length_at, stochastic_at;  ///< where the keys were (for errors)
 
   /// Reads the keys of the `gfr` section; checks every value on its own.
   static Settings read(const config::Node& node);

@@ -77,8 +77,9 @@ Eigen::VectorXd PredictionErrorFilter::whiten(std::span<const double> x) const {
   return w.next(raw).col(0);
 }
 
-Eigen::VectorXd PredictionErrorFilter::weight(std::span<const double> x) const {
-  Eigen::VectorXd z = whiten(x);
+Eigen::VectorXd PredictionErrorFilter::weight(std::span<const double> x) const { return whiten_transposed(whiten(x)); }
+
+Eigen::VectorXd PredictionErrorFilter::whiten_transposed(const Eigen::VectorXd& z) const {
   // y = W^T z: row t of W holds 1/sqrt(E_q) at column t and -a_{q,j}/sqrt(E_q) at t - j
   // (q = min(t, p)), so z_t scatters into y_t and y_{t-1..t-q}.
   Eigen::VectorXd y = Eigen::VectorXd::Zero(z.size());

@@ -51,6 +51,8 @@ class PredictionErrorFilter {
   /// P x = W^T W x for one whole series (C^-1 x for p = N-1): the weighting of a residual
   /// vector, for right-hand sides A^T P v without whitening the design matrix. O(N p).
   Eigen::VectorXd weight(std::span<const double> x) const;
+  /// W^T z for one whole series (the adjoint of whiten()). O(N p).
+  Eigen::VectorXd whiten_transposed(const Eigen::VectorXd& z) const;
 
  private:
   int order_ = 0;

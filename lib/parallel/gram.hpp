@@ -21,13 +21,14 @@
 
 namespace graceloop::parallel {
 
-/// N += A^T A on the owned upper-triangle blocks (see the header comment for a_rows/a_cols;
-/// a_cols may equal a_rows when the row and column index sets coincide).
+/// N += alpha A^T A on the owned upper-triangle blocks (see the header comment for a_rows/a_cols;
+/// a_cols may equal a_rows when the row and column index sets coincide). alpha = -1 removes a
+/// Gram term (the elimination of arc parameters, gfr::ArcWeighting).
 void add_gram(BlockCyclicMatrix<Structure::symmetric_upper>& n, const double* a_rows, const double* a_cols, int k,
-              int panel_cols = 1024);
+              int panel_cols = 1024, double alpha = 1.0);
 
-/// W += A^T L for W of n x nrhs with N's row distribution; l is k x nrhs column-major.
-void add_cross(BlockCyclicMatrix<Structure::general>& w, const double* a_rows, const double* l, int k);
+/// W += alpha A^T L for W of n x nrhs with N's row distribution; l is k x nrhs column-major.
+void add_cross(BlockCyclicMatrix<Structure::general>& w, const double* a_rows, const double* l, int k, double alpha = 1.0);
 
 /// The flops of add_gram for an n x n matrix and k rows (upper triangle with diagonal:
 /// k n (n+1)), to report GFLOP/s consistently with DSYRK.

@@ -5,6 +5,9 @@
 // ScaLAPACK (Fortran interface), ScaLAPACK Users' Guide, chapter 3 and the routine headers.
 extern "C" {
 void pdpotrf_(const char* uplo, const int* n, double* a, const int* ia, const int* ja, const int* desca, int* info);
+void pdtrtrs_(const char* uplo, const char* trans, const char* diag, const int* n, const int* nrhs, const double* a,
+              const int* ia, const int* ja, const int* desca, double* b, const int* ib, const int* jb, const int* descb,
+              int* info);
 void pdpotrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* ia, const int* ja,
               const int* desca, double* b, const int* ib, const int* jb, const int* descb, int* info);
 void pdpotri_(const char* uplo, const int* n, double* a, const int* ia, const int* ja, const int* desca, int* info);
@@ -42,6 +45,22 @@ BlockCyclicMatrix<Structure::general> solve(const BlockCyclicMatrix<Structure::u
   int info = 0;
   pdpotrs_("U", &fl.rows, &bl.cols, factor.data(), &one, &one, da.data(), local.data(), &one, &one, db.data(), &info);
   GRACELOOP_REQUIRE(info == 0, "PDPOTRS: illegal argument " + std::to_string(-info));
+  return BlockCyclicMatrix<Structure::general>(bl, std::move(local));
+}
+
+BlockCyclicMatrix<Structure::general> triangular_solve(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
+                                                       BlockCyclicMatrix<Structure::general>&& b) {
+  const Layout& fl = factor.layout();
+  Layout bl = b.layout();
+  GRACELOOP_REQUIRE(bl.rows == fl.rows && bl.nb == fl.nb && bl.context == fl.context,
+                    "right-hand side does not match the factor's rows, block size or grid");
+  std::vector<double> local = std::move(b).release();
+  auto da = fl.descriptor();
+  auto db = bl.descriptor();
+  int info = 0;
+  pdtrtrs_("U", "N", "N", &fl.rows, &bl.cols, factor.data(), &one, &one, da.data(), local.data(), &one, &one, db.data(), &info);
+  // INFO > 0 would mean a zero diagonal entry of R, impossible for a successful PDPOTRF.
+  GRACELOOP_REQUIRE(info == 0, "PDTRTRS failed with INFO = " + std::to_string(info));
   return BlockCyclicMatrix<Structure::general>(bl, std::move(local));
 }
 

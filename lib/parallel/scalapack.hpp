@@ -30,6 +30,11 @@ CholeskyResult cholesky(BlockCyclicMatrix<Structure::symmetric_upper>&& n);
 BlockCyclicMatrix<Structure::general> solve(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
                                             BlockCyclicMatrix<Structure::general>&& b);
 
+/// Solves R X = B for X with the upper Cholesky factor R (PDTRTRS); B is consumed and returned
+/// as X. With B of independent standard normal columns, X has covariance R^-1 R^-T = N^-1.
+BlockCyclicMatrix<Structure::general> triangular_solve(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
+                                                       BlockCyclicMatrix<Structure::general>&& b);
+
 /// N^-1 from the factor of N (PDPOTRI); consumes the factor. The result is symmetric
 /// (upper triangle stored).
 BlockCyclicMatrix<Structure::symmetric_upper> inverse(BlockCyclicMatrix<Structure::upper_triangular>&& factor);

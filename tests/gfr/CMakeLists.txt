@@ -1,4 +1,6 @@
-graceloop_test(test_gfr SOURCES test_gfr.cpp test_stochastic.cpp DEPS graceloop::gfr GTest::gtest_main)
+graceloop_test(test_gfr SOURCES test_gfr.cpp test_stochastic.cpp test_noise_model.cpp
+  DEPS graceloop::gfr graceloop::sensors GTest::gtest_main)
+target_compile_definitions(test_gfr PRIVATE GRACELOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The recovery under real mpiexec on 1, 2 and 4 ranks (oversubscribed on 2 cores).
 add_executable(test_gfr_mpi test_recovery_mpi.cpp)
@@ -29,4 +31,12 @@ add_test(NAME gfr.command_2ranks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmd_gfr_test.sh $<TARGET_FILE:graceloop> $<TARGET_FILE:bench_gfr> ${gfr_data}
           ${CMAKE_CURRENT_BINARY_DIR}/cmd_gfr ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
 set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Issue 12's Monte Carlo acceptance: 8 realisations of the quick campaign's standard scenario
+# with the welch, budget and paper models on 2 ranks (~5-8 min on 2 cores; label montecarlo).
+add_test(NAME gfr.montecarlo_formal_equals_true
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_test.sh $<TARGET_FILE:graceloop> ${PROJECT_SOURCE_DIR} ${gfr_data}
+          ${CMAKE_CURRENT_BINARY_DIR}/montecarlo ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
+set_tests_properties(gfr.montecarlo_formal_equals_true PROPERTIES LABELS "montecarlo" TIMEOUT 1500 SKIP_RETURN_CODE 77
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
   PredictionErrorFilter identity;
   world.barrier();
   double t0 = now(), c_as = cpu();
-  AssemblyResult as = assemble(grid, basis, params, orbit, obs.l_m_s2, arcs, identity, block, batch);
+  AssemblyResult as = assemble(grid, basis, params, orbit, obs.l_m_s2, arcs, ArcWeighting(identity, -1), block, batch);
   c_as = world.max(cpu() - c_as);
   world.barrier();
   double t_as = now() - t0;
@@ -214,7 +214,7 @@ int main(int argc, char** argv) {
       for (const PredictionErrorFilter* f : {&identity, &*f100}) {
         world.barrier();
         double t1 = now();
-        Eigen::VectorXd g = refinement_rhs(world, design, obs.l_m_s2, x0, arcs, *f, batch);
+        Eigen::VectorXd g = refinement_rhs(world, design, obs.l_m_s2, x0, arcs, ArcWeighting(*f, -1), batch);
         double t_rhs = now() - t1;
         auto dx = parallel::solve(*chol.factor, parallel::distribute(grid, g, block));
         world.barrier();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <random>
 
 #include "closed_loop.hpp"
@@ -289,6 +290,38 @@ TEST(ClosedLoop, WhiteNoiseSigma0AndFormalErrors) {
                 r.iterations[0].sigma0_m_s2 / sigma, std::sqrt(se / sf), ratio[ratio.size() / 2]);
 }
 
+// Guards: issue 12's white-noise acceptance: the default stochastic model (welch, bias and
+// drift per arc, absorbed-noise draws, 4 solutions) keeps white noise white. Over 8
+// realisations of white noise (sigma 1e-9 m/s^2) on d/o 16 from 1 day, the pooled RMS of
+// true error / formal error over all coefficients and realisations lies in [0.9, 1.1]. On
+// 2 ranks only (the rank independence of the recovery is guarded by the other tests).
+TEST(ClosedLoop, WhiteNoiseDefaultModelFormalErrorsTellTheTruth) {
+  auto world = parallel::Comm::world();
+  if (world.size() != 2) GTEST_SKIP() << "runs on 2 ranks";
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(16, 1.0);
+  lp.settings.iterations = 4;
+  lp.settings.refinement_steps = 1;
+  std::vector<double> ref = lp.params.values(lp.reference);
+  double sum = 0;
+  long count = 0;
+  for (unsigned k = 0; k < 8; ++k) {
+    std::mt19937 rng(100 + k);
+    std::normal_distribution<double> g(0.0, 1e-9);
+    std::vector<double> noise(lp.orbit.size());
+    for (double& v : noise) v = g(rng);
+    Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, noise, lp.settings.model, world);
+    Recovery r = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
+    ASSERT_TRUE(r.ok()) << r.problem;
+    ASSERT_EQ(r.iterations.size(), 4u);
+    for (std::size_t i = 0; i < ref.size(); ++i, ++count) sum += std::pow((r.x[i] - ref[i]) / r.formal[i], 2);
+  }
+  const double pooled = std::sqrt(sum / static_cast<double>(count));
+  if (world.rank() == 0) std::printf("white noise, default model, 8 realisations: pooled RMS(true/formal) %.3f\n", pooled);
+  EXPECT_GT(pooled, 0.9);
+  EXPECT_LT(pooled, 1.1);
+}
+
 // Guards: the iterative stochastic model does its job on coloured noise. AR(1) noise
 // (phi = 0.95, innovation sigma 1e-10 m/s^2) on d/o 20 over 2 days: P = I's formal errors
 // (white-noise assumption) are 6.7x too optimistic; after one re-weighting (filter order 5)
@@ -343,7 +376,7 @@ TEST(ClosedLoop, FilteredAssemblyEqualsExplicitWhitening) {
   std::vector<double> l(lp.orbit.size());
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::sin(0.01 * static_cast<double>(i));
   auto arcs = arc_starts(lp.orbit.size(), 1728);
-  AssemblyResult as = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, *f, 3, 100);
+  AssemblyResult as = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(*f, -1), 3, 100);
   Eigen::MatrixXd a = design_rows(lp.basis, lp.params, lp.orbit, 0, lp.orbit.size(), l);
   Eigen::MatrixXd z(a.rows(), a.cols());
   for (std::size_t k = 0; k < arcs.size(); ++k) {
@@ -366,12 +399,66 @@ TEST(ClosedLoop, FilteredAssemblyEqualsExplicitWhitening) {
   // (one-pass path) for P = I.
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(np, -1.0, 2.0) * 1e-3;
   DesignRows design(lp.basis, lp.params, lp.orbit);
-  Eigen::VectorXd g = refinement_rhs(world, design, l, x, arcs, *f, 100);
+  Eigen::VectorXd g = refinement_rhs(world, design, l, x, arcs, ArcWeighting(*f, -1), 100);
   Eigen::VectorXd gref = z.leftCols(np).transpose() * (z.col(np) - z.leftCols(np) * x);
   EXPECT_LT((g - gref).cwiseAbs().maxCoeff(), 1e-10 * gref.cwiseAbs().maxCoeff());
-  Eigen::VectorXd g0 = refinement_rhs(world, design, l, x, arcs, PredictionErrorFilter(), 100);
+  Eigen::VectorXd g0 = refinement_rhs(world, design, l, x, arcs, ArcWeighting(PredictionErrorFilter(), -1), 100);
   Eigen::VectorXd g0ref = a.leftCols(np).transpose() * (a.col(np) - a.leftCols(np) * x);
   EXPECT_LT((g0 - g0ref).cwiseAbs().maxCoeff(), 1e-10 * g0ref.cwiseAbs().maxCoeff());
+}
+
+// Guards: the elimination of the per-arc polynomial (bias + drift) from the normal equations
+// (Schur complement per arc, N -= G^T G with alpha = -1 through add_gram) equals the explicit
+// projection: whitened columns Z of [A l] and B per arc, Z_p = (I - Q) Z with Q the projector
+// on W B (Eigen's QR), N = Z_pA^T Z_pA, w = Z_pA^T z_pl; and so does the refinement
+// right-hand side A^T W^T (I - Q) W (l - A x). Several arcs (one of them longer), ragged
+// batches and blocks, on this run's grid.
+TEST(ClosedLoop, ArcPolynomialEliminationEqualsExplicitProjection) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(4, 0.3);
+  std::vector<double> r{1.0, 0.8, 0.5, 0.3, 0.1, 0.05};
+  auto f = PredictionErrorFilter::from_autocovariance(r, 5);
+  ASSERT_TRUE(f);
+  std::vector<double> l(lp.orbit.size());
+  for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::sin(0.01 * static_cast<double>(i)) + 1e-3 * static_cast<double>(i % 7);
+  auto arcs = arc_starts(lp.orbit.size(), 1728);
+  ArcWeighting weighting(*f, 1);
+  AssemblyResult as = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, weighting, 3, 100);
+  Eigen::MatrixXd a = design_rows(lp.basis, lp.params, lp.orbit, 0, lp.orbit.size(), l);
+  Eigen::MatrixXd zp(a.rows(), a.cols());
+  auto whiten = [&](const Eigen::VectorXd& col) {
+    return f->whiten(std::span<const double>(col.data(), static_cast<std::size_t>(col.size())));
+  };
+  for (std::size_t k = 0; k < arcs.size(); ++k) {
+    Eigen::Index lo = static_cast<Eigen::Index>(arcs[k]);
+    Eigen::Index hi = k + 1 < arcs.size() ? static_cast<Eigen::Index>(arcs[k + 1]) : a.rows();
+    Eigen::MatrixXd b = weighting.polynomial_rows(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi),
+                                                  static_cast<std::size_t>(lo), static_cast<std::size_t>(hi - lo));
+    Eigen::MatrixXd bw(b.rows(), b.cols()), z(hi - lo, a.cols());
+    for (Eigen::Index j = 0; j < b.cols(); ++j) bw.col(j) = whiten(b.col(j));
+    for (Eigen::Index j = 0; j < a.cols(); ++j) z.col(j) = whiten(a.col(j).segment(lo, hi - lo));
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(bw);
+    Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(bw.rows(), bw.cols());
+    zp.middleRows(lo, hi - lo) = z - q * (q.transpose() * z);
+  }
+  const Eigen::Index np = lp.params.size();
+  Eigen::MatrixXd nref = zp.leftCols(np).transpose() * zp.leftCols(np);
+  Eigen::VectorXd wref = zp.leftCols(np).transpose() * zp.col(np);
+  Eigen::MatrixXd n = as.normals.n.gather(world).triangularView<Eigen::Upper>();
+  Eigen::MatrixXd nref_upper = nref.triangularView<Eigen::Upper>();
+  EXPECT_LT((n - nref_upper).cwiseAbs().maxCoeff(), 1e-10 * nref.cwiseAbs().maxCoeff());
+  EXPECT_LT((as.normals.w.gather(world).col(0) - wref).cwiseAbs().maxCoeff(), 1e-10 * wref.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(as.normals.lpl, zp.col(np).squaredNorm(), 1e-10 * zp.col(np).squaredNorm());
+  // The elimination changes N by much more than the tolerance (so this test can fail).
+  AssemblyResult plain = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(*f, -1), 3, 100);
+  EXPECT_GT((plain.normals.w.gather(world).col(0) - wref).cwiseAbs().maxCoeff(), 1e-3 * wref.cwiseAbs().maxCoeff());
+
+  Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(np, -1.0, 2.0) * 1e-3;
+  DesignRows design(lp.basis, lp.params, lp.orbit);
+  Eigen::VectorXd g = refinement_rhs(world, design, l, x, arcs, weighting, 100);
+  Eigen::VectorXd gref = zp.leftCols(np).transpose() * (zp.col(np) - zp.leftCols(np) * x);
+  EXPECT_LT((g - gref).cwiseAbs().maxCoeff(), 1e-10 * gref.cwiseAbs().maxCoeff());
 }
 
 // Guards: a singular normal matrix is a returned status naming the minor and parameter. An
@@ -402,6 +489,7 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   Loop lp = make_loop(8, 1.0);
   lp.settings.write_normals = true;
   lp.settings.block_size = 7;
+  lp.settings.arc_polynomial_degree = -1;  // N = A^T A exactly (no arc parameters eliminated)
   Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, {}, lp.settings.model, world);
   Recovery r = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
   ASSERT_TRUE(r.ok()) << r.problem;
