@@ -36,4 +36,4 @@ noise:
   scenario: paper-2008-01   # keys the random streams: the same streams in every scenario (common random numbers)
 gfr:
   max_degree: 90
-  iterations: 3
+  iterations: 4

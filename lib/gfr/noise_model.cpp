@@ -75,6 +75,76 @@ std::vector<double> tapered_autocovariance(std::span<const double> v, const std:
   return r;
 }
 
+long periodogram_length(const std::vector<std::size_t>& arcs, std::size_t samples) {
+  std::size_t longest = 0;
+  for (std::size_t a = 0; a < arcs.size(); ++a) longest = std::max(longest, arc_end(arcs, a, samples) - arcs[a]);
+  return next_pow2(2.0 * static_cast<double>(longest));
+}
+
+std::vector<double> tapered_periodogram(std::span<const double> v, const std::vector<std::size_t>& arcs, long m) {
+  const long bins = m / 2 + 1;
+  std::unique_ptr<double, FftwFree> in(fftw_alloc_real(static_cast<std::size_t>(m)));
+  std::unique_ptr<fftw_complex, FftwFree> out(fftw_alloc_complex(static_cast<std::size_t>(bins)));
+  fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(m), in.get(), out.get(), FFTW_ESTIMATE);
+  std::vector<double> p(static_cast<std::size_t>(bins), 0.0);
+  double weight = 0;
+  for (std::size_t a = 0; a < arcs.size(); ++a) {
+    const std::size_t lo = arcs[a], n = arc_end(arcs, a, v.size()) - lo;
+    GRACELOOP_REQUIRE(2 * static_cast<long>(n) <= m, "periodogram length must be >= twice the longest arc");
+    const std::vector<double> w = spectra::hann_periodic(static_cast<int>(n));
+    std::fill(in.get(), in.get() + m, 0.0);
+    for (std::size_t i = 0; i < n; ++i) in.get()[i] = w[i] * v[lo + i];
+    fftw_execute(plan);
+    for (long j = 0; j < bins; ++j) p[static_cast<std::size_t>(j)] += out.get()[j][0] * out.get()[j][0] + out.get()[j][1] * out.get()[j][1];
+    weight += spectra::window_sums(w).s2;
+  }
+  fftw_destroy_plan(plan);
+  for (double& x : p) x /= weight;
+  return p;
+}
+
+std::vector<double> autocovariance_from_periodogram(const std::vector<double>& p, long m, int max_lag) {
+  GRACELOOP_REQUIRE(static_cast<long>(p.size()) == m / 2 + 1 && max_lag < m / 2, "periodogram of m/2 + 1 bins expected");
+  std::unique_ptr<fftw_complex, FftwFree> in(fftw_alloc_complex(p.size()));
+  std::unique_ptr<double, FftwFree> out(fftw_alloc_real(static_cast<std::size_t>(m)));
+  fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(m), in.get(), out.get(), FFTW_ESTIMATE);
+  for (std::size_t j = 0; j < p.size(); ++j) in.get()[j][0] = p[j], in.get()[j][1] = 0.0;
+  fftw_execute(plan);
+  fftw_destroy_plan(plan);
+  std::vector<double> r(static_cast<std::size_t>(max_lag) + 1);
+  for (std::size_t k = 0; k < r.size(); ++k) r[k] = out.get()[k] / static_cast<double>(m);
+  return r;
+}
+
+std::vector<double> redundancy_corrected_autocovariance(std::span<const double> v,
+                                                        const std::vector<std::vector<double>>& draws,
+                                                        const PredictionErrorFilter& model, double variance, double dt,
+                                                        const std::vector<std::size_t>& arcs, int max_lag) {
+  const long m = periodogram_length(arcs, v.size());
+  const std::vector<double> r = tapered_periodogram(v, arcs, m);
+  std::vector<double> a(r.size(), 0.0);
+  for (const auto& d : draws) {
+    const std::vector<double> pd = tapered_periodogram(d, arcs, m);
+    for (std::size_t j = 0; j < a.size(); ++j) a[j] += pd[j] / static_cast<double>(draws.size());
+  }
+  std::vector<double> f(r.size());
+  for (std::size_t j = 0; j < f.size(); ++j) f[j] = static_cast<double>(j) / (static_cast<double>(m) * dt);
+  // The model in the periodogram's normalisation: P_j = S(f_j) / (2 dt) for a one-sided S.
+  const std::vector<double> s_model = filter_psd(model, variance, dt, f);
+  std::vector<double> rho(r.size());
+  for (std::size_t j = 0; j < rho.size(); ++j) rho[j] = a[j] / (s_model[j] / (2.0 * dt));
+  const long half = 16;
+  std::vector<double> corrected(r.size());
+  for (std::size_t j = 0; j < r.size(); ++j) {
+    const long lo = std::max(0L, static_cast<long>(j) - half), hi = std::min<long>(static_cast<long>(r.size()) - 1, static_cast<long>(j) + half);
+    double mean = 0;
+    for (long i = lo; i <= hi; ++i) mean += rho[static_cast<std::size_t>(i)];
+    mean /= static_cast<double>(hi - lo + 1);
+    corrected[j] = r[j] / (1.0 - std::clamp(mean, 0.0, 0.9));
+  }
+  return autocovariance_from_periodogram(corrected, m, max_lag);
+}
+
 std::vector<double> autocovariance_from_psd(const NoisePsd& psd, double dt, int max_lag) {
   GRACELOOP_REQUIRE(dt > 0 && max_lag >= 0 && !psd.empty(), "autocovariance_from_psd needs dt > 0, a lag and a PSD");
   const double floor = std::max(psd.floor_hz > 0 ? psd.floor_hz : psd.frequency_hz.front(), 1e-9);

@@ -67,6 +67,30 @@ std::vector<double> filter_psd(const PredictionErrorFilter& filter, double varia
 std::vector<double> arc_welch_psd(std::span<const double> v, const std::vector<std::size_t>& arcs, double sampling_s,
                                   std::span<const double> frequency_hz);
 
+/// The FFT length for the periodograms of arcs: the power of two >= 2 x the longest arc, so
+/// that the inverse DFT of a zero-padded periodogram gives the lagged products without wrap.
+long periodogram_length(const std::vector<std::size_t>& arcs, std::size_t samples);
+
+/// The Hann-tapered periodogram of the arcs, zero-padded to m, summed over arcs and divided by
+/// sum_arcs sum w^2: P_j, j = 0..m/2, whose inverse DFT is tapered_autocovariance(). [unit^2]
+std::vector<double> tapered_periodogram(std::span<const double> v, const std::vector<std::size_t>& arcs, long m);
+
+/// r_0..r_max_lag = (1/m) sum_j P_j e^{2 pi i j k / m} of a (real, even) periodogram (FFTW c2r). [unit^2]
+std::vector<double> autocovariance_from_periodogram(const std::vector<double>& p, long m, int max_lag);
+
+/// The noise's autocovariance from post-fit residuals corrected for what the solution absorbed,
+/// frequency by frequency: with R the residuals' tapered periodogram, A the mean periodogram of
+/// the absorbed-noise draws A delta (delta ~ N(0, sigma0^2 N^-1) under the current weighting)
+/// and M the current model's (sigma0^2 times the filter's AR PSD), rho = A / M is the fraction
+/// of the noise the solution absorbs at that frequency, independent of the model's level in
+/// expectation (E[v v^T] = C - A N^-1 A^T for P = C^-1, so E[R] = (1 - rho) S); S = R / (1 - rho),
+/// rho smoothed over +-16 bins and capped at 0.9. Returns r_0..r_max_lag of S. [unit^2]
+std::vector<double> redundancy_corrected_autocovariance(std::span<const double> residuals,
+                                                        const std::vector<std::vector<double>>& absorbed_draws,
+                                                        const PredictionErrorFilter& model, double model_variance,
+                                                        double sampling_s, const std::vector<std::size_t>& arcs,
+                                                        int max_lag);
+
 /// P of the recovery, arc by arc: the prediction-error filter W (P = W^T W) with a Legendre
 /// polynomial of degree `polynomial_degree` in time per arc eliminated (-1: none), so that the
 /// effective weight of an arc is W^T (I - Q) W with Q the projector on the whitened polynomial

@@ -190,19 +190,18 @@ std::optional<PredictionErrorFilter> correlation_filter(std::vector<double> r, i
   return PredictionErrorFilter::from_autocovariance(r, order);
 }
 
-/// The tapered autocovariance of the noise that the solution absorbed, E[r(A delta)] with
-/// delta ~ N(0, sigma0^2 N^-1), by `draws` Monte-Carlo draws: delta_j = sigma0 R^-1 xi_j (N = R^T R,
-/// PDTRTRS), xi_j standard normal from Philox streams keyed by iteration and draw (the same
-/// on every rank), A delta_j from one pass of design rows, the arc polynomial removed as from
-/// the residuals. Post-fit residuals v = (I - H) e lack this part of the noise e: E[v v^T] =
-/// C - A N^-1 A^T sigma0^2 for the right P (e.g. Koch, Parameter Estimation and Hypothesis
-/// Testing in Linear Models, 1999, sec. 3.3), which is concentrated in the gravity band (at
-/// 4 days and d/o 30 about a quarter of the residuals' degrees of freedom there).
-std::vector<double> absorbed_autocovariance(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
-                                            const parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>& factor,
-                                            DesignRows& design, std::size_t epochs, const std::vector<std::size_t>& arcs,
-                                            const ArcWeighting& weighting, double sigma0, int draws, int iteration,
-                                            int order, int batch_size) {
+/// Draws of the noise that the solution absorbed: A delta_j with delta_j = sigma0 R^-1 xi_j
+/// (N = R^T R, PDTRTRS; covariance sigma0^2 N^-1), xi_j standard normal from Philox streams keyed
+/// by iteration and draw (the same on every rank), from one pass of design rows, the arc
+/// polynomial removed as from the residuals. Post-fit residuals v = (I - H) e lack this part of
+/// the noise e: E[v v^T] = C - A N^-1 A^T sigma0^2 for the right P (Koch, Parameter Estimation
+/// and Hypothesis Testing in Linear Models, 1999, sec. 3.3), concentrated in the gravity band
+/// (at 4 days and d/o 30 about a quarter of the residuals' degrees of freedom there).
+std::vector<std::vector<double>> absorbed_draws(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
+                                                const parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>& factor,
+                                                DesignRows& design, std::size_t epochs, const std::vector<std::size_t>& arcs,
+                                                const ArcWeighting& weighting, double sigma0, int draws, int iteration,
+                                                int batch_size) {
   const Eigen::Index u = factor.layout().rows;
   Eigen::MatrixXd xi(u, draws);
   for (int j = 0; j < draws; ++j) {
@@ -212,7 +211,7 @@ std::vector<double> absorbed_autocovariance(const parallel::Comm& comm, const pa
   }
   const Eigen::MatrixXd delta =
       sigma0 * parallel::triangular_solve(factor, parallel::distribute(grid, xi, factor.layout().nb)).gather(comm);
-  std::vector<double> predicted(epochs * static_cast<std::size_t>(draws), 0.0);  // epoch-major: [j][epoch]
+  std::vector<double> predicted(epochs * static_cast<std::size_t>(draws), 0.0);  // [j][epoch]
   for_my_batches(comm, design, epochs, batch_size, [&](std::size_t first, const Eigen::MatrixXd& a) {
     const Eigen::MatrixXd ad = a.leftCols(u) * delta;
     for (int j = 0; j < draws; ++j)
@@ -220,25 +219,25 @@ std::vector<double> absorbed_autocovariance(const parallel::Comm& comm, const pa
         predicted[static_cast<std::size_t>(j) * epochs + first + static_cast<std::size_t>(i)] = ad(i, j);
   });
   comm.sum_in_place(predicted);
-  std::vector<double> r(static_cast<std::size_t>(order) + 1, 0.0);
+  std::vector<std::vector<double>> out;
   for (int j = 0; j < draws; ++j) {
     const std::vector<double> col(predicted.begin() + static_cast<std::ptrdiff_t>(j * epochs),
                                   predicted.begin() + static_cast<std::ptrdiff_t>((j + 1) * epochs));
-    const std::vector<double> rj = tapered_autocovariance(post_fit(col, arcs, weighting).v, arcs, order);
-    for (std::size_t k = 0; k < r.size(); ++k) r[k] += rj[k] / draws;
+    out.push_back(post_fit(col, arcs, weighting).v);
   }
-  return r;
+  return out;
 }
 
 /// The autocovariance estimate of the noise from the residuals (after the arc polynomials),
-/// pooled over arcs: the paper's biased one, or the tapered one plus what was absorbed.
+/// pooled over arcs: the paper's biased one, the tapered one, or the tapered one corrected
+/// for the absorbed noise when there are draws of it.
 std::vector<double> noise_autocovariance(StochasticModel model, const std::vector<double>& v,
                                          const std::vector<std::size_t>& arcs, int order,
-                                         const std::vector<double>& absorbed) {
+                                         const std::vector<std::vector<double>>& draws, const ArcWeighting& weighting,
+                                         double sigma0, double dt) {
   if (model == StochasticModel::paper) return pooled_autocovariance(v, arcs, order);
-  std::vector<double> r = tapered_autocovariance(v, arcs, order);
-  for (std::size_t k = 0; k < absorbed.size() && k < r.size(); ++k) r[k] += absorbed[k];
-  return r;
+  if (draws.empty()) return tapered_autocovariance(v, arcs, order);
+  return redundancy_corrected_autocovariance(v, draws, weighting.filter(), sigma0 * sigma0, dt, arcs, order);
 }
 
 /// The budget model's filter: the a-priori PSD's autocorrelation (InputError without a PSD).
@@ -343,21 +342,20 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
       factor = std::move(chol.factor);
       break;
     }
-    std::vector<double> absorbed;
-    // The draws assume that this iteration's weighting is the noise's covariance: from
+    // The correction assumes that this iteration's weighting has the noise's shape: from
     // iteration 2 on, whose filter was re-estimated from coloured-model residuals (P = I's
-    // residuals of iteration 0 overstate the gravity band up to 100x, and iteration 1's
-    // model with them; the correction would carry that over).
+    // residuals of iteration 0 overstate the gravity band up to 100x, and iteration 1's model
+    // with them; E[v v^T] = C - A N^-1 A^T holds for P = C^-1 only).
+    std::vector<std::vector<double>> draws;
     if (s.stochastic == StochasticModel::welch && s.absorbed_noise_draws > 0 && it >= 2) {
       t0 = Clock::now();
-      absorbed = absorbed_autocovariance(comm, grid, *chol.factor, design, orbit.size(), arcs, weighting,
-                                         sum.sigma0_m_s2, s.absorbed_noise_draws, it, order, s.batch_size);
+      draws = absorbed_draws(comm, grid, *chol.factor, design, orbit.size(), arcs, weighting, sum.sigma0_m_s2,
+                             s.absorbed_noise_draws, it, s.batch_size);
       out.iterations.back().absorbed_s = since(t0);
-      if (comm.rank() == 0)
-        spdlog::info("gfr iteration {}: absorbed noise {:.3e} m/s^2 RMS ({} draws, {:.2f} s)", it, std::sqrt(absorbed[0]),
-                     s.absorbed_noise_draws, out.iterations.back().absorbed_s);
     }
-    auto next = correlation_filter(noise_autocovariance(s.stochastic, out.residuals_m_s2, arcs, order, absorbed), order);
+    auto next = correlation_filter(noise_autocovariance(s.stochastic, out.residuals_m_s2, arcs, order, draws, weighting,
+                                                        sum.sigma0_m_s2, s.sampling_s),
+                                   order);
     if (!next) {
       out.failed_iteration = it;
       out.problem = "the residuals of iteration " + std::to_string(it) +

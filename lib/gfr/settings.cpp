@@ -26,7 +26,7 @@ Settings Settings::read(const config::Node& n) {
   s.filter_order = n.get<int>("filter_order", s.filter_order, "1", "order p of the Levinson-Durbin prediction-error filter",
                               config::non_negative_int);
   s.iterations = n.get<int>("iterations", s.iterations, "1",
-                            "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals",
+                            "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; the paper used 3; budget computes one)",
                             config::positive_int);
   s.refinement_steps = n.get<int>(
       "refinement_steps", s.refinement_steps, "1",

@@ -103,8 +103,17 @@ TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_EQ(s.max_degree, 20);
   EXPECT_EQ(s.min_degree, 2);
   EXPECT_EQ(s.filter_order, 30);
-  EXPECT_EQ(s.iterations, 3);
+  EXPECT_EQ(s.iterations, 4);
   EXPECT_EQ(s.refinement_steps, 2);
+  EXPECT_EQ(s.stochastic, StochasticModel::welch);
+  EXPECT_EQ(s.arc_polynomial_degree, 1);
+  EXPECT_EQ(s.absorbed_noise_draws, 8);
+  // The paper's recipe: no arc parameters unless asked for; explicit choices win.
+  EXPECT_EQ(Settings::read(config::Node::from_string("stochastic_model: paper\n", "s.yaml")).arc_polynomial_degree, -1);
+  EXPECT_EQ(Settings::read(config::Node::from_string("stochastic_model: paper\narc_parameters: bias\n", "s.yaml"))
+                .arc_polynomial_degree, 0);
+  EXPECT_EQ(Settings::read(config::Node::from_string("arc_parameters: none\n", "s.yaml")).arc_polynomial_degree, -1);
+  EXPECT_THROW(Settings::read(config::Node::from_string("stochastic_model: koch\n", "s.yaml")), InputError);
   EXPECT_EQ(Settings::read(config::Node::from_string("refinement_steps: 0\n", "s.yaml")).refinement_steps, 0);
   EXPECT_THROW(Settings::read(config::Node::from_string("refinement_steps: -1\n", "s.yaml")), InputError);
   EXPECT_DOUBLE_EQ(s.sampling_s, 5.0);

@@ -99,6 +99,23 @@ TEST(NoiseModel, TaperedAutocovarianceOfConstantAndWhite) {
   for (int k = 1; k <= 10; ++k) EXPECT_LT(std::abs(r[static_cast<std::size_t>(k)]) / r[0], 4.0 / std::sqrt(20000.0)) << k;
 }
 
+// Guards: the zero-padded tapered periodogram and its inverse DFT reproduce the tapered lagged
+// products (Wiener-Khinchin for finite sequences: no wrap when m >= 2 x the longest arc), for
+// arcs of different lengths; and the redundancy correction with nothing absorbed changes nothing.
+TEST(NoiseModel, PeriodogramInverseIsTaperedAutocovariance) {
+  const std::vector<double> v = coloured(5000, 4);
+  const std::vector<std::size_t> arcs{0, 2000, 3500};
+  const long m = periodogram_length(arcs, v.size());
+  EXPECT_EQ(m, 4096);
+  const std::vector<double> r = autocovariance_from_periodogram(tapered_periodogram(v, arcs, m), m, 20);
+  const std::vector<double> ref = tapered_autocovariance(v, arcs, 20);
+  for (std::size_t k = 0; k < ref.size(); ++k) EXPECT_NEAR(r[k], ref[k], 1e-10 * ref[0]) << k;
+  PredictionErrorFilter f = filter_of(ref, 20);
+  const std::vector<double> same =
+      redundancy_corrected_autocovariance(v, {std::vector<double>(v.size(), 0.0)}, f, ref[0], dt, arcs, 20);
+  for (std::size_t k = 0; k < ref.size(); ++k) EXPECT_NEAR(same[k], ref[k], 1e-10 * ref[0]) << k;
+}
+
 // Guards: the per-arc weighting equals the explicit matrix W^T (I - Q) W, Q the projector
 // on the whitened Legendre columns W B (a second implementation with dense matrices and
 // Eigen's QR), and absorbs a polynomial of its degree completely.
