@@ -4,7 +4,9 @@
 //   graceloop density --model nrlmsise00 --iyd 2008041 --sec S --alt-km H --lat-deg B
 //                     --lon-deg L --lst-h T --f107a A --f107 F --ap P        one point, JSON
 //   graceloop density --model nrlmsise00 --batch FILE    lines "iyd sec alt_km glat_deg
-//                     glon_deg lst_h f107a f107 ap" -> "He O N2 O2 Ar rho H N anomO Tinf Talt"
+//                     glon_deg lst_h f107a f107 ap" (daily Ap, switch 9 from --switch) or
+//                     "... f107 ap1 .. ap7 sw9" (the 7 Ap values and switch 9 per line);
+//                     a '|' ends a line's inputs -> "He O N2 O2 Ar rho H N anomO Tinf Talt"
 //   graceloop density --date ISO --lat-deg B --lon-deg L --alt-km H     indices from the
 //                     space-weather file (data directory), local solar time from UT and L
 //   graceloop density --model harris-priester --alt-km H [--date ISO --lat-deg --lon-deg]
@@ -129,6 +131,53 @@ json nrlmsise_json(const Nrlmsise00Output& a, const Nrlmsise00Output& d) {
 /// The UTC instant of an MJD(UTC) (the space-weather file's time axis).
 time::TimeUTC utc_of(double mjd) { return time::TimeUTC::from_mjd(mjd); }
 
+/// One batch line's inputs: 9 numbers (daily Ap; switch 9 as given on the command line) or
+/// 16 numbers (the 7 Ap values and switch 9 of this line). A '|' ends the inputs (the rest,
+/// e.g. reference outputs, is ignored).
+struct BatchPoint {
+  Nrlmsise00Input in;
+  Nrlmsise00Switches sw;
+};
+BatchPoint parse_batch_line(const InputLocation& where, const std::string& line, const Nrlmsise00Switches& sw) {
+  const std::string inputs = line.substr(0, line.find('|'));
+  std::istringstream w(inputs);
+  std::vector<double> v;
+  std::string word;
+  while (w >> word) {
+    std::size_t used = 0;
+    double x = 0;
+    try {
+      x = std::stod(word, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != word.size()) throw InputError(where, "'" + word + "' is not a number");
+    v.push_back(x);
+  }
+  if (v.size() != 9 && v.size() != 16)
+    throw InputError(where, "expected 9 numbers 'iyd sec alt_km glat_deg glon_deg lst_h f107a f107 ap' or 16 "
+                            "'iyd sec alt_km glat_deg glon_deg lst_h f107a f107 ap1 .. ap7 sw9', got " +
+                                std::to_string(v.size()) + " in '" + inputs + "'");
+  check_point(where, v[0], v[1], v[2], v[3], v[5], v[6], v[7], v[8]);
+  BatchPoint p{{}, sw};
+  p.in.day_of_year = static_cast<int>(static_cast<long>(v[0]) % 1000);
+  p.in.ut_s = v[1], p.in.alt_km = v[2], p.in.lat_deg = v[3], p.in.lon_deg = v[4], p.in.lst_h = v[5];
+  p.in.f107a_sfu = v[6], p.in.f107_sfu = v[7];
+  p.in.ap.fill(v[8]);
+  if (v.size() == 16) {
+    for (int i = 1; i < 7; ++i) {
+      if (!(v[8 + i] >= 0 && v[8 + i] <= 400))
+        throw InputError(where, "ap" + std::to_string(i + 1) + " " + std::to_string(v[8 + i]) + ": expected 0..400");
+      p.in.ap[static_cast<std::size_t>(i)] = v[8 + i];
+    }
+    const double sw9 = v[15];
+    if (!(sw9 == -1 || sw9 == 0 || sw9 == 1 || sw9 == 2))
+      throw InputError(where, "sw9 " + std::to_string(sw9) + ": expected switch 9 value -1, 0, 1 or 2");
+    p.sw = sw.with(9, static_cast<int>(sw9));
+  }
+  return p;
+}
+
 int run_batch(const Options& o, const Nrlmsise00& model, const Nrlmsise00Switches& sw) {
   std::ifstream in(o.batch);
   if (!in) throw InputError({o.batch}, "cannot open the batch file");
@@ -138,20 +187,8 @@ int run_batch(const Options& o, const Nrlmsise00& model, const Nrlmsise00Switche
     ++lineno;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream w(line);
-    double v[9];
-    for (int i = 0; i < 9; ++i)
-      if (!(w >> v[i]))
-        throw InputError({o.batch, lineno}, "expected 9 numbers 'iyd sec alt_km glat_deg glon_deg lst_h f107a f107 ap', got '" + line + "'");
-    std::string extra;
-    if (w >> extra) throw InputError({o.batch, lineno}, "more than 9 fields ('" + extra + "')");
-    check_point({o.batch, lineno}, v[0], v[1], v[2], v[3], v[5], v[6], v[7], v[8]);
-    Nrlmsise00Input p;
-    p.day_of_year = static_cast<int>(static_cast<long>(v[0]) % 1000);
-    p.ut_s = v[1], p.alt_km = v[2], p.lat_deg = v[3], p.lon_deg = v[4], p.lst_h = v[5];
-    p.f107a_sfu = v[6], p.f107_sfu = v[7];
-    p.ap.fill(v[8]);
-    const auto r = model.gtd7(p, sw);
+    const BatchPoint p = parse_batch_line({o.batch, lineno}, line, sw);
+    const auto r = model.gtd7(p.in, p.sw);
     std::printf("%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", r.he_m3, r.o_m3, r.n2_m3, r.o2_m3,
                 r.ar_m3, r.rho_kg_m3, r.h_m3, r.n_m3, r.anomalous_o_m3, r.t_exo_k, r.t_alt_k);
   }
@@ -298,7 +335,7 @@ app::Registration reg("density", "Atmosphere probe: NRLMSISE-00 (gtd7/gtd7d) or 
   add("--ap", o->ap, "daily Ap [2 nT]");
   add("--ap-array", o->ap_array, "7 comma-separated Ap (daily, 3-h now, -3 h, -6 h, -9 h, avg 12-33 h, avg 36-57 h); sets switch 9 = -1");
   add("--switch", o->switches, "NRLMSISE-00 switch INDEX=VALUE (1..23; 0, 1, 2, and -1 for 9); repeatable");
-  add("--batch", o->batch, "file of lines 'iyd sec alt_km glat_deg glon_deg lst_h f107a f107 ap'");
+  add("--batch", o->batch, "file of lines 'iyd sec alt_km glat_deg glon_deg lst_h f107a f107 ap' or '... f107 ap1 .. ap7 sw9' ('|' ends the inputs)");
   add("--date", o->date, "ISO 8601 UTC date-time; without --f107/--f107a/--ap the space-weather file gives them");
   add("--f107-kind", o->f107_kind, "with --date: observed (default) or adjusted F10.7");
   o->opt["--f107-kind"]->check(CLI::IsMember({"observed", "adjusted"}));

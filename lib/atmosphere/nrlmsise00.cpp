@@ -371,8 +371,12 @@ double glob7s(const Ctx& c, P p, const Magnetic& m) {
     t[8] = (p(6) * pl[3][3] + p(42) * pl[5][3] + t81) * c.c2tloc + (p(9) * pl[3][3] + p(43) * pl[5][3] + t82) * c.s2tloc;
   }
   if (c.sw(14) != 0) t[14] = p(40) * pl[4][4] * c.s3tloc + p(41) * pl[4][4] * c.c3tloc;
-  if (c.sw(9) == 1) t[9] = p(51) * m.apdf + p(97) * pl[3][1] * m.apdf * c.swc(5);
-  if (c.sw(9) == -1) t[9] = p(51) * m.apt + p(97) * pl[3][1] * m.apt * c.swc(5);
+  // Magnetic activity (GLOB7S of the official NRL source, version of 10/26/99): daily Ap
+  // APDF (P(33) + P(46) P2 SWC(2)); Ap history P(51) APT + P(97) P2 APT SWC(2). The daily
+  // term has its own coefficients P(33), P(46), not the history ones P(51), P(97); with
+  // Ap = 4 (APDF = 0) the difference is invisible.
+  if (c.sw(9) == 1) t[9] = m.apdf * (p(33) + p(46) * pl[3][1] * c.swc(2));
+  if (c.sw(9) == -1) t[9] = p(51) * m.apt + p(97) * pl[3][1] * m.apt * c.swc(2);
   if (c.sw(10) != 0 && c.sw(11) != 0 && c.in.lon_deg > -1000.0) {
     t[11] = (1.0 + pl[2][1] * (p(81) * c.swc(5) * std::cos(kDr * (c.day - p(82))) +
                                p(86) * c.swc(6) * std::cos(2.0 * kDr * (c.day - p(87)))) +

@@ -5,7 +5,7 @@ graceloop_test(test_atmosphere
 # End-to-end tests of `graceloop density` (runs the executable).
 graceloop_test(test_density_cli
   SOURCES test_density_cli.cpp
-  DEPS graceloop::core nlohmann_json::nlohmann_json GTest::gtest_main)
+  DEPS graceloop::core graceloop::atmosphere nlohmann_json::nlohmann_json GTest::gtest_main)
 add_dependencies(test_density_cli graceloop)
 target_compile_definitions(test_density_cli PRIVATE GRACELOOP_EXE="$<TARGET_FILE:graceloop>")
 

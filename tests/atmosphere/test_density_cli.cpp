@@ -4,13 +4,16 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
+#include "atmosphere/nrlmsise00.hpp"
 #include "testing/testing.hpp"
 
 namespace {
@@ -80,6 +83,82 @@ TEST(DensityCli, BatchReproducesOfficialCases) {
       else EXPECT_LE(std::abs(v / expected[k][i] - 1), 2e-6) << "case " << k << " column " << i;
     }
   }
+}
+
+/// The lines of reference_high_ap.txt (inputs before '|', 11 SI outputs after it).
+std::vector<std::string> high_ap_lines() {
+  std::ifstream in(data().file("nrlmsise00/reference_high_ap.txt"));
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty() && line[0] != '#') lines.push_back(line);
+  return lines;
+}
+
+/// The library's gtd7 for a line's 16 inputs (the test of the values against the official
+/// Fortran is Nrlmsise00.HighApReferenceAgreesTo1e5PlusItsRounding).
+std::array<double, 11> library_values(const graceloop::atmosphere::Nrlmsise00& model, const std::string& line) {
+  std::istringstream w(line.substr(0, line.find('|')));
+  double v[16];
+  for (double& x : v) w >> x;
+  graceloop::atmosphere::Nrlmsise00Input in;
+  in.day_of_year = static_cast<int>(static_cast<long>(v[0]) % 1000);
+  in.ut_s = v[1], in.alt_km = v[2], in.lat_deg = v[3], in.lon_deg = v[4], in.lst_h = v[5], in.f107a_sfu = v[6], in.f107_sfu = v[7];
+  for (int i = 0; i < 7; ++i) in.ap[static_cast<std::size_t>(i)] = v[8 + i];
+  const auto o = model.gtd7(in, graceloop::atmosphere::Nrlmsise00Switches().with(9, static_cast<int>(v[15])));
+  return {o.he_m3, o.o_m3, o.n2_m3, o.o2_m3, o.ar_m3, o.rho_kg_m3, o.h_m3, o.n_m3, o.anomalous_o_m3, o.t_exo_k, o.t_alt_k};
+}
+
+// The 240 high-Ap points (reference_high_ap.txt; daily Ap and 7-element Ap arrays, switch 9
+// per line) through --batch, which reads the file as it is (16 inputs, '|' ends them), and
+// three of them through the single-point paths --ap (daily) and --ap-array: every output
+// equal to the library's (printed with 17 digits), so the command adds nothing to the
+// library's agreement with the official Fortran. Guards the 16-field batch format.
+TEST(DensityCli, HighApReferenceThroughBatchAndApArray) {
+  GRACELOOP_REQUIRE_DATA("nrlmsise00/nrlmsise00_coefficients.txt");
+  GRACELOOP_REQUIRE_DATA("nrlmsise00/reference_high_ap.txt");
+  const auto model = graceloop::atmosphere::Nrlmsise00::load(data().file("nrlmsise00/nrlmsise00_coefficients.txt"));
+  const auto lines = high_ap_lines();
+  ASSERT_EQ(lines.size(), 240u);
+  const CliRun r = graceloop("density --batch " + data().file("nrlmsise00/reference_high_ap.txt").string());
+  ASSERT_EQ(r.code, 0) << r.out.substr(0, 2000);
+  std::istringstream out(r.out);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const auto want = library_values(model, lines[k]);
+    for (int i = 0; i < 11; ++i) {
+      double v = 0;
+      ASSERT_TRUE(out >> v) << "point " << k;
+      EXPECT_EQ(v, want[static_cast<std::size_t>(i)]) << "point " << k << " column " << i;
+    }
+  }
+  const char* keys[11] = {"He", "O", "N2", "O2", "Ar", "rho", "H", "N", "anomO", "Tinf", "Talt"};
+  for (std::size_t k : {0u, 1u, 3u}) {  // first daily point (Ap 377, 120 km), first two Ap-array points
+    std::istringstream w(lines[k].substr(0, lines[k].find('|')));
+    double v[16];
+    for (double& x : v) w >> x;
+    std::ostringstream args;
+    args.precision(17);
+    args << "density --iyd " << static_cast<long>(v[0]) << " --sec " << v[1] << " --alt-km " << v[2] << " --lat-deg " << v[3]
+         << " --lon-deg " << v[4] << " --lst-h " << v[5] << " --f107a " << v[6] << " --f107 " << v[7];
+    if (v[15] == -1) {
+      args << " --ap-array " << v[8];
+      for (int i = 9; i < 15; ++i) args << "," << v[i];
+    } else {
+      args << " --ap " << v[8];
+    }
+    const CliRun p = graceloop(args.str());
+    ASSERT_EQ(p.code, 0) << args.str() << "\n" << p.out;
+    const auto j = json_of(p.out);
+    const auto want = library_values(model, lines[k]);
+    for (int i = 0; i < 11; ++i) EXPECT_EQ(j[keys[i]].get<double>(), want[static_cast<std::size_t>(i)]) << "point " << k << " " << keys[i];
+  }
+  // a bad sw9 in a 16-field line names the file, line and value
+  const auto bad = graceloop::test::temp_dir("density_bad_sw9") / "sw9.txt";
+  std::ofstream(bad) << lines[0].substr(0, lines[0].find('|') - 1) << "3\n";
+  const CliRun e = graceloop("density --batch " + bad.string());
+  EXPECT_EQ(e.code, 1) << e.out;
+  EXPECT_NE(e.out.find("sw9.txt:1"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("sw9 3"), std::string::npos) << e.out;
 }
 
 // The JSON probe: case 0 of the official set, keys and SI values (He 6.665177e5 cm^-3).

@@ -2,6 +2,7 @@
 // switches, the coefficient loader's errors and input preconditions.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -95,6 +96,138 @@ TEST(Nrlmsise00, OfficialTestCasesAgreeTo2e6) {
   }
   RecordProperty("worst_relative_difference", std::to_string(worst));
   std::printf("worst relative difference over 17 cases x 11 outputs: %.3g\n", worst);
+}
+
+/// One point of reference_high_ap.txt: inputs, switch 9 and the 11 outputs in SI.
+struct HighApPoint {
+  Nrlmsise00Input in;
+  int sw9 = 1;
+  std::array<double, 11> expected{};  // He O N2 O2 Ar rho H N anomO Tinf Talt
+};
+
+std::vector<HighApPoint> read_high_ap(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<HighApPoint> points;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto bar = line.find('|');
+    EXPECT_NE(bar, std::string::npos) << line;
+    std::istringstream w(line.substr(0, bar)), o(line.substr(bar + 1));
+    HighApPoint p;
+    long iyd = 0;
+    w >> iyd >> p.in.ut_s >> p.in.alt_km >> p.in.lat_deg >> p.in.lon_deg >> p.in.lst_h >> p.in.f107a_sfu >> p.in.f107_sfu;
+    for (double& a : p.in.ap) w >> a;
+    w >> p.sw9;
+    for (double& v : p.expected) o >> v;
+    EXPECT_TRUE(w && o) << line;
+    p.in.day_of_year = static_cast<int>(iyd % 1000);
+    points.push_back(p);
+  }
+  return points;
+}
+
+/// Relative rounding error of the official Fortran (REAL*4, unit roundoff 2^-24) in the two
+/// double-exponential factors whose arguments reach 40-100 e-folds, evaluated in float and in
+/// double with the model's own constants (DATA tables: anomalous O, PDM(5,6,10;8), PDL(7,1);
+/// H chemistry, PDM(4,7,8;6), PDL(19..21,2); gravity GLATF):
+///   anomalous O  F = exp(-ZSHT/ZSHO (exp(-(z - ZMHO)/ZSHT) - 1))   (ZSHO = SCALH(ZMHO, 16, THO))
+///   H chemistry  C = exp(RC / (1 + exp((z - ZCC)/HCC)))          (CCOR, below 320 km)
+/// Emulating these two factors reproduces the differences to the reference to a few 1e-6
+/// (e.g. 4.1e-2 for anomalous O at 108 km, where F = 1e-44 is a REAL*4 subnormal).
+struct SinglePrecisionFactors {
+  double anomalous_o = 0, hydrogen = 0;
+};
+template <typename R>
+std::pair<R, R> dominant_factors(double alt_km, double lat_deg) {
+  const R z = static_cast<R>(alt_km), c2 = std::cos(R(2) * R(1.74533e-2) * static_cast<R>(lat_deg));
+  const R g = R(980.616) * (R(1) - R(0.0026373) * c2);
+  const R re = R(2) * g / (R(3.085462e-6) + R(2.27e-9) * c2) * R(1e-5);
+  const R zmho = R(550), zsht = R(76), tho = R(4000);
+  const R gz = g / ((R(1) + zmho / re) * (R(1) + zmho / re));
+  const R zsho = R(831.4) * tho / (gz * R(16));
+  const R f = std::exp(-zsht / zsho * (std::exp(-(z - zmho) / zsht) - R(1)));
+  const R rc = R(-8) * R(172.783), zcc = R(90) * R(0.744294), hcc = R(2) * R(1.03604);
+  const R e = (z - zcc) / hcc;
+  const R c = alt_km > 320.0 || e > R(70) ? R(1) : std::exp(rc / (R(1) + std::exp(e)));
+  return {f, c};
+}
+SinglePrecisionFactors single_precision_error(double alt_km, double lat_deg) {
+  const auto [f32, c32] = dominant_factors<float>(alt_km, lat_deg);
+  const auto [f64, c64] = dominant_factors<double>(alt_km, lat_deg);
+  return {std::abs(static_cast<double>(f32) / f64 - 1.0), std::abs(static_cast<double>(c32) / c64 - 1.0)};
+}
+
+// Guards the daily-Ap terms (switch 9 = 1) and the Ap-history terms (switch 9 = -1) at high
+// activity, where the official cases (Ap = 4 outside the Ap-array cases) see nothing: 240
+// points 0-600 km, daily Ap 0-400, Ap arrays 0-300, computed with the official NRL Fortran
+// (nrlmsise00_sub.for, GTD7, MASS = 48, SI; see the file's header). Every output above 1e-30
+// within 1e-5 relative plus the reference's own single-precision rounding, which the test
+// estimates instead of ignoring: 4 x 2^-24 per e-fold of the density below its value at
+// 120 km (the hydrostatic exponents), and for anomalous O and H the emulated REAL*4 error of
+// their double-exponential factors (single_precision_error; up to 4e-2 where the Fortran's
+// factor is subnormal). Records the worst raw relative difference per mode (docs/atmosphere.md).
+TEST(Nrlmsise00, HighApReferenceAgreesTo1e5PlusItsRounding) {
+  GRACELOOP_REQUIRE_DATA(kCoefficients);
+  GRACELOOP_REQUIRE_DATA("nrlmsise00/reference_high_ap.txt");
+  const auto model = Nrlmsise00::load(test::data().file(kCoefficients));
+  const auto points = read_high_ap(test::data().file("nrlmsise00/reference_high_ap.txt"));
+  ASSERT_EQ(points.size(), 240u);
+  const char* names[11] = {"He", "O", "N2", "O2", "Ar", "rho", "H", "N", "anomO", "Tinf", "Talt"};
+  auto values = [](const Nrlmsise00Output& o) {
+    return std::array<double, 11>{o.he_m3, o.o_m3, o.n2_m3, o.o2_m3, o.ar_m3, o.rho_kg_m3, o.h_m3, o.n_m3, o.anomalous_o_m3,
+                                  o.t_exo_k, o.t_alt_k};
+  };
+  const double u32 = std::ldexp(1.0, -24);
+  double worst[2] = {0, 0}, worst_plain[2] = {0, 0};  // all outputs; outputs other than anomalous O and H
+  double worst_beyond_rounding = 0;                    // max of the difference minus the reference's rounding
+  int count[2] = {0, 0};
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const auto& p = points[k];
+    const Nrlmsise00Switches sw = Nrlmsise00Switches().with(9, p.sw9);
+    const auto got = values(model.gtd7(p.in, sw));
+    Nrlmsise00Input at120 = p.in;
+    at120.alt_km = 120.0;
+    const auto base = values(model.gtd7(at120, sw));
+    const SinglePrecisionFactors fp = single_precision_error(p.in.alt_km, p.in.lat_deg);
+    const int mode = p.sw9 == -1 ? 1 : 0;
+    ++count[mode];
+    for (int i = 0; i < 11; ++i) {
+      if (std::abs(p.expected[i]) <= 1e-30) continue;
+      const double rel = std::abs(got[i] / p.expected[i] - 1.0);
+      double tol = 1e-5;
+      if (i < 9 && got[i] > 0 && base[i] > 0) tol += 4 * u32 * std::abs(std::log(got[i] / base[i]));
+      if (i == 8) tol += fp.anomalous_o;
+      if (i == 6) tol += fp.hydrogen;
+      worst[mode] = std::max(worst[mode], rel);
+      worst_beyond_rounding = std::max(worst_beyond_rounding, rel - (tol - 1e-5));
+      if (i != 6 && i != 8) worst_plain[mode] = std::max(worst_plain[mode], rel);
+      EXPECT_LE(rel, tol) << "point " << k << " (line " << k + 6 << ", alt " << p.in.alt_km << " km, Ap " << p.in.ap[0]
+                          << ", sw9 " << p.sw9 << ") " << names[i] << ": got " << got[i] << " expected " << p.expected[i]
+                          << ", tolerance " << tol;
+    }
+  }
+  EXPECT_EQ(count[0], 120);
+  EXPECT_EQ(count[1], 120);
+  RecordProperty("worst_relative_daily_ap", std::to_string(worst[0]));
+  RecordProperty("worst_relative_ap_history", std::to_string(worst[1]));
+  RecordProperty("worst_beyond_reference_rounding", std::to_string(worst_beyond_rounding));
+  std::printf("worst relative difference, daily Ap: %.3g (without anomalous O and H: %.3g); Ap history: %.3g (%.3g); "
+              "worst beyond the reference's estimated rounding: %.3g\n",
+              worst[0], worst_plain[0], worst[1], worst_plain[1], worst_beyond_rounding);
+}
+
+// The error model of the reference used above: the anomalous-O factor's REAL*4 error at the
+// file's points 50 (108.0 km, 2.2 deg: 4.1e-2, subnormal) and 156 (214.7 km: 1.2e-5), as a
+// float emulation with Python's struct rounding gave; none above the anomalous-O layer, and
+// no H chemistry factor above 320 km.
+TEST(Nrlmsise00, SinglePrecisionErrorModelOfTheReference) {
+  EXPECT_GT(single_precision_error(108.039, 2.1609).anomalous_o, 1e-2);
+  EXPECT_LT(single_precision_error(108.039, 2.1609).anomalous_o, 1e-1);
+  EXPECT_GT(single_precision_error(214.684, 66.5686).anomalous_o, 5e-6);
+  EXPECT_LT(single_precision_error(214.684, 66.5686).anomalous_o, 5e-5);
+  EXPECT_LT(single_precision_error(500.0, 0.0).anomalous_o, 1e-6);
+  EXPECT_EQ(single_precision_error(400.0, 0.0).hydrogen, 0.0);
 }
 
 // gtd7d differs from gtd7 only by the anomalous-O mass 16 amu * n(anomO) (analytic check).
