@@ -39,6 +39,7 @@ GfrJob gfr_job(const config::Node& node, const std::string& identity_suffix) {
 struct GfrInputs {
   std::string reference_path;
   gfr::Coefficients reference;
+  std::string reference_time;  ///< which time of the model the reference is (gfr::Reference::how)
   gfr::PairOrbit orbit;
   std::vector<double> noise;  ///< line-of-sight noise per epoch [m/s^2]; empty: noise-free
 };
@@ -49,8 +50,10 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
   parallel::collective(world, [&] {
     fs::path ref(settings.reference_field);
     in.reference_path = ref.is_absolute() ? ref.string() : default_data_dir().file(settings.reference_field).string();
-    in.reference = gfr::reference_from_icgem(gravity::IcgemModel::read(in.reference_path));
     in.orbit = gfr::read_pair_orbit(orbit, settings.model == gfr::FunctionalModel::with_centrifugal);
+    gfr::Reference ref_field = gfr::reference_for_orbit(gravity::IcgemModel::read(in.reference_path), in.orbit);
+    in.reference = std::move(ref_field.field);
+    in.reference_time = ref_field.how;
     gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path, in.reference.max_degree);
     if (!noise.empty()) in.noise = gfr::line_of_sight_noise(in.orbit, gfr::read_noise(noise));
   });
@@ -71,6 +74,7 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
     spdlog::info("gfr: {} unknowns (degrees {}..{}), {} observations, {} ranks on a {}x{} grid, model {}", params.size(),
                  params.min_degree(), params.max_degree(), in.orbit.size(), world.size(), grid.nprow(), grid.npcol(),
                  gfr::to_string(settings.model));
+  if (world.rank() == 0) spdlog::info("gfr: reference field {}: {}", in.reference_path, in.reference_time);
   gfr::Observations obs = gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world);
   gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs);
   if (!result.ok()) return result.problem;
@@ -82,6 +86,7 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
   io::Writer out(output, io::make_provenance("gfr", job.resolved), world);
   gfr::write_recovery(out, world, settings, params, reference, in.orbit, obs, result);
   out.attribute("/", "reference_field", in.reference_path);
+  out.attribute("/", "reference_time", in.reference_time);
   out.attribute("/", "orbit_file", orbit_file.string());
   out.attribute("/", "noise_file", noise_file.empty() ? std::string("none (noise-free)") : noise_file.string());
   out.attribute("/", "wall_time_s", app::seconds_since(t0));

@@ -76,7 +76,7 @@ std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s,
     Eigen::Vector3d a = Eigen::Vector3d::Zero();
     if (settings_.gravity) {
       t0 = Clock::now();
-      a += rot.R_itrf_gcrf.transpose() * gravity_.evaluate(d.r_itrf_m).acceleration_itrf_m_s2;
+      a += rot.R_itrf_gcrf.transpose() * gravity_.evaluate(t, d.r_itrf_m).acceleration_itrf_m_s2;
       timing_.gravity_s += since(t0);
     }
     t0 = Clock::now();

@@ -32,7 +32,7 @@ GravityModel GravityModel::low_degree(double gm, double R, double j2, double c22
   m.gm_m3_s2 = gm;
   m.radius_m = R;
   double c20 = -j2;
-  m.evaluate = [gm, R, c20, c22, s22](const Eigen::Vector3d& p) {
+  m.evaluate = [gm, R, c20, c22, s22](double, const Eigen::Vector3d& p) {
     double x = p.x(), y = p.y(), z = p.z();
     double r2 = p.squaredNorm(), r = std::sqrt(r2);
     double r3 = r2 * r, r5 = r3 * r2, r7 = r5 * r2;

@@ -50,7 +50,13 @@ struct GravityModel {
   std::string name;
   double gm_m3_s2 = 0;   ///< GM of the model [m^3/s^2] (also used for the gravity-gradient torque)
   double radius_m = 0;   ///< reference radius [m]
-  std::function<GravityValue(const Eigen::Vector3d& r_itrf_m)> evaluate;
+  /// How the coefficients follow time: "none" (a static model), "epoch" (the file's
+  /// time-variable terms evaluated at the epoch and held) or "interpolated" (evaluated every
+  /// time_variable_step_s and linearly interpolated, gravity::TimeVariableField).
+  std::string time_variable = "none";
+  double time_variable_step_s = 0;  ///< node spacing of "interpolated" [s]
+  /// Potential and acceleration at t_s (TT s since the epoch) and an Earth-fixed point.
+  std::function<GravityValue(double t_s, const Eigen::Vector3d& r_itrf_m)> evaluate;
   /// Point mass plus unnormalised J2 (= -C20), C22, S22 (Montenbruck & Gill 2000 eq. 3.13
   /// with Cartesian V_nm of sec. 3.2.4: U_20 = GM R^2 C20 (3z^2 - r^2)/(2 r^5),
   /// U_22 = 3 GM R^2 (C22 (x^2 - y^2) + 2 S22 x y)/r^5).

@@ -155,6 +155,9 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
   const hsize_t N = static_cast<hsize_t>(rows);
   io::Writer w(output, provenance);
   w.attribute("/", "scenario", info.scenario_name);
+  // How the gravity field followed time (the recovery's reference follows it, docs/gfr.md).
+  w.attribute("/", "gravity_time_variable", info.gravity_time_variable);
+  w.attribute("/", "gravity_time_variable_step_s", info.gravity_time_variable_step_s);
   w.group("/time");
   w.attribute("/time", "epoch_utc", info.epoch_utc_iso);
   w.attribute("/time", "epoch_mjd_tt", info.epoch_mjd_tt);

@@ -68,6 +68,8 @@ struct RunInfo {
   std::string scenario_name;
   std::string epoch_utc_iso;
   double epoch_mjd_tt = 0, epoch_mjd_utc = 0, tai_minus_utc_s = 0;
+  std::string gravity_time_variable = "none";  ///< GravityModel::time_variable
+  double gravity_time_variable_step_s = 0;     ///< its node spacing [s] ("interpolated")
   std::array<SatelliteBody, 2> bodies;
   std::array<std::string, 2> surface_sources;
   IntegratorStats stats;

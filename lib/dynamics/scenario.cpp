@@ -126,6 +126,13 @@ void read_forces(const config::Node& f, Scenario& sc) {
   sc.gravity.j2 = g.get<double>("j2", 1.0826359e-3, "1", "unnormalised J2 = -C20 (low_degree; EGM2008 value)");
   sc.gravity.c22 = g.get<double>("c22", 0.0, "1", "unnormalised C22 (low_degree)");
   sc.gravity.s22 = g.get<double>("s22", 0.0, "1", "unnormalised S22 (low_degree)");
+  sc.gravity.time_variable =
+      g.get<std::string>("time_variable", "interpolated", "",
+                         "the file's time-variable terms (trend, periodic): interpolated (evaluated every time_variable_step_h "
+                         "from the epoch, linear in time between) or epoch (evaluated at the epoch and held)",
+                         config::one_of({"interpolated", "epoch"}));
+  sc.gravity.time_variable_step_s =
+      g.get<double>("time_variable_step_h", 24.0, "h", "node spacing of time_variable: interpolated", config::positive) * 3600.0;
   g.finish();
 
   auto sun = f.child_or_empty("sun", "Sun as a point mass (direct and indirect term)");
@@ -254,19 +261,34 @@ std::filesystem::path data_file(const std::string& f) {
   return p.is_absolute() ? p : default_data_dir().file(f);
 }
 
-GravityModel make_gravity(const Scenario& sc, const Epoch& epoch) {
+/// The ICGEM field over [t_begin_s, t_end_s]: time-variable terms interpolated between nodes
+/// (gravity::TimeVariableField) or held at the epoch; a file without them is static.
+GravityModel make_gravity(const Scenario& sc, const Epoch& epoch, double t_begin_s, double t_end_s) {
   const GravityConfig& g = sc.gravity;
   if (g.model == "point_mass") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, 0.0);
   if (g.model == "low_degree") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, g.j2, g.c22, g.s22);
   auto file = data_file(g.file);
   auto icgem = gravity::IcgemModel::read(file, g.degree);
-  // Coefficients at the epoch (time-variable terms of the file evaluated once, then static).
-  auto field = std::make_shared<const gravity::SphericalHarmonicField>(icgem.at_epoch_mjd_tt(epoch.tt.mjd()));
   GravityModel m;
   m.name = "spherical_harmonics " + icgem.header().model_name + " d/o " + std::to_string(g.degree);
+  if (icgem.time_variable() && g.time_variable == "interpolated") {
+    auto field = std::make_shared<const gravity::TimeVariableField>(icgem, epoch.tt.mjd(), g.time_variable_step_s, t_begin_s, t_end_s);
+    m.gm_m3_s2 = field->gm_m3_s2();
+    m.radius_m = field->radius_m();
+    m.time_variable = "interpolated";
+    m.time_variable_step_s = g.time_variable_step_s;
+    m.evaluate = [field](double t, const Eigen::Vector3d& r) {
+      auto pa = field->potential_acceleration(t, r);
+      return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2};
+    };
+    return m;
+  }
+  auto field = std::make_shared<const gravity::SphericalHarmonicField>(icgem.at_epoch_mjd_tt(epoch.tt.mjd()),
+                                                                       gravity::SphericalHarmonicField::Outputs::acceleration);
   m.gm_m3_s2 = field->gm_m3_s2();
   m.radius_m = field->radius_m();
-  m.evaluate = [field](const Eigen::Vector3d& r) {
+  m.time_variable = icgem.time_variable() ? "epoch" : "none";
+  m.evaluate = [field](double, const Eigen::Vector3d& r) {
     auto pa = field->potential_acceleration(r);
     return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2};
   };
@@ -331,7 +353,9 @@ ForceModel prepare_models(const Scenario& sc) {
     rotation = EarthRotationModel::iers(eo, epoch);
   }
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
-  return ForceModel(epoch, sc.forces, rotation, make_gravity(sc, epoch), make_density(sc, epoch), bodies, -600.0, sc.span_s + 600.0);
+  const double t_begin_s = -600.0, t_end_s = sc.span_s + 600.0;
+  return ForceModel(epoch, sc.forces, rotation, make_gravity(sc, epoch, t_begin_s, t_end_s), make_density(sc, epoch), bodies,
+                    t_begin_s, t_end_s);
 }
 
 }  // namespace graceloop::dynamics

@@ -40,6 +40,10 @@ struct GravityConfig {
   double radius_m = 6378136.3;                ///< reference radius [m]
   double j2 = 1.0826359e-3;                   ///< unnormalised J2 (low_degree) [1]
   double c22 = 0, s22 = 0;                    ///< unnormalised C22, S22 (low_degree) [1]
+  /// The file's time-variable terms: "interpolated" (nodes every time_variable_step_s from
+  /// the epoch, linear in between) or "epoch" (evaluated at the epoch and held).
+  std::string time_variable = "interpolated";
+  double time_variable_step_s = 86400.0;      ///< node spacing of "interpolated" [s]
 };
 
 struct DensityConfig {

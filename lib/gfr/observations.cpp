@@ -19,8 +19,8 @@ GradientBasis gravity_basis(double gm_m3_s2, double radius_m, int nmax) {
           }};
 }
 
-Coefficients reference_from_icgem(const gravity::IcgemModel& model) {
-  gravity::Coefficients c = model.static_part();
+namespace {
+Coefficients to_gfr(const gravity::Coefficients& c) {
   Coefficients f = Coefficients::zero(c.gm_m3_s2, c.radius_m, c.degree);
   for (int n = 0; n <= c.degree; ++n)
     for (int m = 0; m <= n; ++m) {
@@ -28,6 +28,22 @@ Coefficients reference_from_icgem(const gravity::IcgemModel& model) {
       f.s[tri(n, m)] = c.snm(n, m);
     }
   return f;
+}
+}  // namespace
+
+Coefficients reference_from_icgem(const gravity::IcgemModel& model) { return to_gfr(model.static_part()); }
+
+Reference reference_for_orbit(const gravity::IcgemModel& model, const PairOrbit& orbit) {
+  const std::string& mode = orbit.gravity_time_variable;
+  if (!model.time_variable() || !orbit.epoch_mjd_tt || orbit.t_s.empty() || (mode != "interpolated" && mode != "epoch"))
+    return {reference_from_icgem(model), model.time_variable() ? "static part of the model (the orbit file does not say how its "
+                                                                 "gravity followed time)"
+                                                               : "static model"};
+  const double epoch = *orbit.epoch_mjd_tt;
+  if (mode == "epoch") return {to_gfr(model.at_epoch_mjd_tt(epoch)), "coefficients at the epoch MJD " + std::to_string(epoch) + " (TT)"};
+  const double begin = epoch + orbit.t_s.front() / 86400.0, end = epoch + orbit.t_s.back() / 86400.0;
+  return {to_gfr(model.mean_over_mjd_tt(begin, end)),
+          "mean of the time-variable coefficients over MJD " + std::to_string(begin) + " .. " + std::to_string(end) + " (TT)"};
 }
 
 double centrifugal_term(const Eigen::Vector3d& r_ab_m, const Eigen::Vector3d& v_ab_m_s) {

@@ -51,6 +51,19 @@ GradientBasis gravity_basis(double gm_m3_s2, double radius_m, int nmax);
 /// The static part of an ICGEM model as the recovery's reference field.
 Coefficients reference_from_icgem(const gravity::IcgemModel& model);
 
+/// The recovery's reference for an orbit: the field the orbit saw, in the form a solution
+/// over the orbit's span estimates. Orbit with gravity_time_variable "interpolated": the
+/// mean of the model's coefficients over [epoch + t_first, epoch + t_last]
+/// (IcgemModel::mean_over_mjd_tt; differs from the mean of the orbit's interpolated
+/// coefficients by at most the interpolation bound, gravity::TimeVariableField); "epoch": the
+/// coefficients at the epoch; "none", or a file without the epoch or the attribute: the
+/// static part (reference_from_icgem). `how` receives a one-line description.
+struct Reference {
+  Coefficients field;
+  std::string how;  ///< e.g. "mean over MJD 54473.0008 .. 54503.0008 (TT)"
+};
+Reference reference_for_orbit(const gravity::IcgemModel& model, const PairOrbit& orbit);
+
 enum class FunctionalModel { gradient_only, with_centrifugal };
 std::string to_string(FunctionalModel m);
 

@@ -74,6 +74,8 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   }
   if (r.has("/satellites/A/q_gcrf_to_srf")) o.q_a_gcrf_to_srf = read_quaternions(r, "/satellites/A/q_gcrf_to_srf", n);
   if (r.has("/satellites/B/q_gcrf_to_srf")) o.q_b_gcrf_to_srf = read_quaternions(r, "/satellites/B/q_gcrf_to_srf", n);
+  if (r.has_attribute("/time", "epoch_mjd_tt")) o.epoch_mjd_tt = r.attribute_number("/time", "epoch_mjd_tt");
+  if (r.has_attribute("/", "gravity_time_variable")) o.gravity_time_variable = r.attribute("/", "gravity_time_variable");
   return o;
 }
 
@@ -107,6 +109,8 @@ NoiseSeries read_noise(const std::string& path) {
 void write_pair_orbit(const std::string& path, const PairOrbit& o) {
   io::Writer w(path, io::make_provenance("orbit", "source: write_pair_orbit\n"));
   w.write(kTime, o.t_s, "s", "epochs since the scenario epoch");
+  if (o.epoch_mjd_tt) w.attribute("/time", "epoch_mjd_tt", *o.epoch_mjd_tt);
+  if (!o.gravity_time_variable.empty()) w.attribute("/", "gravity_time_variable", o.gravity_time_variable);
   write_vectors(w, "/satellites/A/r_itrf_m", o.r_a_itrf_m, "m");
   write_vectors(w, "/satellites/B/r_itrf_m", o.r_b_itrf_m, "m");
   write_vectors(w, "/satellites/A/r_gcrf_m", o.r_a_gcrf_m, "m");

@@ -7,6 +7,8 @@
 //              /satellites/{A,B}/r_gcrf_m (n x 3)   inertial positions    } for the centrifugal
 //              /satellites/{A,B}/v_gcrf_m_s (n x 3) inertial velocities   } term and the noise
 //              /satellites/{A,B}/q_gcrf_to_srf (n x 4) attitude (w,x,y,z) } projection
+//              attributes /time epoch_mjd_tt and / gravity_time_variable (optional): the
+//              epoch and how the orbit's gravity field followed time (the reference's time)
 // Noise file (the noise stage's, docs/sensors.md): root attribute sampling_s, sample i at
 //              t = i sampling_s, one per orbit epoch
 //              /lri/range_acceleration_m_s2 (n)                  LRI range-acceleration noise
@@ -31,6 +33,10 @@ struct PairOrbit {
   std::vector<Eigen::Vector3d> r_a_gcrf_m, r_b_gcrf_m;      ///< inertial positions [m] (may be empty)
   std::vector<Eigen::Vector3d> v_a_gcrf_m_s, v_b_gcrf_m_s;  ///< inertial velocities [m/s] (may be empty)
   std::vector<Eigen::Quaterniond> q_a_gcrf_to_srf, q_b_gcrf_to_srf;  ///< attitudes, v_srf = q v_gcrf (may be empty)
+  std::optional<double> epoch_mjd_tt;   ///< the scenario epoch [MJD TT] (absent in files without it)
+  /// How the orbit's gravity field followed time: "interpolated", "epoch", "none", or empty
+  /// when the file does not say (dynamics::GravityModel::time_variable).
+  std::string gravity_time_variable;
   std::size_t size() const { return t_s.size(); }
   bool has_inertial() const { return !v_a_gcrf_m_s.empty(); }
 };

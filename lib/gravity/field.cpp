@@ -72,13 +72,23 @@ using detail::load4;
 using detail::store4;
 using detail::v4;
 
-/// out[q] = sum_{n<=lmax,k<=n} Re[G_q(n,k) Ebar_nk(point)] for the Q outputs of table t.
+/// Weights that replace the rows 0..rows of a table: base + w rate (the time-variable field's
+/// interval, see TimeVariableField), in the table's layout.
+struct WeightPrefix {
+  const double* base = nullptr;
+  const double* rate = nullptr;
+  int rows = -1;
+  double w = 0;
+};
+
+/// out[q] = sum_{n<=lmax,k<=n} Re[G_q(n,k) Ebar_nk(point)] for the Q outputs of table t
+/// (with TV, the weights of rows n <= pre.rows are pre.base + pre.w pre.rate instead).
 /// Orders below the first extended-exponent sectorial run row by row, 4 orders per vector
 /// (V and W rows of degrees n, n-1, n-2 in scratch; recursion and accumulation fused, the
 /// accumulators in registers); the others column by column with rescaling (solid.hpp).
-template <int Q>
+template <int Q, bool TV = false>
 std::array<double, Q> synthesize(const detail::WeightTable& t, const detail::Recurrence& rec,
-                                 const detail::PointTerms& p) {
+                                 const detail::PointTerms& p, const WeightPrefix& pre = {}) {
   thread_local Scratch s;
   const int lmax = t.lmax;
   s.fit(lmax);
@@ -122,6 +132,17 @@ std::array<double, Q> synthesize(const detail::WeightTable& t, const detail::Rec
       }
       store4(cv + m0, cvv);
       store4(cw + m0, cww);
+      if constexpr (TV) {
+        if (n <= pre.rows) {
+          const std::size_t at = (off + static_cast<std::size_t>(m0)) * 2 * Q;
+          const double *bb = pre.base + at, *rb = pre.rate + at;
+          const v4 wv = v4{1, 1, 1, 1} * pre.w;
+          for (int q = 0; q < Q; ++q)
+            acc[q] += (load4(bb + 8 * q) + wv * load4(rb + 8 * q)) * cvv -
+                      (load4(bb + 8 * q + 4) + wv * load4(rb + 8 * q + 4)) * cww;
+          continue;
+        }
+      }
       const double* gb = gn + static_cast<std::size_t>(m0) * 2 * Q;
       for (int q = 0; q < Q; ++q) acc[q] += load4(gb + 8 * q) * cvv - load4(gb + 8 * q + 4) * cww;
     }
@@ -148,7 +169,11 @@ std::array<double, Q> synthesize(const detail::WeightTable& t, const detail::Rec
       }
       for (int q = 0; q < Q; ++q) {
         const std::size_t k = weight_at(Q, q, at);
-        cr[q] += g[k] * r1, ci[q] += g[k + kLanes] * r1;
+        if (TV && n <= pre.rows) {
+          cr[q] += (pre.base[k] + pre.w * pre.rate[k]) * r1, ci[q] += (pre.base[k + kLanes] + pre.w * pre.rate[k + kLanes]) * r1;
+        } else {
+          cr[q] += g[k] * r1, ci[q] += g[k + kLanes] * r1;
+        }
       }
     }
     for (int q = 0; q < Q; ++q) out[q] += std::ldexp(cr[q] * mr - ci[q] * mi, e);
@@ -201,6 +226,77 @@ GravityGradient SphericalHarmonicField::gravity_gradient(const Eigen::Vector3d& 
   GravityGradient out{o[0], {o[1], o[2], o[3]}, Eigen::Matrix3d()};
   out.gradient_itrf_1_s2 << o[4], o[5], o[6], o[5], o[7], o[8], o[6], o[8], o[9];
   return out;
+}
+
+TimeVariableField::TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s,
+                                     double t_end_s)
+    : model_(model),
+      epoch_mjd_tt_(epoch_mjd_tt),
+      step_s_(step_s),
+      tv_degree_(model.time_variable_degree()),
+      first_node_(0),
+      static_(model.at_epoch_mjd_tt(epoch_mjd_tt), SphericalHarmonicField::Outputs::acceleration) {
+  GRACELOOP_REQUIRE(std::isfinite(epoch_mjd_tt), "time-variable field: the epoch must be finite");
+  GRACELOOP_REQUIRE(step_s > 0 && std::isfinite(step_s), "time-variable field: the node step must be > 0 s");
+  GRACELOOP_REQUIRE(std::isfinite(t_begin_s) && std::isfinite(t_end_s) && t_begin_s <= t_end_s,
+                    "time-variable field: the span must be finite with begin <= end");
+  first_node_ = static_cast<long>(std::floor(t_begin_s / step_s));
+  const long last_node = static_cast<long>(std::floor(t_end_s / step_s)) + 1;
+  intervals_ = static_cast<std::size_t>(last_node - first_node_);
+  if (tv_degree_ < 0) return;
+  // Acceleration rows n depend on the coefficients of degree n - 1 (and the potential's on
+  // degree n): rows 0 .. L + 1 carry the time variation of degrees 0 .. L.
+  rows_ = std::min(tv_degree_ + 1, static_.acc_.lmax);
+  const int truncate = std::min(rows_, static_.degree());
+  prefix_ = 2 * static_cast<std::size_t>(static_.acc_.outputs) * static_.acc_.row[static_cast<std::size_t>(rows_) + 1];
+  auto prefix_at = [&](long k) {
+    Coefficients c = model.at_epoch_mjd_tt(epoch_mjd_tt + static_cast<double>(k) * step_s / 86400.0);
+    Coefficients low = c;
+    low.degree = truncate;
+    low.c.resize(tri(truncate, truncate) + 1), low.s.resize(low.c.size());
+    low.sigma_c.clear(), low.sigma_s.clear();
+    const SphericalHarmonicField f(low, SphericalHarmonicField::Outputs::acceleration);
+    return std::vector<double>(f.acc_.g.begin(), f.acc_.g.begin() + static_cast<std::ptrdiff_t>(prefix_));
+  };
+  base_.resize(intervals_ * prefix_), rate_.resize(intervals_ * prefix_);
+  std::vector<double> next = prefix_at(first_node_);
+  for (std::size_t j = 0; j < intervals_; ++j) {
+    const std::vector<double> here = std::move(next);
+    next = prefix_at(first_node_ + static_cast<long>(j) + 1);
+    for (std::size_t i = 0; i < prefix_; ++i) base_[j * prefix_ + i] = here[i], rate_[j * prefix_ + i] = next[i] - here[i];
+  }
+}
+
+std::pair<std::size_t, double> TimeVariableField::interval(double t_s) const {
+  const double k = std::floor(t_s / step_s_);
+  const double j = k - static_cast<double>(first_node_);
+  GRACELOOP_REQUIRE(std::isfinite(t_s) && j >= 0 && j < static_cast<double>(intervals_),
+                    "time-variable field evaluated at t = " + std::to_string(t_s) + " s, outside its span " +
+                        std::to_string(static_cast<double>(first_node_) * step_s_) + " .. " +
+                        std::to_string(static_cast<double>(first_node_ + static_cast<long>(intervals_)) * step_s_) + " s");
+  return {static_cast<std::size_t>(j), (t_s - k * step_s_) / step_s_};
+}
+
+PotentialAcceleration TimeVariableField::potential_acceleration(double t_s, const Eigen::Vector3d& r_itrf_m) const {
+  const auto [j, w] = interval(t_s);
+  const auto terms = checked_terms(r_itrf_m, static_.radius_m_, static_.min_radius_m_);
+  if (rows_ < 0) {
+    const auto o = synthesize<4>(static_.acc_, static_.rec_, terms);
+    return {o[0], {o[1], o[2], o[3]}};
+  }
+  const WeightPrefix pre{base_.data() + j * prefix_, rate_.data() + j * prefix_, rows_, w};
+  const auto o = synthesize<4, true>(static_.acc_, static_.rec_, terms, pre);
+  return {o[0], {o[1], o[2], o[3]}};
+}
+
+Coefficients TimeVariableField::coefficients_at(double t_s) const {
+  const auto [j, w] = interval(t_s);
+  const long k = first_node_ + static_cast<long>(j);
+  auto at = [&](long node) { return model_.at_epoch_mjd_tt(epoch_mjd_tt_ + static_cast<double>(node) * step_s_ / 86400.0); };
+  Coefficients c = at(k);
+  const Coefficients next = at(k + 1);
+  for (std::size_t i = 0; i < c.c.size(); ++i) c.c[i] += w * (next.c[i] - c.c[i]), c.s[i] += w * (next.s[i] - c.s[i]);
+  return c;
 }
 
 }  // namespace graceloop::gravity

@@ -67,12 +67,54 @@ class SphericalHarmonicField {
   /// (R 2^(-900/(N+3)): far below the surface for any practical degree).
   double min_radius_m() const { return min_radius_m_; }
 
-
  private:
+  friend class TimeVariableField;
   int degree_;
   double gm_m3_s2_, radius_m_, min_radius_m_;
   detail::Recurrence rec_;
   detail::WeightTable acc_, full_;  ///< (U, a) to degree N+1; (U, a, T) to degree N+2
+};
+
+/// The field of an ICGEM model with its time-variable terms (trend, annual, semi-annual)
+/// along time: the coefficients evaluated at nodes t_k = k h (seconds since an epoch, k
+/// integer) and linearly interpolated in between,
+///   C(t) = C(t_k) + (t - t_k)/h [C(t_{k+1}) - C(t_k)],   t_k <= t < t_{k+1}.
+/// A trend is interpolated exactly; a periodic term A cos(2 pi t/P + phi) with an error of at
+/// most h^2/8 (2 pi/P)^2 |A| (the bound of linear interpolation, max|f''| h^2/8): with
+/// h = 1 d, 3.7e-5 |A| for P = 1 yr and 1.5e-4 |A| for P = 0.5 yr.
+/// The synthesis is the static field's with the weight rows of the time-variable degrees
+/// (0 .. time-variable degree + 1) interpolated in the same pass (the potential is linear in
+/// the coefficients), so an evaluation costs about the static one. The interval weights are
+/// precomputed for [t_begin, t_end]: the field is immutable and its value at t depends on t
+/// only (the same at any call order, e.g. after a restart).
+class TimeVariableField {
+ public:
+  /// model: the file's model (truncated to the degree wanted); epoch_mjd_tt: t = 0 [MJD TT];
+  /// step_s: h [s] > 0; the nodes cover [t_begin_s, t_end_s] [s since the epoch].
+  TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s, double t_end_s);
+  int degree() const { return static_.degree(); }
+  double gm_m3_s2() const { return static_.gm_m3_s2(); }  ///< [m^3/s^2]
+  double radius_m() const { return static_.radius_m(); }  ///< [m]
+  double step_s() const { return step_s_; }               ///< node spacing h [s]
+  int time_variable_degree() const { return tv_degree_; }  ///< highest time-variable degree
+  /// Potential and acceleration with the coefficients at t_s [s since the epoch], inside
+  /// the covered span (PreconditionError otherwise).
+  PotentialAcceleration potential_acceleration(double t_s, const Eigen::Vector3d& r_itrf_m) const;
+  /// The interpolated coefficients at t_s (those the synthesis uses).
+  Coefficients coefficients_at(double t_s) const;
+
+ private:
+  /// Interval index of t_s and the interpolation weight (t - t_k)/h in [0, 1].
+  std::pair<std::size_t, double> interval(double t_s) const;
+  IcgemModel model_;
+  double epoch_mjd_tt_, step_s_;
+  int tv_degree_;
+  long first_node_;              ///< k of the first node
+  std::size_t intervals_ = 0;    ///< number of intervals held
+  SphericalHarmonicField static_;  ///< coefficients at the epoch: the rows above the time-variable ones
+  int rows_ = -1;                ///< weight rows 0..rows_ interpolated
+  std::size_t prefix_ = 0;       ///< doubles per interval and array
+  std::vector<double> base_, rate_;  ///< per interval: weights at t_k, and t_{k+1} minus t_k
 };
 
 }  // namespace graceloop::gravity

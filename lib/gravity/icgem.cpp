@@ -3,6 +3,7 @@
 
 #include <erfa.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -262,6 +263,35 @@ Coefficients IcgemModel::at_epoch_mjd_tt(double epoch_mjd_tt) const {
     out.s[t.index] += t.s * f;
   }
   return out;
+}
+
+Coefficients IcgemModel::mean_over_mjd_tt(double begin_mjd_tt, double end_mjd_tt) const {
+  GRACELOOP_REQUIRE(std::isfinite(begin_mjd_tt) && std::isfinite(end_mjd_tt) && begin_mjd_tt <= end_mjd_tt,
+                    "mean of the coefficients needs a finite interval begin <= end");
+  if (begin_mjd_tt == end_mjd_tt) return at_epoch_mjd_tt(begin_mjd_tt);
+  Coefficients out = base_;
+  for (const Term& t : terms_) {
+    const double b = (begin_mjd_tt - t.t0_mjd) / kDaysPerYear, e = (end_mjd_tt - t.t0_mjd) / kDaysPerYear;
+    double f = 0.5 * (b + e);  // mean of dt over [b, e]
+    if (t.kind != Term::Kind::trend) {
+      const double w = 2 * std::numbers::pi / t.period_y;
+      f = t.kind == Term::Kind::cosine ? (std::sin(w * e) - std::sin(w * b)) / (w * (e - b))
+                                       : (std::cos(w * b) - std::cos(w * e)) / (w * (e - b));
+    }
+    out.c[t.index] += t.c * f;
+    out.s[t.index] += t.s * f;
+  }
+  return out;
+}
+
+int IcgemModel::time_variable_degree() const {
+  int degree = -1;
+  for (const Term& t : terms_) {
+    int n = 0;
+    while (tri_index(n + 1, 0) <= t.index) ++n;
+    degree = std::max(degree, n);
+  }
+  return degree;
 }
 
 }  // namespace graceloop::gravity

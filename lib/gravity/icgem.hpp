@@ -58,6 +58,12 @@ class IcgemModel {
   /// Coefficients at an epoch given as a Modified Julian Date in TT [d] (a placeholder for
   /// lib/time's types; the t0 dates of the file are read as TT, the difference is immaterial).
   Coefficients at_epoch_mjd_tt(double epoch_mjd_tt) const;
+  /// Mean of the coefficients over [begin, end] (MJD TT [d], begin <= end): each term's
+  /// exact time average (trend: its value at the middle; A cos(w dt): A (sin(w dt_e) -
+  /// sin(w dt_b)) / (w (dt_e - dt_b)), likewise sine). begin == end gives at_epoch_mjd_tt.
+  Coefficients mean_over_mjd_tt(double begin_mjd_tt, double end_mjd_tt) const;
+  /// Highest degree with a time-variable term (-1 when there is none).
+  int time_variable_degree() const;
   /// The static part (gfc, and gfct at its t0) without trends or periodic terms.
   Coefficients static_part() const { return base_; }
 

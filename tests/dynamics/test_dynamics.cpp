@@ -129,7 +129,7 @@ namespace {
 /// uniformly about z (Montenbruck & Gill 2000, sec. 3.2.1; conserved exactly).
 double jacobi(const Eigen::Vector3d& r, const Eigen::Vector3d& v, const Eigen::Vector3d& r_itrf, const GravityModel& g) {
   double omega = frames::earth_rotation_rate_rad_s;
-  return 0.5 * v.squaredNorm() - g.evaluate(r_itrf).potential_m2_s2 - omega * r.cross(v).z();
+  return 0.5 * v.squaredNorm() - g.evaluate(0.0, r_itrf).potential_m2_s2 - omega * r.cross(v).z();
 }
 
 void check_jacobi(const Output& o, const GravityModel& g, const std::string& what) {
@@ -153,10 +153,12 @@ TEST(Orbit, JacobiIntegralLowDegreeField) {
   check_jacobi(o, GravityModel::low_degree(kGM, 6378136.3, 1.08262668e-3, 1.57446e-6, -9.03803e-7), "J2+C22+S22");
 }
 
-// Acceptance with the real spherical-harmonic field (EIGEN-6S, d/o 90), same setting.
+// Acceptance with the real spherical-harmonic field (EIGEN-6S, d/o 90), same setting (its
+// time-variable terms held at the epoch: the Jacobi integral needs a static field).
 TEST(Orbit, JacobiIntegralSphericalHarmonicField) {
   GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
-  std::string forces = replace_all(kKeplerForces, "{model: point_mass}", "{model: spherical_harmonics, degree: 90}");
+  std::string forces = replace_all(kKeplerForces, "{model: point_mass}",
+                                   "{model: spherical_harmonics, degree: 90, time_variable: epoch}");
   auto text = scenario_text("span_days: 1\noutput_step_s: 60\n", forces + "attitude: {enabled: false}\n");
   auto node = config::Node::from_string(text, "jacobi_sh.yaml");
   Scenario sc = read_scenario(node);
@@ -345,6 +347,91 @@ checkpoint: {interval_h: 0.5}
     EXPECT_LT(dr, 1e-9);
     EXPECT_LT(dq, 1e-15);
   }
+}
+
+// The gravity field's time-variable terms along the orbit (EIGEN-6S d/o 60, gravity only,
+// 2 days from 2008-01-08): (1) interpolated between daily nodes versus held at the epoch: the
+// orbits separate by millimetres (C20 changes by ~4e-12 in the two days), growing with time;
+// (2) daily versus hourly nodes (interpolation error 576 times smaller): along the orbit the
+// accelerations differ by less than 1 % of the time-variable signal (interpolated minus held;
+// the bound of field.hpp predicts ~0.2 %), and the orbits by no more than the integrator's
+// own noise between the runs (0.2-0.4 mm here, against the separation of ~5 mm); (3) the
+// orbit file records the mode (the gravity recovery reads it).
+TEST(Orbit, TimeVariableGravityAlongTheOrbit) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  auto text = [](const std::string& tv) {
+    std::string forces = replace_all(kKeplerForces, "{model: point_mass}", "{model: spherical_harmonics, degree: 60, " + tv + "}");
+    return scenario_text("epoch_utc: '2008-01-08T00:00:00'\nspan_days: 2\noutput_step_s: 60\n", forces + "attitude: {enabled: false}\n");
+  };
+  const auto dir = test::temp_dir("time_variable_gravity");
+  auto options = [&](const std::string& name) {
+    RunOptions o;
+    o.output = dir / (name + ".h5");
+    return o;
+  };
+  const std::string held_tv = "time_variable: epoch", daily_tv = "time_variable: interpolated",
+                    hourly_tv = "time_variable: interpolated, time_variable_step_h: 1";
+  const RunOptions o_held = options("epoch"), o_daily = options("daily"), o_hourly = options("hourly");
+  const Output held = run(text(held_tv), "tv_epoch", &o_held);
+  const Output daily = run(text(daily_tv), "tv_daily", &o_daily);
+  const Output hourly = run(text(hourly_tv), "tv_hourly", &o_hourly);
+  ASSERT_EQ(held.t.size(), daily.t.size());
+  ASSERT_EQ(hourly.t.size(), daily.t.size());
+  auto gravity = [&](const std::string& tv) { return prepare_models(read_scenario(config::Node::from_string(text(tv), "g.yaml"))).gravity(); };
+  const GravityModel g_held = gravity(held_tv), g_daily = gravity(daily_tv), g_hourly = gravity(hourly_tv);
+  const std::size_t n = daily.t.size(), half = n / 2;
+  for (int k = 0; k < 2; ++k) {
+    double sep_half = 0, sep_end = 0, orbit_interp = 0, signal = 0, force_interp = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d = (at3(daily.r[k], i) - at3(held.r[k], i)).norm();
+      if (i <= half) sep_half = std::max(sep_half, d);
+      sep_end = std::max(sep_end, d);
+      orbit_interp = std::max(orbit_interp, (at3(daily.r[k], i) - at3(hourly.r[k], i)).norm());
+      const Eigen::Vector3d r = at3(daily.r_itrf[k], i);
+      const Eigen::Vector3d a = g_daily.evaluate(daily.t[i], r).acceleration_itrf_m_s2;
+      signal = std::max(signal, (a - g_held.evaluate(daily.t[i], r).acceleration_itrf_m_s2).norm());
+      force_interp = std::max(force_interp, (a - g_hourly.evaluate(daily.t[i], r).acceleration_itrf_m_s2).norm());
+    }
+    std::printf("satellite %d: interpolated - held: orbit %.3g m (first day %.3g m), acceleration %.3g m/s^2; daily - hourly "
+                "nodes: orbit %.3g m, acceleration %.3g m/s^2\n",
+                k, sep_end, sep_half, signal, orbit_interp, force_interp);
+    EXPECT_GT(sep_end, 1e-3);            // the time variation acts
+    EXPECT_GT(sep_end, 2.0 * sep_half);  // and grows with time
+    EXPECT_LT(sep_end, 0.1);             // a small perturbation (~1e-11 of the acceleration)
+    EXPECT_GT(signal, 1e-11);
+    EXPECT_LT(force_interp, 0.01 * signal);
+    EXPECT_LT(orbit_interp, 0.15 * sep_end);
+  }
+  io::Reader rd(o_daily.output);
+  EXPECT_EQ(rd.attribute("/", "gravity_time_variable"), "interpolated");
+  EXPECT_EQ(rd.attribute_number("/", "gravity_time_variable_step_s"), 86400.0);
+  EXPECT_EQ(io::Reader(o_held.output).attribute("/", "gravity_time_variable"), "epoch");
+}
+
+// A run stopped at a checkpoint and resumed equals the unbroken run bit for bit also with the
+// time-variable field, nodes not aligned with the checkpoints (every 0.7 h, checkpoints every
+// 0.5 h): the field at t depends on t only.
+TEST(Orbit, ResumeEqualsUnbrokenRunWithTimeVariableGravity) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  std::string extra = replace_all(kKeplerForces, "{model: point_mass}",
+                                  "{model: spherical_harmonics, degree: 30, time_variable: interpolated, time_variable_step_h: 0.7}");
+  std::string text = scenario_text("span_days: 0.08333333333333333\noutput_step_s: 30\n",
+                                   extra + "attitude: {enabled: false}\ncheckpoint: {interval_h: 0.5}\n");
+  Output unbroken = run(text, "tv_unbroken");
+  RunOptions opt;
+  opt.output = test::temp_dir("tv_resumed") / "orbit.h5";
+  opt.stop_after_s = 3600.0;
+  opt.progress = false;
+  {
+    Scenario sc = read_scenario(config::Node::from_string(text, "tv_resume.yaml"));
+    ForceModel f = prepare_models(sc);
+    EXPECT_FALSE(run_simulation(sc, f, opt).completed);
+  }
+  opt.stop_after_s.reset();
+  opt.resume = true;
+  Output resumed = run(text, "tv_resumed_run", &opt);
+  ASSERT_EQ(resumed.t.size(), unbroken.t.size());
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(resumed.r[k], unbroken.r[k]) << k;
 }
 
 // Guards the Sun/Moon table the force model uses (10-point Lagrange on 1 h nodes) against direct ERFA evaluation

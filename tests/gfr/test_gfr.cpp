@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "closed_loop.hpp"
+#include "gfr/observations.hpp"
 #include "gfr/recovery.hpp"
 #include "reference_basis.hpp"
 #include "testing/testing.hpp"
@@ -169,6 +170,40 @@ TEST(Inputs, FilesRoundTripAndMismatchedEpochsFail) {
   // A dataset missing from the orbit file names the file and dataset.
   NoiseSeries only_time;
   EXPECT_THROW(read_pair_orbit((dir / "noise.h5").string(), false), InputError);
+}
+
+// Guards the recovery's reference time (docs/gfr.md "Reference field"): the orbit file's
+// epoch and gravity mode round-trip, and the reference is the model's mean over the orbit's
+// span for an orbit with interpolated time-variable gravity (over a short span: the value at
+// the middle of the span), the coefficients at the epoch for an orbit with the field held
+// there, and the static part when the file does not say (older orbit files).
+TEST(Inputs, ReferenceFollowsTheOrbitsGravityTime) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  const auto model = gravity::IcgemModel::read(test::data().file("gravity/eigen-6s.gfc"), 20);
+  auto dir = test::temp_dir("gfr_reference_time");
+  PairOrbit o = fixture::kepler_pair(0.02, 5.0);
+  const Reference unknown = reference_for_orbit(model, o);
+  EXPECT_EQ(unknown.field.c[tri(2, 0)], model.static_part().cnm(2, 0));
+  o.epoch_mjd_tt = 54473.0008;
+  o.gravity_time_variable = "interpolated";
+  write_pair_orbit((dir / "orbit.h5").string(), o);
+  const PairOrbit back = read_pair_orbit((dir / "orbit.h5").string(), false);
+  ASSERT_TRUE(back.epoch_mjd_tt);
+  EXPECT_EQ(*back.epoch_mjd_tt, 54473.0008);
+  EXPECT_EQ(back.gravity_time_variable, "interpolated");
+  const double begin = 54473.0008 + o.t_s.front() / 86400.0, end = 54473.0008 + o.t_s.back() / 86400.0;
+  const Reference mean = reference_for_orbit(model, back);
+  EXPECT_EQ(mean.field.c[tri(2, 0)], model.mean_over_mjd_tt(begin, end).cnm(2, 0));
+  EXPECT_NE(mean.field.c[tri(2, 0)], model.static_part().cnm(2, 0));
+  EXPECT_NE(mean.how.find("mean"), std::string::npos) << mean.how;
+  // over the short span (0.02 d) the mean is the value at the middle (curvature term
+  // C'' L^2/24 ~ 1e-18) and differs from the value at the start
+  const double mid = model.at_epoch_mjd_tt(0.5 * (begin + end)).cnm(2, 0);
+  EXPECT_NEAR(mean.field.c[tri(2, 0)], mid, 5e-18);
+  EXPECT_GT(std::abs(model.at_epoch_mjd_tt(begin).cnm(2, 0) - mid), 1e-16);
+  PairOrbit held = back;
+  held.gravity_time_variable = "epoch";
+  EXPECT_EQ(reference_for_orbit(model, held).field.c[tri(2, 0)], model.at_epoch_mjd_tt(54473.0008).cnm(2, 0));
 }
 
 // Guards: the checks that must fail before the heavy work: degree above the reference's,

@@ -72,5 +72,18 @@ int main() {
     });
     std::printf("%6d %14.0f %14.0f %14.0f %10.3f %14.0f\n", n, ours, full, geo, ours / geo, bas);
   }
+  // The time-variable field (degrees 0..50 interpolated between daily nodes) against the
+  // static one, d/o 90, U + a (the orbit's call).
+  const auto model = IcgemModel::read(data.file("gravity/eigen-6s.gfc"), 90);
+  const SphericalHarmonicField fixed(model.at_epoch_mjd_tt(54473.0), SphericalHarmonicField::Outputs::acceleration);
+  const TimeVariableField tv(model, 54473.0, 86400.0, 0.0, 30 * 86400.0);
+  double t = 0;
+  const double st = best_ns_per_point(pts, [&](const Eigen::Vector3d& p) { return fixed.potential_acceleration(p).acceleration_itrf_m_s2.x(); });
+  const double tvn = best_ns_per_point(pts, [&](const Eigen::Vector3d& p) {
+    t += 997.0;
+    if (t > 29 * 86400.0) t = 0;
+    return tv.potential_acceleration(t, p).acceleration_itrf_m_s2.x();
+  });
+  std::printf("d/o 90 U+a: static %.0f ns, time-variable (interpolated rows 0..51) %.0f ns, ratio %.3f\n", st, tvn, tvn / st);
   return 0;
 }

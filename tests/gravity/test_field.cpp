@@ -1,10 +1,15 @@
 // Spherical-harmonic synthesis (lib/gravity/field) against independent references:
 // GeographicLib's SphericalHarmonic (a second implementation: Clenshaw summation in
-// spherical coordinates), analytic point-mass + J2 formulas, central differences, Laplace.
+// spherical coordinates), analytic point-mass + J2 formulas, central differences, Laplace;
+// the time-variable field against the static field and the interpolation error bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <map>
+#include <numbers>
 
+#include "core/error.hpp"
 #include "gravity/field.hpp"
 #include "reference.hpp"
 #include "testing/testing.hpp"
@@ -159,6 +164,76 @@ TEST(GravityField, HighDegreeTensorAtThePolesIsFiniteAndTraceFree) {
         << "colatitude " << colat;
     EXPECT_LT(std::abs(g.gradient_itrf_1_s2.trace()), 1e-11 * g.gradient_itrf_1_s2.norm()) << "colatitude " << colat;
   }
+}
+
+// The time-variable field (TimeVariableField): EIGEN-6S d/o 90 over a month from 2008-01-08
+// with daily nodes. Guards (1) the interpolated weight rows: at the nodes it equals the
+// static field of the coefficients at that time, and between nodes GeographicLib's synthesis
+// (an independent implementation) of the interpolated coefficients; (2) the interpolation
+// error bound stated in field.hpp, |C_interp - C(t)| <= h^2/8 sum_P (2 pi/P)^2 |A_P|, per
+// coefficient over the month, and that the bound is nearly reached (so that a coarser
+// scheme, e.g. holding the node values, fails); (3) the span check.
+TEST(TimeVariableField, NodesInterpolationAndErrorBound) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  const auto model = IcgemModel::read(graceloop::test::data().file("gravity/eigen-6s.gfc"), 90);
+  const double day = 86400.0, span = 30 * day;
+  const TimeVariableField tv(model, kEpochMjd, day, -600.0, span + 600.0);
+  EXPECT_EQ(tv.time_variable_degree(), 50);
+  const auto points = test::random_points(50, kR + 300e3, kR + 800e3, 7u);
+  for (double t : {0.0, day, 17 * day}) {
+    const SphericalHarmonicField f(model.at_epoch_mjd_tt(kEpochMjd + t / day));
+    for (const auto& p : points) {
+      const auto a = tv.potential_acceleration(t, p), b = f.potential_acceleration(p);
+      ASSERT_LT((a.acceleration_itrf_m_s2 - b.acceleration_itrf_m_s2).norm(), 1e-14 * b.acceleration_itrf_m_s2.norm()) << t;
+      ASSERT_NEAR(a.potential_m2_s2, b.potential_m2_s2, 1e-14 * b.potential_m2_s2) << t;
+    }
+  }
+  double worst = 0;
+  for (double t : {0.37 * day, 5.5 * day, 29.99 * day}) {
+    const test::GeographicLibField ref(tv.coefficients_at(t));
+    for (const auto& p : points) {
+      const auto a = tv.potential_acceleration(t, p);
+      const auto want = ref(p);
+      worst = std::max(worst, (a.acceleration_itrf_m_s2 - want.acceleration_m_s2).norm() / want.acceleration_m_s2.norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+  // the time variation seen by the synthesis: a mid-interval value differs from the node's
+  const auto p0 = points.front();
+  const double da = (tv.potential_acceleration(0.5 * day, p0).acceleration_itrf_m_s2 -
+                     tv.potential_acceleration(0.0, p0).acceleration_itrf_m_s2).norm();
+  EXPECT_GT(da, 1e-13);
+
+  // interpolation error bound per coefficient
+  std::vector<double> bound_c(model.static_part().c.size(), 0.0), bound_s(bound_c.size(), 0.0);
+  std::map<std::pair<std::size_t, double>, std::array<double, 4>> periodic;  // (index, P) -> cos c, cos s, sin c, sin s
+  for (const auto& term : model.terms()) {
+    if (term.kind == IcgemModel::Term::Kind::trend) continue;
+    auto& a = periodic[{term.index, term.period_y}];
+    const int o = term.kind == IcgemModel::Term::Kind::cosine ? 0 : 2;
+    a[o] = term.c, a[o + 1] = term.s;
+  }
+  for (const auto& [key, a] : periodic) {
+    const double w = 2 * std::numbers::pi / (key.second * 365.25 * day);
+    bound_c[key.first] += day * day / 8 * w * w * std::hypot(a[0], a[2]);
+    bound_s[key.first] += day * day / 8 * w * w * std::hypot(a[1], a[3]);
+  }
+  double ratio = 0;
+  for (int i = 0; i < 600; ++i) {
+    const double t = (i + 0.5) * span / 600;
+    const auto got = tv.coefficients_at(t), exact = model.at_epoch_mjd_tt(kEpochMjd + t / day);
+    for (std::size_t k = 0; k < got.c.size(); ++k) {
+      const double ec = std::abs(got.c[k] - exact.c[k]), es = std::abs(got.s[k] - exact.s[k]);
+      const double slack = 8 * std::numeric_limits<double>::epsilon() * std::abs(exact.c[k]);
+      ASSERT_LE(ec, bound_c[k] * (1 + 1e-9) + slack) << "C index " << k << " t " << t;
+      ASSERT_LE(es, bound_s[k] * (1 + 1e-9) + 8 * std::numeric_limits<double>::epsilon() * std::abs(exact.s[k]));
+      if (bound_c[k] > 1e-18) ratio = std::max(ratio, ec / bound_c[k]);
+    }
+  }
+  EXPECT_GT(ratio, 0.5);
+  std::printf("interpolation error / bound, worst over the month: %.3f; C20 bound %.3g\n", ratio, bound_c[detail::tri(2, 0)]);
+  EXPECT_THROW(tv.potential_acceleration(span + 2 * day, p0), PreconditionError);
+  EXPECT_THROW(tv.potential_acceleration(-2 * day, p0), PreconditionError);  // nodes from the one before t_begin
 }
 
 }  // namespace

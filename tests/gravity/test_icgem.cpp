@@ -42,6 +42,46 @@ TEST(Icgem, ReadsEigen6sHeaderAndCoefficients) {
   EXPECT_NEAR(m.at_epoch_mjd_tt(54473.0).cnm(2, 0), c20, 1e-24);
 }
 
+// Guards the time evaluation of ICGEM 1.0 terms of the real file at two epochs of a month
+// and the exact time mean over it (the gravity recovery's reference). Reference: C21/S21 by
+// the formula of the file's header (lines 55-56) with the numbers typed in from its lines
+// 564-569 (t0 = 2005-01-01 = MJD 53371), and the mean by a 20,000-point midpoint rule.
+TEST(Icgem, Eigen6sTermsAtTwoEpochsAndTheirMean) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  const auto m = IcgemModel::read(graceloop::test::data().file("gravity/eigen-6s.gfc"), 60);
+  EXPECT_EQ(m.time_variable_degree(), 50);
+  auto c21 = [](double mjd) {
+    const double dt = (mjd - 53371.0) / 365.25, w = 2 * std::numbers::pi * dt;
+    return -2.81659771626e-10 - 1.67484228102e-11 * dt - 3.25582782159e-12 * std::cos(w) - 1.03600699563e-11 * std::sin(w) +
+           2.88077609582e-12 * std::cos(2 * w) + 1.28329661995e-12 * std::sin(2 * w);
+  };
+  auto s21 = [](double mjd) {
+    const double dt = (mjd - 53371.0) / 365.25, w = 2 * std::numbers::pi * dt;
+    return 1.44256587723e-09 + 1.20876400278e-11 * dt - 8.73783430976e-12 * std::cos(w) - 1.56306404108e-11 * std::sin(w) -
+           8.42405495829e-12 * std::cos(2 * w) + 2.50783416330e-12 * std::sin(2 * w);
+  };
+  for (double mjd : {54473.0, 54503.0}) {  // 2008-01-08 and 2008-02-07
+    EXPECT_NEAR(m.at_epoch_mjd_tt(mjd).cnm(2, 1), c21(mjd), 1e-24) << mjd;
+    EXPECT_NEAR(m.at_epoch_mjd_tt(mjd).snm(2, 1), s21(mjd), 1e-24) << mjd;
+  }
+  // the change over the month is far above the tolerance (the check is not vacuous)
+  EXPECT_GT(std::abs(c21(54503.0) - c21(54473.0)), 1e-12);
+  const auto mean = m.mean_over_mjd_tt(54473.0, 54503.0);
+  const int n = 20000;
+  long double sum_c = 0, sum_s = 0, sum_c20 = 0;  // extended sums: rounding below 1e-21
+  for (int i = 0; i < n; ++i) {
+    const double t = 54473.0 + 30.0 * (i + 0.5) / n;
+    sum_c += c21(t), sum_s += s21(t), sum_c20 += m.at_epoch_mjd_tt(t).cnm(2, 0);
+  }
+  // midpoint-rule error max|C''| L^2 / (24 n^2) < 1e-20; C20's values carry ulp(4.8e-4) = 5e-20
+  EXPECT_NEAR(mean.cnm(2, 1), static_cast<double>(sum_c / n), 2e-21);
+  EXPECT_NEAR(mean.snm(2, 1), static_cast<double>(sum_s / n), 2e-21);
+  EXPECT_NEAR(mean.cnm(2, 0), static_cast<double>(sum_c20 / n), 2e-19);
+  EXPECT_GT(std::abs(mean.cnm(2, 1) - c21(54473.0)), 1e-14);  // the mean is not an end value
+  EXPECT_EQ(m.mean_over_mjd_tt(54473.0, 54473.0).cnm(2, 1), m.at_epoch_mjd_tt(54473.0).cnm(2, 1));
+  EXPECT_EQ(mean.cnm(60, 60), m.static_part().cnm(60, 60));  // static above degree 50
+}
+
 // Guards truncation and the rule that a degree above the model's is an error.
 TEST(Icgem, TruncatesAndRejectsTooHighDegree) {
   GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
