@@ -167,9 +167,10 @@ TEST(GravityField, HighDegreeTensorAtThePolesIsFiniteAndTraceFree) {
 }
 
 // The time-variable field (TimeVariableField): EIGEN-6S d/o 90 over a month from 2008-01-08
-// with daily nodes. Guards (1) the interpolated weight rows: at the nodes it equals the
-// static field of the coefficients at that time, and between nodes GeographicLib's synthesis
-// (an independent implementation) of the interpolated coefficients; (2) the interpolation
+// with daily nodes. Guards (1) the interpolated weight rows, also near the poles (where rows
+// 0..51 run through the extended-exponent column branch): at the nodes it equals the static
+// field of the coefficients at that time, between nodes the static field of the interpolated
+// coefficients, and GeographicLib's synthesis (an independent implementation) of them; (2) the interpolation
 // error bound stated in field.hpp, |C_interp - C(t)| <= h^2/8 sum_P (2 pi/P)^2 |A_P|, per
 // coefficient over the month, and that the bound is nearly reached (so that a coarser
 // scheme, e.g. holding the node values, fails); (3) the span check.
@@ -179,9 +180,16 @@ TEST(TimeVariableField, NodesInterpolationAndErrorBound) {
   const double day = 86400.0, span = 30 * day;
   const TimeVariableField tv(model, kEpochMjd, day, -600.0, span + 600.0);
   EXPECT_EQ(tv.time_variable_degree(), 50);
-  const auto points = test::random_points(50, kR + 300e3, kR + 800e3, 7u);
-  for (double t : {0.0, day, 17 * day}) {
-    const SphericalHarmonicField f(model.at_epoch_mjd_tt(kEpochMjd + t / day));
+  auto points = test::random_points(50, kR + 300e3, kR + 800e3, 7u);
+  for (double colat : {1e-9, 1e-6, 1e-4, M_PI - 1e-7}) {  // near the poles: the column (extended-exponent) branch
+    const double r = kR + 500e3;
+    points.emplace_back(r * std::sin(colat) * std::cos(1.0), r * std::sin(colat) * std::sin(1.0), r * std::cos(colat));
+  }
+  for (double t : {0.0, day, 17 * day, 17.4 * day}) {
+    const bool node = t == std::floor(t / day) * day;
+    // at a node: the field of the coefficients there; between nodes: the (static) field of
+    // the interpolated coefficients, same synthesis, so equal to rounding
+    const SphericalHarmonicField f(node ? model.at_epoch_mjd_tt(kEpochMjd + t / day) : tv.coefficients_at(t));
     for (const auto& p : points) {
       const auto a = tv.potential_acceleration(t, p), b = f.potential_acceleration(p);
       ASSERT_LT((a.acceleration_itrf_m_s2 - b.acceleration_itrf_m_s2).norm(), 1e-14 * b.acceleration_itrf_m_s2.norm()) << t;
@@ -199,7 +207,7 @@ TEST(TimeVariableField, NodesInterpolationAndErrorBound) {
   }
   EXPECT_LT(worst, 1e-12);
   // the time variation seen by the synthesis: a mid-interval value differs from the node's
-  const auto p0 = points.front();
+  const Eigen::Vector3d p0 = points.front();
   const double da = (tv.potential_acceleration(0.5 * day, p0).acceleration_itrf_m_s2 -
                      tv.potential_acceleration(0.0, p0).acceleration_itrf_m_s2).norm();
   EXPECT_GT(da, 1e-13);
