@@ -202,6 +202,10 @@ Scenario read_scenario(const config::Node& root) {
   sc.rotation.model = rot.get<std::string>("model", "iers", "", "iers (IAU 2006/2000A with EOP) or uniform (R3(theta0 + omega t), for tests)",
                                            config::one_of({"iers", "uniform"}));
   sc.rotation.eop_file = rot.get<std::string>("eop_file", "eop/finals2000A.all", "", "IERS finals2000A file (data directory relative)");
+  sc.rotation.subdaily_eop = rot.get<bool>("subdaily_eop", true, "",
+                                           "add the sub-daily EOP terms to the daily series: ocean tides (Ray et al. 1994 "
+                                           "orthoweights, IERS ORTHO_EOP) and libration (IERS Conventions 2010 Tables 5.1a/b); "
+                                           "model iers only");
   sc.rotation.omega_rad_s = rot.get<double>("omega_rad_s", frames::earth_rotation_rate_rad_s, "rad/s", "rate of the uniform model");
   sc.rotation.theta0_rad = rot.get<double>("theta0_rad", 0.0, "rad", "angle of the uniform model at the epoch");
   rot.finish();
@@ -327,7 +331,8 @@ ForceModel prepare_models(const Scenario& sc) {
       throw InputError(sc.epoch_location, "epoch " + time::iso(sc.epoch_utc) + " to " + time::iso(end) +
                                               " is outside the EOP data of " + eop.source().string() + " (MJD " +
                                               std::to_string(eop.first_mjd()) + " to " + std::to_string(eop.last_mjd()) + ")");
-    auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0));
+    auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0),
+                                                               sc.rotation.subdaily_eop);
     rotation = EarthRotationModel::iers(eo, epoch);
   }
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};

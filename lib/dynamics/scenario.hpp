@@ -52,6 +52,7 @@ struct DensityConfig {
 struct RotationConfig {
   std::string model = "iers";                 ///< iers | uniform
   std::string eop_file = "eop/finals2000A.all";
+  bool subdaily_eop = true;                   ///< add the sub-daily ocean-tide and libration EOP terms
   double omega_rad_s = frames::earth_rotation_rate_rad_s;  ///< uniform model rate [rad/s]
   double theta0_rad = 0;                      ///< uniform model angle at the epoch [rad]
 };

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/lagrange.hpp"
+#include "frames/subdaily_eop.hpp"
 
 namespace graceloop::frames {
 
@@ -76,63 +77,100 @@ EarthRotation earth_rotation(const time::TimeTT& tt, const time::TimeUT1& ut1, c
                   exact_parts(tt.plus_seconds(slow_step_s), eop), slow_step_s, ut1, eop);
 }
 
-EarthOrientation::EarthOrientation(EopSeries eop) : eop_(std::move(eop)) {}
+EarthOrientation::EarthOrientation(EopSeries eop, bool subdaily_eop) : eop_(std::move(eop)), subdaily_(subdaily_eop) {}
+
+namespace {
+constexpr double subdaily_node_step_s = 900.0;
+std::array<double, 3> subdaily_exact(const time::TimeTT& tt) {
+  const SubdailyEop d = subdaily_eop(tt);
+  return {d.dxp_rad, d.dyp_rad, d.dut1_s};
+}
+}  // namespace
 
 EarthOrientation::EarthOrientation(EopSeries eop, const time::TimeUTC& utc_start, const time::TimeUTC& utc_end,
-                                   double node_step_s)
-    : eop_(std::move(eop)) {
-  step_days_ = node_step_s / time::seconds_per_day;
-  table_start_ = time::to_tt(utc_start).plus_seconds(-5 * node_step_s);
-  double span_days = time::to_tt(utc_end).seconds_since(table_start_) / time::seconds_per_day;
-  auto n = static_cast<std::size_t>(std::ceil(span_days / step_days_)) + 6;
-  table_.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    time::TimeTT tt = table_start_.plus_seconds(static_cast<double>(k) * node_step_s);
+                                   bool subdaily_eop, double node_step_s)
+    : eop_(std::move(eop)), subdaily_(subdaily_eop) {
+  // Nodes from 5 steps before the start to beyond the end (the 8-point stencil needs 3-4 either side).
+  auto nodes = [&](double step_s, auto&& value) {
+    Table t;
+    t.step_s = step_s;
+    t.start = time::to_tt(utc_start).plus_seconds(-5 * step_s);
+    const double span_s = time::to_tt(utc_end).seconds_since(t.start);
+    const auto n = static_cast<std::size_t>(std::ceil(span_s / step_s)) + 6;
+    t.nodes.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) t.nodes.push_back(value(t.start.plus_seconds(static_cast<double>(k) * step_s)));
+    return t;
+  };
+  cip_ = nodes(node_step_s, [](const time::TimeTT& tt) {
     double x = 0, y = 0;
     eraXy06(tt.jd1(), tt.jd2(), &x, &y);
     // s is tabulated as s + XY/2, the series part of eraS06 (IERS Conventions 2010 eq. 5.16).
-    table_.push_back({x, y, eraS06(tt.jd1(), tt.jd2(), x, y) + 0.5 * x * y});
-  }
+    return std::array<double, 3>{x, y, eraS06(tt.jd1(), tt.jd2(), x, y) + 0.5 * x * y};
+  });
+  if (subdaily_) subdaily_table_ = nodes(subdaily_node_step_s, subdaily_exact);
 }
 
-std::optional<EarthOrientation::Cip> EarthOrientation::interpolate(const time::TimeTT& tt) const {
-  if (table_.size() < 8) return std::nullopt;
-  double u = tt.seconds_since(table_start_) / time::seconds_per_day / step_days_;
-  auto i0 = static_cast<long>(std::floor(u)) - 3;  // nodes i0 .. i0+7 around u
-  if (i0 < 0 || static_cast<std::size_t>(i0 + 7) >= table_.size()) return std::nullopt;
-  Cip c{0, 0, 0};
+std::optional<std::array<double, 3>> EarthOrientation::Table::at(const time::TimeTT& tt) const {
+  if (nodes.size() < 8) return std::nullopt;
+  const double u = tt.seconds_since(start) / step_s;
+  const auto i0 = static_cast<long>(std::floor(u)) - 3;  // nodes i0 .. i0+7 around u
+  if (i0 < 0 || static_cast<std::size_t>(i0 + 7) >= nodes.size()) return std::nullopt;
+  std::array<double, 3> c{0, 0, 0};
   const auto weights = lagrange_weights<8>(u - static_cast<double>(i0));
-  for (int a = 0; a < 8; ++a) {
-    const double w = weights[static_cast<std::size_t>(a)];
-    const Cip& node = table_[static_cast<std::size_t>(i0 + a)];
-    c.x += w * node.x;
-    c.y += w * node.y;
-    c.s += w * node.s;
+  for (std::size_t a = 0; a < 8; ++a) {
+    const auto& node = nodes[static_cast<std::size_t>(i0) + a];
+    for (std::size_t j = 0; j < 3; ++j) c[j] += weights[a] * node[j];
   }
   return c;
 }
 
+std::array<double, 3> EarthOrientation::subdaily_terms(const time::TimeTT& tt) const {
+  if (auto v = subdaily_table_.at(tt)) return *v;
+  return subdaily_exact(tt);
+}
+
+EopValues EarthOrientation::eop_at(const time::TimeUTC& utc) const { return eop_at(utc, false); }
+
+EopValues EarthOrientation::eop_at(const time::TimeUTC& utc, bool exact) const {
+  EopValues e = eop_.at(utc);
+  if (!subdaily_) return e;
+  const time::TimeTT tt = time::to_tt(utc);
+  auto terms = [&](double dt_s) {
+    const time::TimeTT t = tt.plus_seconds(dt_s);
+    return exact ? subdaily_exact(t) : subdaily_terms(t);
+  };
+  // IERS Conventions 2010 eq. 5.11; the LOD follows from the rate of the UT1 term
+  // (LOD = -86400 s d(UT1-TAI)/dt), by central differences over +-60 s (error ~1e-5 of it).
+  const auto d = terms(0);
+  e.xp_rad += d[0];
+  e.yp_rad += d[1];
+  e.ut1_minus_utc_s += d[2];
+  constexpr double h_s = 60.0;
+  e.lod_s -= (terms(h_s)[2] - terms(-h_s)[2]) / (2 * h_s) * time::seconds_per_day;
+  return e;
+}
+
 EarthRotation EarthOrientation::at(const time::TimeUTC& utc) const {
   time::TimeTT tt = time::to_tt(utc);
-  if (!interpolate(tt.plus_seconds(-slow_step_s)) || !interpolate(tt.plus_seconds(slow_step_s))) return exact(utc);
+  if (!cip_.at(tt.plus_seconds(-slow_step_s)) || !cip_.at(tt.plus_seconds(slow_step_s))) return exact(utc);
   auto parts = [&](double dt_s) {
     time::TimeTT t = tt.plus_seconds(dt_s);
-    Cip cip = *interpolate(t);
-    EopValues e = eop_.at(utc.plus_seconds(dt_s));
+    const auto cip = *cip_.at(t);
+    EopValues e = eop_at(utc.plus_seconds(dt_s), false);
     // dX, dY enter X and Y additively; s = (tabulated series part) - XY/2 as in eraS06.
-    double x = cip.x + e.dx_rad, y = cip.y + e.dy_rad;
-    return slow_parts(x, y, cip.s - 0.5 * x * y, t, e);
+    double x = cip[0] + e.dx_rad, y = cip[1] + e.dy_rad;
+    return slow_parts(x, y, cip[2] - 0.5 * x * y, t, e);
   };
-  EopValues e = eop_.at(utc);
+  EopValues e = eop_at(utc, false);
   return assemble(parts(0), parts(-slow_step_s), parts(slow_step_s), slow_step_s,
                   time::to_ut1(utc, e.ut1_minus_utc_s), e);
 }
 
 EarthRotation EarthOrientation::exact(const time::TimeUTC& utc) const {
   time::TimeTT tt = time::to_tt(utc);
-  EopValues e = eop_.at(utc);
+  EopValues e = eop_at(utc, true);
   auto parts = [&](double dt_s) {
-    return exact_parts(tt.plus_seconds(dt_s), eop_.at(utc.plus_seconds(dt_s)));
+    return exact_parts(tt.plus_seconds(dt_s), eop_at(utc.plus_seconds(dt_s), true));
   };
   return assemble(parts(0), parts(-slow_step_s), parts(slow_step_s), slow_step_s,
                   time::to_ut1(utc, e.ut1_minus_utc_s), e);

@@ -9,9 +9,14 @@
 // table of the CIP coordinates X, Y and the CIO locator s at nodes (default every 3 h over
 // the span) with 8-point Lagrange interpolation: the interpolation error is below 1e-12 rad
 // (tested), and an evaluation costs microseconds instead of three evaluations of the series.
+//
+// The EOP it applies are the daily series plus, unless switched off, the sub-daily ocean-tide
+// and libration terms of IERS Conventions 2010 eq. 5.11 (frames/subdaily_eop.hpp); the table
+// holds those at 15-minute nodes (8-point Lagrange, interpolation error < 1e-9 microarcsecond).
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -45,26 +50,38 @@ EarthRotation earth_rotation(const time::TimeTT& tt, const time::TimeUT1& ut1, c
 
 class EarthOrientation {
  public:
-  explicit EarthOrientation(EopSeries eop);
-  /// Tabulates X, Y, s from utc_start to utc_end (plus margins) at `node_step_s`.
+  /// `subdaily_eop`: add the sub-daily ocean-tide and libration terms to the daily EOP.
+  explicit EarthOrientation(EopSeries eop, bool subdaily_eop = true);
+  /// Tabulates X, Y, s (and the sub-daily EOP terms) from utc_start to utc_end (plus margins)
+  /// at `node_step_s` (the sub-daily terms at 900 s).
   EarthOrientation(EopSeries eop, const time::TimeUTC& utc_start, const time::TimeUTC& utc_end,
-                   double node_step_s = 10800.0);
+                   bool subdaily_eop = true, double node_step_s = 10800.0);
 
   /// The rotation at a UTC instant (tabulated when the instant is inside the table, exact otherwise).
   EarthRotation at(const time::TimeUTC& utc) const;
   /// Exact evaluation of the full series, whatever the table.
   EarthRotation exact(const time::TimeUTC& utc) const;
+  /// The EOP the rotation uses at a UTC instant: the daily series' interpolated values plus,
+  /// when enabled, the sub-daily terms (with their rate in lod_s).
+  EopValues eop_at(const time::TimeUTC& utc) const;
   const EopSeries& eop() const { return eop_; }
+  bool subdaily_eop() const { return subdaily_; }
 
  private:
-  struct Cip {
-    double x, y, s;  // rad
+  /// Three quantities tabulated at equally spaced TT nodes, 8-point Lagrange interpolation.
+  struct Table {
+    time::TimeTT start;
+    double step_s = 0;
+    std::vector<std::array<double, 3>> nodes;
+    std::optional<std::array<double, 3>> at(const time::TimeTT& tt) const;
   };
-  std::optional<Cip> interpolate(const time::TimeTT& tt) const;
+  /// Sub-daily (xp, yp, UT1) terms [rad, rad, s] at tt: tabulated when inside the table.
+  std::array<double, 3> subdaily_terms(const time::TimeTT& tt) const;
+  EopValues eop_at(const time::TimeUTC& utc, bool exact) const;
   EopSeries eop_;
-  time::TimeTT table_start_;
-  double step_days_ = 0;
-  std::vector<Cip> table_;
+  bool subdaily_ = true;
+  Table cip_;       // X, Y [rad] and s + XY/2 [rad]
+  Table subdaily_table_;  // dxp, dyp [rad], dUT1 [s]
 };
 
 }  // namespace graceloop::frames

@@ -3,9 +3,10 @@
 //
 // Interpolation: 4-point Lagrange (cubic) on daily values, as recommended by the IERS
 // Conventions 2010 (sec. 5.5.1), with UT1-UTC interpolated as UT1-TAI so that leap seconds do
-// not spoil it. The sub-daily ocean-tide and libration terms (IERS Conventions eq. 5.11-5.12,
-// below 1 mas and 0.1 ms) are not applied. Outside the file's span: an error, or, when the
-// user asks for it explicitly, zero EOP with a warning.
+// not spoil it. These are the daily values only: the sub-daily ocean-tide and libration terms
+// (IERS Conventions eq. 5.11) are added by EarthOrientation (frames/subdaily_eop.hpp).
+// Outside the file's span: an error, or, when the user asks for it explicitly, zero EOP with
+// a warning.
 #pragma once
 
 #include <filesystem>

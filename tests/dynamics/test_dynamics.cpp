@@ -3,6 +3,7 @@
 // field, J2 secular nodal rate, free rigid body), the attitude control under disturbance
 // torques, the checks of bad scenario files, resume = unbroken run, and the helpers (Sun and
 // Moon tables against ERFA, eclipse models against geometry).
+#include <erfa.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "dynamics/scenario.hpp"
 #include "dynamics/simulation.hpp"
 #include "ephemeris/sun_moon.hpp"
+#include "frames/subdaily_eop.hpp"
 #include "io/hdf5.hpp"
 #include "testing/testing.hpp"
 
@@ -121,6 +123,60 @@ TEST(Orbit, KeplerOneDayWithinOneMillimetre) {
     for (std::size_t i = 0; i < o.t.size(); ++i) worst = std::max(worst, (at3(o.r[k], i) - kepler(r0, v0, o.t[i])).norm());
     EXPECT_LT(worst, 1e-3) << "satellite " << names[k];
     std::printf("Kepler 1 day, satellite %s: max |r - r_analytic| = %.3g m\n", names[k], worst);
+  }
+}
+
+// Acceptance (issue 14): the ITRF positions the orbit stage writes for a 1-day gravity-only orbit
+// equal the GCRF positions rotated independently - ERFA's CIO-based composition (eraXy06 + dX, dY,
+// eraS06, eraC2ixys, eraEra00, eraSp00, eraPom00, eraC2tcio, as eraC2t06a does it) with the
+// same EOP interpolated from the file plus the sub-daily terms (ocean tides, libration) evaluated
+// directly, not tabulated - within 1 mm at every 5 s epoch. Without the sub-daily terms the same
+// comparison differs by centimetres (also checked, so the test fails if the terms go missing).
+TEST(Orbit, ItrfPositionsMatchIndependentRotationWithSubdailyEop) {
+  GRACELOOP_REQUIRE_DATA("eop/finals2000A.all");
+  std::string forces = replace_all(kKeplerForces, "{model: point_mass}", "{model: low_degree, j2: 1.08262668e-3}");
+  forces = replace_all(forces, "{model: uniform}", "{model: iers}");
+  auto text = scenario_text("span_days: 1\noutput_step_s: 5\n", forces + "attitude: {enabled: false}\n");
+  Scenario sc = read_scenario(config::Node::from_string(text, "itrf.yaml"));
+  Output o = run(text, "itrf");
+  auto eop = frames::EopSeries::read_finals2000a(test::data().file("eop/finals2000A.all"));
+  Epoch epoch(sc.epoch_utc);
+  auto rotation = [&](double t, bool subdaily) {
+    time::TimeUTC utc = epoch.utc_at(t);
+    time::TimeTT tt = epoch.tt_at(t);
+    frames::EopValues e = eop.at(utc);
+    if (subdaily) {
+      frames::SubdailyEop d = frames::subdaily_eop(tt);
+      e.xp_rad += d.dxp_rad;
+      e.yp_rad += d.dyp_rad;
+      e.ut1_minus_utc_s += d.dut1_s;
+    }
+    time::TimeUT1 ut1 = time::to_ut1(utc, e.ut1_minus_utc_s);
+    double x = 0, y = 0, rc2i[3][3], rpom[3][3], rc2t[3][3];
+    eraXy06(tt.jd1(), tt.jd2(), &x, &y);
+    x += e.dx_rad;
+    y += e.dy_rad;
+    eraC2ixys(x, y, eraS06(tt.jd1(), tt.jd2(), x, y), rc2i);
+    eraPom00(e.xp_rad, e.yp_rad, eraSp00(tt.jd1(), tt.jd2()), rpom);
+    eraC2tcio(rc2i, eraEra00(ut1.jd1(), ut1.jd2()), rpom, rc2t);
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m(i, j) = rc2t[i][j];
+    return m;
+  };
+  std::array<double, 2> worst{0, 0}, worst_daily_only{0, 0};
+  for (std::size_t i = 0; i < o.t.size(); ++i) {
+    Eigen::Matrix3d with = rotation(o.t[i], true), without = rotation(o.t[i], false);
+    for (int k = 0; k < 2; ++k) {
+      worst[k] = std::max(worst[k], (at3(o.r_itrf[k], i) - with * at3(o.r[k], i)).norm());
+      worst_daily_only[k] = std::max(worst_daily_only[k], (at3(o.r_itrf[k], i) - without * at3(o.r[k], i)).norm());
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    std::printf("ITRF 1 day, satellite %d: max |r_itrf - R r_gcrf| = %.3g m with the sub-daily terms, %.3g m with daily EOP only\n",
+                k, worst[k], worst_daily_only[k]);
+    EXPECT_LT(worst[k], 1e-3) << k;
+    EXPECT_GT(worst_daily_only[k], 1e-2) << k;
   }
 }
 

@@ -11,6 +11,7 @@
 #include "frames/earth_rotation.hpp"
 #include "frames/eop.hpp"
 #include "frames/geodetic.hpp"
+#include "frames/subdaily_eop.hpp"
 #include "testing/testing.hpp"
 
 using namespace graceloop;
@@ -134,6 +135,92 @@ TEST(Eop, MalformedLineNamesFileAndLine) {
     EXPECT_NE(std::string(e.what()).find("finals.all:7"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("PM-x"), std::string::npos) << e.what();
   }
+}
+
+// The worked examples in the headers of the IERS Conventions 2010 routines (chapter 5 and 8
+// software): the printed results, in microarcseconds / microseconds, at the printed MJD.
+// The headers print 19 digits, beyond double precision. ORTHO_EOP is reproduced to 1e-9 uas
+// (13 digits; measured 1e-13). PMSDNUT2 and UTLIBR to 1e-6 (8-9 digits; measured up to 4.9e-7,
+// 5e-9 of the values; not explained by an offset of GMST + pi or of time, which would move x
+// and y together; cause not identified, 1e-6 uas = 5e-18 rad is irrelevant physically). A wrong
+// coefficient, sign or multiplier shows at 1e-2 or more.
+TEST(SubdailyEop, OrthoEopPublishedCase) {
+  // ORTHO_EOP (ocean tides, Ray et al. 1994 orthoweights), MJD 47100:
+  // dx = -162.8386373279636530 uas, dy = 117.7907525842668974 uas, dUT1 = -23.39092370609808214 us.
+  OceanTideEop e = ocean_tide_eop(47100.0);
+  std::printf("ORTHO_EOP MJD 47100: dx %.13f dy %.13f dUT1 %.14f\n", e.dx_uas, e.dy_uas, e.dut1_us);
+  EXPECT_NEAR(e.dx_uas, -162.8386373279636530, 1e-9);
+  EXPECT_NEAR(e.dy_uas, 117.7907525842668974, 1e-9);
+  EXPECT_NEAR(e.dut1_us, -23.39092370609808214, 1e-9);
+}
+
+TEST(SubdailyEop, Pmsdnut2PublishedCase) {
+  // PMSDNUT2 (libration in polar motion, Table 5.1a quasi-diurnal terms), MJD 54335:
+  // dx = 24.83144238273364834 uas, dy = -14.09240692041837661 uas.
+  PolarMotionLibration p = polar_motion_libration(54335.0);
+  std::printf("PMSDNUT2 MJD 54335: dx %.14f dy %.14f\n", p.dx_uas, p.dy_uas);
+  EXPECT_NEAR(p.dx_uas, 24.83144238273364834, 1e-6);
+  EXPECT_NEAR(p.dy_uas, -14.09240692041837661, 1e-6);
+}
+
+TEST(SubdailyEop, UtlibrPublishedCases) {
+  // UTLIBR (libration in UT1 and LOD, Table 5.1b), test cases A (MJD 44239.1) and B (MJD 55227.4):
+  // A: dUT1 = 2.441143834386761746 us, dLOD = -14.78971247349449492 us/day;
+  // B: dUT1 = -2.655705844335680244 us, dLOD = 27.39445826599846967 us/day.
+  Ut1Libration a = ut1_libration(44239.1), b = ut1_libration(55227.4);
+  std::printf("UTLIBR A: dUT1 %.15f dLOD %.14f; B: dUT1 %.15f dLOD %.14f\n", a.dut1_us, a.dlod_us_per_day, b.dut1_us,
+              b.dlod_us_per_day);
+  EXPECT_NEAR(a.dut1_us, 2.441143834386761746, 1e-6);
+  EXPECT_NEAR(a.dlod_us_per_day, -14.78971247349449492, 1e-6);
+  EXPECT_NEAR(b.dut1_us, -2.655705844335680244, 1e-6);
+  EXPECT_NEAR(b.dlod_us_per_day, 27.39445826599846967, 1e-6);
+}
+
+TEST(SubdailyEop, LodIsMinusTheRateOfUt1) {
+  // Guards the sign convention LOD = -dUT1/dt that EarthOrientation uses for the sub-daily rate:
+  // UTLIBR's own dLOD against the central difference of its dUT1 (+-60 s). Table 5.1b rounds
+  // the two columns independently (0.01 us, 0.1 us/day), so they agree to ~1 %, 0.3 us/day here;
+  // a wrong sign would miss by ~30 us/day.
+  for (double mjd : {44239.1, 55227.4, 54475.3}) {
+    const double h = 60.0 / 86400.0;
+    const double rate = (ut1_libration(mjd + h).dut1_us - ut1_libration(mjd - h).dut1_us) / (2 * h);  // us/day
+    EXPECT_NEAR(-rate, ut1_libration(mjd).dlod_us_per_day, 0.5) << mjd;
+  }
+}
+
+TEST(SubdailyEop, SwitchAddsTheTermsToTheDailySeries) {
+  // Guards eq. 5.11 as applied: with the switch on, the EOP the rotation uses are the daily
+  // interpolated values plus ocean tides plus libration (tabulated at 15 min: equal to the direct
+  // sum within 1e-7 uas); off, the daily values alone. The rotation then differs by the
+  // sub-daily polar motion and UT1 (sizes: ~0.1-1 mas, ~10-100 us). Tabulation error: 1.3e-8 uas
+  // measured (5e-20 rad).
+  GRACELOOP_REQUIRE_DATA("eop/finals2000A.all");
+  time::TimeUTC a = time::parse_utc("2008-01-08T00:00:00"), b = time::parse_utc("2008-01-10T00:00:00");
+  const EopSeries series = january_2008();
+  EarthOrientation on(series, a, b), off(series, a, b, false);
+  constexpr double uas = arcsec * 1e-6;
+  double max_x = 0, max_ut1 = 0;
+  for (int k = 0; k < 97; ++k) {
+    time::TimeUTC t = a.plus_seconds(k * 1781.7);
+    EopValues daily = series.at(t), with = on.eop_at(t), without = off.eop_at(t);
+    double mjd_tt = time::to_tt(t).mjd();
+    OceanTideEop o = ocean_tide_eop(mjd_tt);
+    PolarMotionLibration p = polar_motion_libration(mjd_tt);
+    Ut1Libration u = ut1_libration(mjd_tt);
+    EXPECT_NEAR((with.xp_rad - daily.xp_rad) / uas, o.dx_uas + p.dx_uas, 1e-7);
+    EXPECT_NEAR((with.yp_rad - daily.yp_rad) / uas, o.dy_uas + p.dy_uas, 1e-7);
+    EXPECT_NEAR((with.ut1_minus_utc_s - daily.ut1_minus_utc_s) * 1e6, o.dut1_us + u.dut1_us, 1e-7);
+    EXPECT_EQ(without.xp_rad, daily.xp_rad);
+    EXPECT_EQ(without.ut1_minus_utc_s, daily.ut1_minus_utc_s);
+    max_x = std::max(max_x, std::abs(with.xp_rad - daily.xp_rad) / uas);
+    max_ut1 = std::max(max_ut1, std::abs(with.ut1_minus_utc_s - daily.ut1_minus_utc_s) * 1e6);
+    // The rotation with the terms: |R_on - R_off| is the size of the sub-daily angles.
+    double d = (on.at(t).R_itrf_gcrf - off.at(t).R_itrf_gcrf).cwiseAbs().maxCoeff();
+    EXPECT_LT(d, 2e-8);
+  }
+  std::printf("sub-daily EOP over 2 days: max |dx| %.0f uas, max |dUT1| %.1f us\n", max_x, max_ut1);
+  EXPECT_GT(max_x, 100.0);
+  EXPECT_GT(max_ut1, 20.0);
 }
 
 TEST(Geodetic, KnownPointsOnGrs80) {
