@@ -27,7 +27,7 @@ attitude:
   enabled: true
   controller: {rate_hz: 1.0, bandwidth_rad_s: 0.05, torque_limit_N_m: 0.01, rate_limit_rad_s: 0.01}
   torques: {drag: true, srp: true, gravity_gradient: true}
-integrator: {relative_tolerance: 1.0e-14, absolute_position_m: 1.0e-8, absolute_velocity_m_s: 1.0e-11}
+integrator: {method: adams, step_s: 5, order: 12}
 checkpoint: {interval_h: 24}
 lut:
   resolution_deg: 1.0   # force LUT grid (docs/geometry.md: the bottom-panel shapes need 0.5 deg for 0.5 % interpolation error)

@@ -1,9 +1,22 @@
-// SUNDIALS CVODE (variable-order Adams-Moulton, fixed-point iteration: the non-stiff
-// setting; Hindmarsh et al. 2005, ACM TOMS 31(3) 363) for an ODE system y' = f(t, y) of
-// fixed size, with scalar relative and per-component absolute tolerances.
+// The orbit integrator for an ODE system y' = f(t, y) of fixed size, two methods:
 //
-// advance_to(t) integrates with CV_NORMAL: CVODE steps past t and returns its interpolated
-// (dense output) solution at t; the integrator is never re-initialised by this call.
+// - `adams` (default): fixed-step Adams-Bashforth-Moulton of order k in PECE form (predictor
+//   Adams-Bashforth with k back values, corrector Adams-Moulton of order k + 1, one evaluation
+//   after each; Hairer, Norsett and Wanner, Solving ODEs I, sec. III.1), steps at t0 + n h
+//   exactly (the time is never accumulated), the state summed with compensation (Kahan) so that
+//   round-off does not grow with the number of steps. Started by classical RK4 with 32
+//   substeps per step over the first k - 1 steps. Output between steps: the corrector's
+//   polynomial integrated to the fraction of the step (order k + 1 too).
+// - `cvode`: SUNDIALS CVODE (variable-order Adams-Moulton, fixed-point iteration: the non-stiff
+//   setting; Hindmarsh et al. 2005, ACM TOMS 31(3) 363) with scalar relative and
+//   per-component absolute tolerances; output between steps from its Nordsieck array.
+//
+// Why the fixed-step method is the default: docs/orbit.md ("The integration scheme"). CVODE at
+// rtol ~1e-14 works at the round-off floor where its error estimates are noise, so its error
+// after a day is erratic (0.01-1.7 mm for the Kepler case, not decreasing with the tolerance).
+//
+// advance_to(t) integrates to t (the methods step past t as needed and return the
+// interpolated solution there; their internal state is never reset by this call).
 // restart(t, y) is an explicit re-initialisation (used at checkpoint boundaries only, so that
 // an unbroken and a resumed run follow the same path).
 #pragma once
@@ -16,11 +29,14 @@
 namespace graceloop::dynamics {
 
 struct IntegratorSettings {
-  double relative_tolerance = 1e-12;        ///< rtol [1]
-  std::vector<double> absolute_tolerance;   ///< atol per component (state units)
-  int max_order = 12;                       ///< Adams maximum order (1..12)
-  long max_steps = 100000;                  ///< max internal steps per advance_to call
-  double max_step_s = 0;                    ///< maximum internal step [s] (0: none)
+  std::string method = "adams";             ///< adams (fixed-step ABM PECE) | cvode
+  double step_s = 5.0;                      ///< adams: step h [s]
+  int order = 12;                           ///< adams: back values k (predictor order k, corrector k + 1)
+  double relative_tolerance = 1e-12;        ///< cvode: rtol [1]
+  std::vector<double> absolute_tolerance;   ///< cvode: atol per component (state units)
+  int max_order = 12;                       ///< cvode: Adams maximum order (1..12)
+  long max_steps = 100000;                  ///< cvode: max internal steps per advance_to call
+  double max_step_s = 0;                    ///< cvode: maximum internal step [s] (0: none)
 };
 
 struct IntegratorStats {
@@ -54,9 +70,10 @@ class Integrator {
   double time() const { return t_; }
   IntegratorStats stats() const;
 
+  struct Method;  // the implementation of one method
+
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<Method> impl_;
   std::vector<double> y_;
   double t_ = 0;
 };

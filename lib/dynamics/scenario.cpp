@@ -210,12 +210,20 @@ Scenario read_scenario(const config::Node& root) {
   sc.rotation.theta0_rad = rot.get<double>("theta0_rad", 0.0, "rad", "angle of the uniform model at the epoch");
   rot.finish();
 
-  auto in = root.child_or_empty("integrator", "CVODE Adams settings");
-  sc.integrator.relative_tolerance = in.get<double>("relative_tolerance", 1e-14, "1", "CVODE rtol", config::positive);
-  double atol_r = in.get<double>("absolute_position_m", 1e-8, "m", "CVODE atol of positions", config::positive);
-  double atol_v = in.get<double>("absolute_velocity_m_s", 1e-11, "m/s", "CVODE atol of velocities", config::positive);
-  sc.integrator.max_order = in.get<int>("max_order", 12, "1", "Adams maximum order (1..12)", config::positive_int);
-  sc.integrator.max_step_s = in.get<double>("max_step_s", 0.0, "s", "maximum internal step (0: no limit)", config::non_negative);
+  auto in = root.child_or_empty("integrator", "orbit integrator settings (docs/orbit.md)");
+  sc.integrator.method = in.get<std::string>("method", "adams", "",
+                                             "adams (fixed-step Adams-Bashforth-Moulton PECE) or cvode (SUNDIALS CVODE, variable step and order)",
+                                             config::one_of({"adams", "cvode"}));
+  sc.integrator.step_s = in.get<double>("step_s", 5.0, "s", "adams: fixed step", config::positive);
+  sc.integrator.order = in.get<int>("order", 12, "1", "adams: back values k (predictor order k, corrector k + 1; 2..16)",
+                                    config::positive_int);
+  if (sc.integrator.order < 2 || sc.integrator.order > 16)
+    in.fail("order", "value " + std::to_string(sc.integrator.order) + " must be in 2..16");
+  sc.integrator.relative_tolerance = in.get<double>("relative_tolerance", 1e-14, "1", "cvode: rtol", config::positive);
+  double atol_r = in.get<double>("absolute_position_m", 1e-8, "m", "cvode: atol of positions", config::positive);
+  double atol_v = in.get<double>("absolute_velocity_m_s", 1e-11, "m/s", "cvode: atol of velocities", config::positive);
+  sc.integrator.max_order = in.get<int>("max_order", 12, "1", "cvode: Adams maximum order (1..12)", config::positive_int);
+  sc.integrator.max_step_s = in.get<double>("max_step_s", 0.0, "s", "cvode: maximum internal step (0: no limit)", config::non_negative);
   in.finish();
   if (sc.integrator.max_order > 12) in.fail("max_order", "value " + std::to_string(sc.integrator.max_order) + " must be <= 12");
   sc.integrator.absolute_tolerance.clear();

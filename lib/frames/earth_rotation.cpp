@@ -132,21 +132,29 @@ std::array<double, 3> EarthOrientation::subdaily_terms(const time::TimeTT& tt) c
 EopValues EarthOrientation::eop_at(const time::TimeUTC& utc) const { return eop_at(utc, false); }
 
 EopValues EarthOrientation::eop_at(const time::TimeUTC& utc, bool exact) const {
+  EopValues e = eop_at_without_rate(utc, exact);
+  if (!subdaily_) return e;
+  // The LOD follows from the rate of the UT1 term (LOD = -86400 s d(UT1-TAI)/dt), by central
+  // differences over +-60 s (error ~1e-5 of it).
+  const time::TimeTT tt = time::to_tt(utc);
+  constexpr double h_s = 60.0;
+  auto ut1_term = [&](double dt_s) {
+    const time::TimeTT t = tt.plus_seconds(dt_s);
+    return (exact ? subdaily_exact(t) : subdaily_terms(t))[2];
+  };
+  e.lod_s -= (ut1_term(h_s) - ut1_term(-h_s)) / (2 * h_s) * time::seconds_per_day;
+  return e;
+}
+
+EopValues EarthOrientation::eop_at_without_rate(const time::TimeUTC& utc, bool exact) const {
   EopValues e = eop_.at(utc);
   if (!subdaily_) return e;
+  // IERS Conventions 2010 eq. 5.11.
   const time::TimeTT tt = time::to_tt(utc);
-  auto terms = [&](double dt_s) {
-    const time::TimeTT t = tt.plus_seconds(dt_s);
-    return exact ? subdaily_exact(t) : subdaily_terms(t);
-  };
-  // IERS Conventions 2010 eq. 5.11; the LOD follows from the rate of the UT1 term
-  // (LOD = -86400 s d(UT1-TAI)/dt), by central differences over +-60 s (error ~1e-5 of it).
-  const auto d = terms(0);
+  const auto d = exact ? subdaily_exact(tt) : subdaily_terms(tt);
   e.xp_rad += d[0];
   e.yp_rad += d[1];
   e.ut1_minus_utc_s += d[2];
-  constexpr double h_s = 60.0;
-  e.lod_s -= (terms(h_s)[2] - terms(-h_s)[2]) / (2 * h_s) * time::seconds_per_day;
   return e;
 }
 
@@ -156,7 +164,8 @@ EarthRotation EarthOrientation::at(const time::TimeUTC& utc) const {
   auto parts = [&](double dt_s) {
     time::TimeTT t = tt.plus_seconds(dt_s);
     const auto cip = *cip_.at(t);
-    EopValues e = eop_at(utc.plus_seconds(dt_s), false);
+    // Only x_p, y_p, dX, dY enter the slow parts: no LOD needed here.
+    EopValues e = eop_at_without_rate(utc.plus_seconds(dt_s), false);
     // dX, dY enter X and Y additively; s = (tabulated series part) - XY/2 as in eraS06.
     double x = cip[0] + e.dx_rad, y = cip[1] + e.dy_rad;
     return slow_parts(x, y, cip[2] - 0.5 * x * y, t, e);
@@ -170,7 +179,7 @@ EarthRotation EarthOrientation::exact(const time::TimeUTC& utc) const {
   time::TimeTT tt = time::to_tt(utc);
   EopValues e = eop_at(utc, true);
   auto parts = [&](double dt_s) {
-    return exact_parts(tt.plus_seconds(dt_s), eop_at(utc.plus_seconds(dt_s), true));
+    return exact_parts(tt.plus_seconds(dt_s), eop_at_without_rate(utc.plus_seconds(dt_s), true));
   };
   return assemble(parts(0), parts(-slow_step_s), parts(slow_step_s), slow_step_s,
                   time::to_ut1(utc, e.ut1_minus_utc_s), e);

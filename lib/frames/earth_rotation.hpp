@@ -78,6 +78,7 @@ class EarthOrientation {
   /// Sub-daily (xp, yp, UT1) terms [rad, rad, s] at tt: tabulated when inside the table.
   std::array<double, 3> subdaily_terms(const time::TimeTT& tt) const;
   EopValues eop_at(const time::TimeUTC& utc, bool exact) const;
+  EopValues eop_at_without_rate(const time::TimeUTC& utc, bool exact) const;  // lod_s: daily value only
   EopSeries eop_;
   bool subdaily_ = true;
   Table cip_;       // X, Y [rad] and s + XY/2 [rad]

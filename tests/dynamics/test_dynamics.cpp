@@ -17,6 +17,7 @@
 #include "frames/subdaily_eop.hpp"
 #include "io/hdf5.hpp"
 #include "testing/testing.hpp"
+#include "collocation.hpp"
 
 using namespace graceloop;
 using namespace graceloop::dynamics;
@@ -112,17 +113,94 @@ Eigen::Vector3d kepler(const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, dou
 
 }  // namespace
 
-// Acceptance: point-mass Earth, no other force, 1 day at the default tolerances within 1 mm
-// of the analytic Kepler orbit (both satellites).
-TEST(Orbit, KeplerOneDayWithinOneMillimetre) {
-  Output o = run(scenario_text("span_days: 1\noutput_step_s: 60\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n"), "kepler");
+// Acceptance (issue 14: <= 0.1 mm): point-mass Earth, no other force, 1 day at the default
+// settings within 10 um of the analytic Kepler orbit at every 5 s output epoch (both
+// satellites). Measured 0.5 um with the fixed-step Adams PECE (h 5 s, k 12); CVODE at its
+// former defaults (rtol 1e-14) gave 0.13 mm and fails this test.
+TEST(Orbit, KeplerOneDayWithinTenMicrometres) {
+  Output o = run(scenario_text("span_days: 1\noutput_step_s: 5\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n"), "kepler");
   const char* names[2] = {"A", "B"};
   for (int k = 0; k < 2; ++k) {
     Eigen::Vector3d r0 = at3(o.r[k], 0), v0 = at3(o.v[k], 0);
     double worst = 0;
     for (std::size_t i = 0; i < o.t.size(); ++i) worst = std::max(worst, (at3(o.r[k], i) - kepler(r0, v0, o.t[i])).norm());
-    EXPECT_LT(worst, 1e-3) << "satellite " << names[k];
-    std::printf("Kepler 1 day, satellite %s: max |r - r_analytic| = %.3g m\n", names[k], worst);
+    EXPECT_LT(worst, 1e-5) << "satellite " << names[k];
+    std::printf("Kepler 1 day, satellite %s: max |r - r_analytic| over the 5 s epochs = %.3g m\n", names[k], worst);
+  }
+}
+
+// Guards the alternative method (integrator.method: cvode): CVODE at rtol 1e-14, atol 1e-8 m,
+// 1e-11 m/s stays within 1 mm of the Kepler orbit (measured 0.13 mm; its error does not fall
+// with the tolerance below this, docs/orbit.md).
+TEST(Orbit, KeplerOneDayCvodeWithinOneMillimetre) {
+  Output o = run(scenario_text("span_days: 1\noutput_step_s: 5\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n" +
+                                   "integrator: {method: cvode}\n"), "kepler_cvode");
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Vector3d r0 = at3(o.r[k], 0), v0 = at3(o.v[k], 0);
+    double worst = 0;
+    for (std::size_t i = 0; i < o.t.size(); ++i) worst = std::max(worst, (at3(o.r[k], i) - kepler(r0, v0, o.t[i])).norm());
+    EXPECT_LT(worst, 1e-3) << k;
+    std::printf("Kepler 1 day, CVODE, satellite %d: max |r - r_analytic| = %.3g m\n", k, worst);
+  }
+}
+
+namespace {
+/// Gravity-only scenario: EIGEN-6S d/o 90 in ITRF, IAU 2006/2000A rotation with EOP (and the
+/// sub-daily terms), no other force, no attitude.
+const char* kFullFieldForces = R"(
+forces:
+  gravity: {model: spherical_harmonics, degree: 90}
+  sun: {enabled: false}
+  moon: {enabled: false}
+  drag: {enabled: false}
+  srp: {enabled: false}
+earth_rotation: {model: iers}
+attitude: {enabled: false}
+)";
+}  // namespace
+
+// Acceptance (issue 14: <= 0.2 mm): the gravity-only full-field orbit (EIGEN-6S d/o 90, IERS
+// rotation) of the orbit stage over 1 day within 20 um, at every 5 s epoch, of an independent
+// integration of the same force model: Gauss-Legendre collocation (an implicit Runge-Kutta
+// method, one-step, no shared code with the orbit integrator), 5 stages (order 10), fixed 5 s
+// steps, stage equations iterated to round-off (tests/dynamics/collocation.hpp). Its own error:
+// 4.3 um against 6 stages at 2.5 s (measured, docs/orbit.md). CVODE at its former defaults was
+// 0.13 mm off and fails this test; the default Adams PECE is 2-5 um off.
+TEST(Orbit, FullFieldGravityOnlyAgainstCollocation) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  GRACELOOP_REQUIRE_DATA("eop/finals2000A.all");
+  const double step = 5.0;
+  auto text = scenario_text("span_days: 1\noutput_step_s: 5\n", kFullFieldForces);
+  Scenario sc = read_scenario(config::Node::from_string(text, "full_field.yaml"));
+  ForceModel f = prepare_models(sc);
+  Output o = run(text, "full_field");
+  const std::array<Eigen::Quaterniond, 2> identity{Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()};
+  test::GaussLegendre::Rhs rhs = [&](double t, const std::vector<double>& y, std::vector<double>& yd) {
+    auto d = f.evaluate(t, PairState::from_array(y.data()), identity);
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < 3; ++i) {
+        yd[6 * k + i] = y[6 * k + 3 + i];
+        yd[6 * k + 3 + i] = d[k].a_total_gcrf_m_s2[i];
+      }
+  };
+  std::vector<double> y(12);
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 3; ++i) {
+      y[6 * k + i] = o.r[k][i];
+      y[6 * k + 3 + i] = o.v[k][i];
+    }
+  test::GaussLegendre gl(5);
+  std::array<double, 2> worst{0, 0};
+  for (std::size_t i = 1; i < o.t.size(); ++i) {
+    ASSERT_DOUBLE_EQ(o.t[i] - o.t[i - 1], step);
+    gl.step(rhs, o.t[i - 1], step, y);
+    for (int k = 0; k < 2; ++k)
+      worst[k] = std::max(worst[k], (at3(o.r[k], i) - Eigen::Vector3d(y[6 * k], y[6 * k + 1], y[6 * k + 2])).norm());
+  }
+  for (int k = 0; k < 2; ++k) {
+    std::printf("full field 1 day, satellite %d: max |r - r_collocation| over the 5 s epochs = %.3g m (%.2f iterations/step)\n", k,
+                worst[k], static_cast<double>(gl.iterations()) / static_cast<double>(o.t.size() - 1));
+    EXPECT_LT(worst[k], 2e-5) << k;
   }
 }
 
@@ -177,6 +255,59 @@ TEST(Orbit, ItrfPositionsMatchIndependentRotationWithSubdailyEop) {
                 k, worst[k], worst_daily_only[k]);
     EXPECT_LT(worst[k], 1e-3) << k;
     EXPECT_GT(worst_daily_only[k], 1e-2) << k;
+  }
+}
+
+// Guards the fixed-step Adams PECE itself (dynamics::Integrator, method adams): on a harmonic
+// oscillator at a LEO's rate and size (omega 1.1e-3 rad/s, 6.8e6 m; exact solution cos/sin)
+// the solution at every second over a day - step points, the dense output between them and
+// the start-up steps - is within 2e-6 m, and within round-off (1e-9 relative) for y' = a
+// polynomial of degree k - 1 that the method integrates exactly (also between steps).
+TEST(Integrator, AdamsOscillatorAndDenseOutput) {
+  const double w = 1.1e-3, a = 6.8e6;
+  IntegratorSettings s;  // defaults: adams, h 5 s, k 12
+  Integrator osc(2, [w](double, const double* y, double* d) { d[0] = y[1]; d[1] = -w * w * y[0]; }, s, 0.0, {a, 0.0});
+  double worst = 0;
+  for (int t = 1; t <= 86400; ++t) {
+    ASSERT_TRUE(osc.advance_to(t).ok());
+    worst = std::max(worst, std::abs(osc.state()[0] - a * std::cos(w * t)));
+  }
+  std::printf("Adams PECE, oscillator over 1 day at 1 s: max error %.3g m (%ld steps, %ld evaluations)\n", worst,
+              osc.stats().steps, osc.stats().rhs_evaluations);
+  EXPECT_LT(worst, 2e-6);
+  // y' = 1 + t + ... + t^11 (scaled to t/100): exact for the order-12 predictor and corrector.
+  auto p = [](double t) {
+    double u = t / 100, sum = 0, pw = 1;
+    for (int m = 0; m < 12; ++m, pw *= u) sum += pw;
+    return sum;
+  };
+  auto integral = [](double t) {
+    double u = t / 100, sum = 0, pw = u;
+    for (int m = 0; m < 12; ++m, pw *= u) sum += 100 * pw / (m + 1);
+    return sum;
+  };
+  Integrator poly(1, [&](double t, const double*, double* d) { d[0] = p(t); }, s, 0.0, {0.0});
+  for (double t : {0.7, 3.0, 5.0, 23.4, 55.0, 56.1, 61.0, 97.5, 150.0}) {
+    ASSERT_TRUE(poly.advance_to(t).ok());
+    EXPECT_NEAR(poly.state()[0], integral(t), 1e-9 * std::abs(integral(t))) << t;
+  }
+}
+
+// Guards the restart (checkpoints): after restart(t, y) the method starts afresh, so the same
+// calls from the same state give bitwise the same results (what resume relies on).
+TEST(Integrator, AdamsRestartIsAFreshStart) {
+  const double w = 1.1e-3;
+  auto rhs = [w](double, const double* y, double* d) { d[0] = y[1]; d[1] = -w * w * y[0]; };
+  IntegratorSettings s;
+  Integrator a(2, rhs, s, 0.0, {1.0, 0.0});
+  a.advance_to(3600.0);
+  std::vector<double> y = a.state();
+  a.restart(3600.0, y);
+  Integrator b(2, rhs, s, 3600.0, y);
+  for (double t = 3601.0; t < 7200.0; t += 7.0) {
+    a.advance_to(t);
+    b.advance_to(t);
+    EXPECT_EQ(a.state(), b.state()) << t;
   }
 }
 
@@ -433,3 +564,4 @@ TEST(Environment, EclipseModels) {
   EXPECT_LT(nu, 0.8);
   EXPECT_EQ(sunlight_fraction(EclipseModel::none, behind, sun), 1.0);
 }
+
