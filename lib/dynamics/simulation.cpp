@@ -234,7 +234,7 @@ class Loop {
       std::vector<double> y_prev = integ.state();
       IntegratorStatus st = integ.advance_to(t + period_);
       if (!st.ok())
-        throw Error("orbit " + sc_.name + ": CVODE failed at t = " + std::to_string(integ.time()) + " s: " + st.message);
+        throw Error("orbit " + sc_.name + ": the orbit integrator failed at t = " + std::to_string(integ.time()) + " s: " + st.message);
       if (sc_.attitude.enabled) {
         auto t0 = Clock::now();
         step_attitude(k, t, PairState::from_array(y_prev.data()), PairState::from_array(integ.state().data()), control);

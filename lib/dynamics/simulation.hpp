@@ -1,8 +1,9 @@
 // The orbit and attitude simulation of the pair over a scenario's span.
 //
 // Scheme (docs/orbit.md explains it and its error): the 12 translational states are
-// integrated continuously by CVODE Adams; the loop walks the controller ticks (default 1 Hz),
-// asking CVODE for its interpolated solution at every tick (CV_NORMAL, no restart). Between
+// integrated continuously by the orbit integrator (fixed-step Adams PECE, or CVODE); the loop
+// walks the controller ticks (default 1 Hz), asking it for its dense output at every tick
+// (no restart). Between
 // two ticks each satellite's attitude (quaternion, rate, wheel momentum) is integrated with
 // RK4 under the zero-order-held control torque and the disturbance torques, with both
 // satellites' positions and velocities from a cubic Hermite interpolation between the ticks.
@@ -10,9 +11,10 @@
 // with each satellite's pointing error at the last tick. Output rows at every output step.
 //
 // Checkpoints: every checkpoint interval of simulated time the integrator is restarted
-// (CVodeReInit) from its state there, in every run; a checkpoint file holds that state, the
-// attitude and controller states and the number of rows written. A run resumed from it
-// starts CVODE fresh at the same state, so it repeats the unbroken run's arithmetic exactly.
+// (Integrator::restart) from its state there, in every run; a checkpoint file holds that
+// state, the attitude and controller states and the number of rows written. A run resumed
+// from it starts the integrator fresh at the same state, so it repeats the unbroken run's
+// arithmetic exactly.
 #pragma once
 
 #include <filesystem>

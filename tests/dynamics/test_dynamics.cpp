@@ -1,4 +1,4 @@
-// Tests of the orbit stage: the whole simulation path (scenario text -> models -> CVODE ->
+// Tests of the orbit stage: the whole simulation path (scenario text -> models -> orbit integrator ->
 // HDF5 file) against analytic references (Kepler orbit, Jacobi integral of a rotating static
 // field, J2 secular nodal rate, free rigid body), the attitude control under disturbance
 // torques, the checks of bad scenario files, resume = unbroken run, and the helpers (Sun and
@@ -115,7 +115,7 @@ Eigen::Vector3d kepler(const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, dou
 
 // Acceptance (issue 14: <= 0.1 mm): point-mass Earth, no other force, 1 day at the default
 // settings within 10 um of the analytic Kepler orbit at every 5 s output epoch (both
-// satellites). Measured 0.5 um with the fixed-step Adams PECE (h 5 s, k 12); CVODE at its
+// satellites). Measured 1 um with the fixed-step Adams PECE (h 5 s, k 12); CVODE at its
 // former defaults (rtol 1e-14) gave 0.13 mm and fails this test.
 TEST(Orbit, KeplerOneDayWithinTenMicrometres) {
   Output o = run(scenario_text("span_days: 1\noutput_step_s: 5\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n"), "kepler");
