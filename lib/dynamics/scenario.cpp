@@ -209,16 +209,28 @@ Scenario read_scenario(const config::Node& root) {
   sc.rotation.model = rot.get<std::string>("model", "iers", "", "iers (IAU 2006/2000A with EOP) or uniform (R3(theta0 + omega t), for tests)",
                                            config::one_of({"iers", "uniform"}));
   sc.rotation.eop_file = rot.get<std::string>("eop_file", "eop/finals2000A.all", "", "IERS finals2000A file (data directory relative)");
+  sc.rotation.subdaily_eop = rot.get<bool>("subdaily_eop", true, "",
+                                           "add the sub-daily EOP terms to the daily series: ocean tides (Ray et al. 1994 "
+                                           "orthoweights, IERS ORTHO_EOP) and libration (IERS Conventions 2010 Tables 5.1a/b); "
+                                           "model iers only");
   sc.rotation.omega_rad_s = rot.get<double>("omega_rad_s", frames::earth_rotation_rate_rad_s, "rad/s", "rate of the uniform model");
   sc.rotation.theta0_rad = rot.get<double>("theta0_rad", 0.0, "rad", "angle of the uniform model at the epoch");
   rot.finish();
 
-  auto in = root.child_or_empty("integrator", "CVODE Adams settings");
-  sc.integrator.relative_tolerance = in.get<double>("relative_tolerance", 1e-14, "1", "CVODE rtol", config::positive);
-  double atol_r = in.get<double>("absolute_position_m", 1e-8, "m", "CVODE atol of positions", config::positive);
-  double atol_v = in.get<double>("absolute_velocity_m_s", 1e-11, "m/s", "CVODE atol of velocities", config::positive);
-  sc.integrator.max_order = in.get<int>("max_order", 12, "1", "Adams maximum order (1..12)", config::positive_int);
-  sc.integrator.max_step_s = in.get<double>("max_step_s", 0.0, "s", "maximum internal step (0: no limit)", config::non_negative);
+  auto in = root.child_or_empty("integrator", "orbit integrator settings (docs/orbit.md)");
+  sc.integrator.method = in.get<std::string>("method", "adams", "",
+                                             "adams (fixed-step Adams-Bashforth-Moulton PECE) or cvode (SUNDIALS CVODE, variable step and order)",
+                                             config::one_of({"adams", "cvode"}));
+  sc.integrator.step_s = in.get<double>("step_s", 5.0, "s", "adams: fixed step", config::positive);
+  sc.integrator.order = in.get<int>("order", 12, "1", "adams: back values k (predictor order k, corrector k + 1; 2..16)",
+                                    config::positive_int);
+  if (sc.integrator.order < 2 || sc.integrator.order > 16)
+    in.fail("order", "value " + std::to_string(sc.integrator.order) + " must be in 2..16");
+  sc.integrator.relative_tolerance = in.get<double>("relative_tolerance", 1e-14, "1", "cvode: rtol", config::positive);
+  double atol_r = in.get<double>("absolute_position_m", 1e-8, "m", "cvode: atol of positions", config::positive);
+  double atol_v = in.get<double>("absolute_velocity_m_s", 1e-11, "m/s", "cvode: atol of velocities", config::positive);
+  sc.integrator.max_order = in.get<int>("max_order", 12, "1", "cvode: Adams maximum order (1..12)", config::positive_int);
+  sc.integrator.max_step_s = in.get<double>("max_step_s", 0.0, "s", "cvode: maximum internal step (0: no limit)", config::non_negative);
   in.finish();
   if (sc.integrator.max_order > 12) in.fail("max_order", "value " + std::to_string(sc.integrator.max_order) + " must be <= 12");
   sc.integrator.absolute_tolerance.clear();
@@ -349,7 +361,8 @@ ForceModel prepare_models(const Scenario& sc) {
       throw InputError(sc.epoch_location, "epoch " + time::iso(sc.epoch_utc) + " to " + time::iso(end) +
                                               " is outside the EOP data of " + eop.source().string() + " (MJD " +
                                               std::to_string(eop.first_mjd()) + " to " + std::to_string(eop.last_mjd()) + ")");
-    auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0));
+    auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0),
+                                                               sc.rotation.subdaily_eop);
     rotation = EarthRotationModel::iers(eo, epoch);
   }
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
