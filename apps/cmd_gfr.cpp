@@ -4,7 +4,11 @@
 // scenario's `gfr` section (the gfr stage, registered here too).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
 #include <memory>
 
 #include "command.hpp"
@@ -13,6 +17,7 @@
 #include "core/hash.hpp"
 #include "gfr/recovery.hpp"
 #include "gravity/icgem.hpp"
+#include "io/guard.hpp"
 #include "parallel/blacs.hpp"
 #include "parallel/gram.hpp"
 #include "stages.hpp"
@@ -103,6 +108,11 @@ campaign::StageOutcome gfr_stage(const campaign::StageContext& c) {
   if (!fs::exists(orbit))
     throw InputError({orbit.string()}, "the gfr stage needs the orbit stage's output (run the orbit stage first)");
   const bool with_noise = fs::exists(noise);
+  const bool noise_stage = std::find(c.campaign_stages.begin(), c.campaign_stages.end(), "noise") != c.campaign_stages.end();
+  if (!with_noise && noise_stage)
+    throw InputError({noise.string()}, "the gfr stage needs the noise stage's output (the campaign lists the noise stage: run it first)");
+  if (!with_noise && c.comm.rank() == 0)
+    spdlog::warn("gfr {}: noise-free recovery (the campaign has no noise stage)", c.scenario.name);
   const GfrJob job = gfr_job(gfr_section(c),
                              app::input_identity(with_noise ? std::vector<fs::path>{orbit, noise} : std::vector<fs::path>{orbit}));
   if (io::is_complete_output(out, sha256_hex(job.resolved))) return {out, true};
@@ -115,7 +125,41 @@ const int schema = (config::register_schema({"scenario.gfr", "The gfr section of
                                              [](const config::Node& n) { gfr::Settings::read(n); }}),
                     0);
 
-app::StageRegistration stage("gfr", gfr_stage, [](const campaign::StageContext& c) { gfr_job(gfr_section(c), ""); });
+/// The max_degree of an ICGEM file's header (0 when the header does not say): enough for the
+/// up-front check; the stage reads and checks the whole file.
+int icgem_header_degree(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+    std::istringstream words(line);
+    std::string key;
+    int degree = 0;
+    words >> key;
+    if (key == "end_of_head") break;
+    if (key == "max_degree" && words >> degree) return degree;
+  }
+  return 0;
+}
+
+/// The up-front check of the gfr stage: its keys, its sampling against the orbit's, and its
+/// degree against the reference field's (before lut, orbit and noise run).
+void gfr_check(const campaign::StageContext& c) {
+  const config::Node section = gfr_section(c);
+  const GfrJob job = gfr_job(section, "");
+  const double orbit_step_s = c.config.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
+  if (std::abs(job.settings.sampling_s - orbit_step_s) > 1e-9 * orbit_step_s)
+    throw InputError(job.settings.sampling_at, "sampling " + std::to_string(job.settings.sampling_s) +
+                                                   " s differs from the scenario's output_step_s " + std::to_string(orbit_step_s) + " s");
+  fs::path ref(job.settings.reference_field);
+  const fs::path ref_path = ref.is_absolute() ? ref : default_data_dir().file(job.settings.reference_field);
+  const int degree = icgem_header_degree(ref_path);
+  if (degree > 0 && job.settings.max_degree > degree)
+    throw InputError(job.settings.max_degree_at, "max_degree " + std::to_string(job.settings.max_degree) +
+                                                     " is above the reference field's degree " + std::to_string(degree) + " (" +
+                                                     ref_path.string() + ")");
+}
+
+app::StageRegistration stage("gfr", gfr_stage, gfr_check);
 
 struct Options {
   std::string settings, orbit, noise, output;
@@ -130,7 +174,14 @@ app::Registration reg("gfr", "Gravity field recovery from the orbit and noise fi
   cmd.add_option("-o,--output", o->output, "output file (HDF5)")->required();
   return [o](const parallel::Comm& world) {
     GfrJob job;
-    parallel::collective(world, [&] { job = gfr_job(config::Node::load_file(o->settings), ""); });
+    parallel::collective(world, [&] {
+      io::check_output_file(o->output, "-o");
+      job = gfr_job(config::Node::load_file(o->settings), "");
+    });
+    io::Lock lock;
+    parallel::collective(world, [&] {
+      if (world.rank() == 0) lock = io::Lock(o->output + ".lock", "graceloop gfr -o " + o->output);
+    });
     std::string problem = run_gfr(job, o->orbit, o->noise, o->output, world);
     if (problem.empty()) return 0;
     if (world.rank() == 0) spdlog::error("gfr: {}", problem);

@@ -14,6 +14,7 @@
 #include "core/hash.hpp"
 #include "stages.hpp"
 #include "core/config.hpp"
+#include "io/guard.hpp"
 #include "io/hdf5.hpp"
 #include "sensors/lri.hpp"
 #include "sensors/noise.hpp"
@@ -82,6 +83,7 @@ void print_table(const SgrsBudget& budget, const OrbitConditions& oc, const Actu
 }
 
 int run_budget(const BudgetOptions& o, const parallel::Comm& world) {
+  io::check_output_file(o.output, "-o");
   const config::Node node = config::Node::load_file(o.instrument);
   const SgrsBudget budget = read_sgrs(node);
   node.finish();
@@ -222,6 +224,11 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
                    {StreamKey{s.seed, s.scenario, "pair", "lri", "range"}}});
 
   const auto t0 = std::chrono::steady_clock::now();
+  parallel::collective(world, [&] {
+    const double columns = 3.0 * static_cast<double>(s.satellites.size()) + 1.0;
+    io::require_free_space(output, static_cast<double>(n) * columns * 8.0,
+                           "the noise series (" + std::to_string(n) + " samples x " + std::to_string(int(columns)) + " columns)");
+  });
   io::Writer w(output, io::make_provenance("noise-series", job.resolved), world);
   const std::vector<double> f_axis = log_axis(1e-5, 0.5 / s.sampling_s, 300);
   w.write("/targets/frequency_hz", f_axis, "Hz", "frequency axis of the target ASDs");
@@ -235,6 +242,11 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
   w.attribute("/", "sampling_s", s.sampling_s);
   w.attribute("/", "samples", static_cast<double>(n));
   w.attribute("/", "scenario", s.scenario);
+  if (s.orbit) {  // the orbit the series belongs to: gfr refuses it with another orbit
+    const io::Reader orbit(*s.orbit);
+    w.attribute("/", "orbit_config_sha256", orbit.attribute("/", "config_sha256"));
+    if (orbit.has_attribute("/time", "epoch_utc")) w.attribute("/", "orbit_epoch_utc", orbit.attribute("/time", "epoch_utc"));
+  }
   w.attribute("/", "wall_time_s", app::seconds_since(t0));
   w.commit();
   if (world.rank() == 0)
@@ -243,6 +255,7 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
 }
 
 int run_series(const SeriesOptions& o, const parallel::Comm& world) {
+  io::check_output_file(o.output, "-o");
   write_noise(noise_job(config::Node::load_file(o.settings), ""), o.output, world);
   return 0;
 }
@@ -253,9 +266,10 @@ config::Node noise_section(const campaign::StageContext& c, const std::filesyste
   YAML::Node derived;
   derived["scenario"] = c.scenario.name;
   // One sample per orbit epoch, both ends of the span included.
-  const double step_s = c.config.yaml()["output_step_s"] ? c.config.yaml()["output_step_s"].as<double>() : 5.0;
+  const double step_s = c.config.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
   derived["sampling_s"] = step_s;
-  if (c.config.yaml()["span_days"]) derived["duration_s"] = c.config.yaml()["span_days"].as<double>() * 86400.0 + step_s;
+  if (c.config.has("span_days"))
+    derived["duration_s"] = c.config.get<double>("span_days", 30.0, "d", "simulated span", config::positive) * 86400.0 + step_s;
   if (std::filesystem::exists(orbit)) derived["orbit"] = std::filesystem::absolute(orbit).string();
   return app::section_with(c, "noise", derived);
 }

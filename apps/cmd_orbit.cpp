@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "core/hash.hpp"
+#include "io/guard.hpp"
 #include "io/hdf5.hpp"
 #include "stages.hpp"
 #include "core/config.hpp"
@@ -109,6 +110,7 @@ app::Registration reg("orbit", "Orbit and attitude simulation of the satellite p
     std::vector<dynamics::Scenario> scenarios;
     parallel::collective(world, [&] {
       for (const auto& f : *files) scenarios.push_back(dynamics::read_scenario(f));
+      for (const auto& sc : scenarios) io::check_output_file(output_for(*out, sc, scenarios.size()), "-o");
     });
     int status = 0;
     parallel::collective(world, [&] {
@@ -118,6 +120,7 @@ app::Registration reg("orbit", "Orbit and attitude simulation of the satellite p
         dynamics::RunOptions opt;
         opt.output = output_for(*out, sc, scenarios.size());
         if (opt.output.has_parent_path()) std::filesystem::create_directories(opt.output.parent_path());
+        const io::Lock lock(opt.output.string() + ".lock", "graceloop orbit -o " + opt.output.string());
         opt.resume = *resume;
         if (*stop_after_h >= 0) opt.stop_after_s = *stop_after_h * 3600.0;
         dynamics::ForceModel forces = dynamics::prepare_models(sc);

@@ -34,7 +34,8 @@ app::Registration reg("run", "Run a campaign (jobs/*.yaml): lut, orbit, noise, g
   cmd.add_option("job", o->job, "Campaign file (jobs/*.yaml)")->required();
   cmd.add_option("-o,--output", o->output, "Run directory (one folder per scenario inside)")->required();
   cmd.add_option("--stages", o->stages, "Only these stages, comma-separated (default: the campaign's)");
-  cmd.add_option("--scenario-index", o->scenario_index, "Only the scenario with this 0-based index (Slurm arrays)");
+  cmd.add_option("--scenario-index", o->scenario_index, "Only the scenario with this 0-based index (Slurm arrays)")
+      ->check(CLI::NonNegativeNumber);
   return [o](const parallel::Comm& world) {
     campaign::Campaign c;
     parallel::collective(world, [&] { c = campaign::read_campaign(o->job); });

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "command.hpp"
+#include "io/guard.hpp"
 #include "io/hdf5.hpp"
 #include "spectra/lpsd.hpp"
 #include "spectra/welch.hpp"
@@ -19,6 +20,10 @@ struct Options {
   spectra::LpsdOptions lpsd;
 };
 
+/// Most LPSD frequencies (each costs a pass over the series): 1e5, far above a log axis's
+/// needs (docs/faults.md).
+constexpr long max_frequencies = 100000;
+
 double sampling_interval(const io::Reader& r, const std::string& name, double dt_option) {
   if (dt_option > 0) return dt_option;
   if (r.has_attribute(name, "sampling_s")) return r.attribute_number(name, "sampling_s");
@@ -32,7 +37,12 @@ int run(const Options& o, const parallel::Comm& world) {
     throw InputError({"command line", 0, "input"}, "expected FILE:/dataset, got '" + o.input + "'");
   const std::string file = o.input.substr(0, colon), name = o.input.substr(colon + 1);
   if (world.rank() != 0) return 0;
+  io::check_output_file(o.output, "-o");
+  if (o.method == "lpsd" && o.lpsd.frequencies > max_frequencies)
+    throw InputError({"command line", 0, "--frequencies"}, std::to_string(o.lpsd.frequencies) + " frequencies; at most " +
+                                                               std::to_string(max_frequencies) + " are accepted (docs/faults.md)");
   const io::Reader r(file);
+  if (r.has_attribute("/", "complete")) r.require_complete();  // a graceloop output must be finished
   if (!r.has(name)) throw InputError({file, 0, name}, "no dataset " + name + " in the file");
   const io::Dataset d = r.read(name);
   const double dt = sampling_interval(r, name, o.dt);

@@ -61,8 +61,10 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = world.rank() == 0 ? cli.exit(e) : (e.get_exit_code());
-    return rc;
+    // --help and --version end with 0; every command-line error with 1 (README), whatever
+    // CLI11's own code for the kind of error.
+    const int rc = world.rank() == 0 ? cli.exit(e) : e.get_exit_code();
+    return rc == 0 ? 0 : 1;
   }
   setup_logging(log_level, world.rank(), world.size());
   set_default_data_dir(DataDir::resolve(data_dir.empty() ? std::nullopt : std::optional<std::string>(data_dir)));

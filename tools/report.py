@@ -136,10 +136,11 @@ def load_lut(path):
 
 def load_orbit(path):
     with h5py.File(path, "r") as f:
-        out = {"t_s": f["/time/t_tt_s"][:], "sat": {}}
+        out = {"t_s": finite(f, "/time/t_tt_s"), "sat": {}}
         for s in ("A", "B"):
             d = f"/diagnostics/{s}"
-            area = f[f"/satellites/{s}/cross_section_area_m2"][:]
+            area = finite(f, f"/satellites/{s}/cross_section_area_m2")
+            finite(f, f"/satellites/{s}/r_gcrf_m")
             mean = f[d + "/mean_cross_section_area_m2"]
             out["sat"][s] = {"max_height_m": f[d + "/max_height_m"][:], "max_height_t_s": f[d + "/max_height_t_s"][:],
                              **mean_height_per_revolution(f, s, out["t_s"]),
@@ -224,11 +225,20 @@ def load_noise(path):
     return out
 
 
+def finite(f, name):
+    """The dataset's values; a ValueError naming it and the first bad index when one is NaN or infinite."""
+    v = f[name][:]
+    bad = np.flatnonzero(~np.isfinite(np.asarray(v, dtype=float)))
+    if bad.size:
+        raise ValueError(f"dataset {name} has a non-finite value at index {int(bad[0])}")
+    return v
+
+
 def load_gfr(path):
     with h5py.File(path, "r") as f:
-        return {"degree": f["/degree_rms/degree"][:].astype(int), "rms_m": f["/degree_rms/geoid_height_m"][:],
+        return {"degree": f["/degree_rms/degree"][:].astype(int), "rms_m": finite(f, "/degree_rms/geoid_height_m"),
                 "min_degree": int(f.attrs["min_degree"]), "max_degree": int(f.attrs["max_degree"]),
-                "sigma0": [float(v) for v in np.atleast_1d(f["/sigma0"][:])],
+                "sigma0": [float(v) for v in np.atleast_1d(finite(f, "/sigma0"))],
                 "model": text(f.attrs.get("functional_model", ""))}
 
 
@@ -277,6 +287,7 @@ def load_scenario(run_dir, name):
             sc["data"][stage] = LOADERS[stage](path)
         except (OSError, KeyError, ValueError, IndexError) as e:  # a partial or foreign file: skip it
             sc["problems"].append(f"{rel}: unreadable ({e})")
+            sc["unreadable"] = sc.get("unreadable", []) + [f"{rel}: {e}"]
             sc["provenance"].pop(stage, None)
     orbit = sc["data"].get("orbit")
     if shape is None and orbit and yaml is not None:
@@ -760,7 +771,12 @@ def main(argv=None):
     w.text("index.html", html_page(title, campaign, a.run_dir, rows, scenarios, std, w, generated))
     print(f"report: {len(w.figures)} figures, {len(rows)} scenarios -> {os.path.join(a.output, 'index.html')}"
           + (f" ({len(summary['missing_files'])} files missing)" if summary["missing_files"] else ""))
-    return 0
+    # A stage file that is there but cannot be read (truncated, not complete, non-finite values)
+    # is an error: the report names it, and the exit code says the run is not sound.
+    unreadable = [m for sc in scenarios for m in sc.get("unreadable", [])]
+    for m in unreadable:
+        print(f"report: error: {os.path.join(a.run_dir, m)}", file=sys.stderr)
+    return 1 if unreadable else 0
 
 
 if __name__ == "__main__":

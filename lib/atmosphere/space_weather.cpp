@@ -69,6 +69,11 @@ SpaceWeatherDay parse_row(const std::string& line, const InputLocation& where, S
   r.f107_obs_ctr81_sfu = field(line, 118, 124, "F10.7 observed Ctr81", where);
   for (double a : r.ap_3h)
     if (a < 0 || a > 400) throw InputError(where, "3-hour ap " + std::to_string(a) + " outside 0..400");
+  if (r.ap_daily < 0 || r.ap_daily > 400) throw InputError(where, "daily Ap " + std::to_string(r.ap_daily) + " outside 0..400");
+  // F10.7: the quietest Sun gives about 63 sfu, the largest daily values on record are below
+  // 500 sfu; 0..1000 rejects a corrupted value without judging the Sun.
+  for (double f : {r.f107_adj_sfu, r.f107_adj_ctr81_sfu, r.f107_obs_sfu, r.f107_obs_ctr81_sfu})
+    if (!(f >= 0 && f <= 1000)) throw InputError(where, "F10.7 " + std::to_string(f) + " sfu outside 0..1000");
   r.source = source;
   r.line = where.line;
   return r;

@@ -51,6 +51,12 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
   for (const auto& st : c.stages)
     if (std::find(all_stages.begin(), all_stages.end(), st) == all_stages.end())
       n.fail("stages", "unknown stage '" + st + "' (stages: lut, orbit, noise, gfr, report)");
+  for (std::size_t i = 1; i < c.stages.size(); ++i) {
+    auto pos = [](const std::string& st) { return std::find(all_stages.begin(), all_stages.end(), st) - all_stages.begin(); };
+    if (pos(c.stages[i]) <= pos(c.stages[i - 1]))
+      n.fail("stages", "'" + c.stages[i] + "' after '" + c.stages[i - 1] +
+                           "': list each stage once, in pipeline order (lut, orbit, noise, gfr, report)");
+  }
   if (!n.documenting() && n.has("overrides")) {
     c.overrides = n.yaml()["overrides"];
     if (!c.overrides.IsMap()) n.fail("overrides", "expected a mapping merged into every scenario");
@@ -68,7 +74,12 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
   c.slurm.report = read_resources(s.child_or_empty("report", "the final report job"), "00:30:00", "2G", 1);
   s.finish();
   n.finish();
-  c.resolved_yaml = n.resolved_yaml();
+  // The provenance records the overrides as given (the reader above only declares the key).
+  YAML::Node resolved = YAML::Load(n.resolved_yaml());
+  if (c.overrides && c.overrides.IsMap()) resolved["overrides"] = c.overrides;
+  YAML::Emitter e;
+  e << resolved;
+  c.resolved_yaml = e.c_str();
   return c;
 }
 

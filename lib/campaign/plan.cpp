@@ -8,6 +8,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "io/guard.hpp"
 #include "io/text.hpp"
 
 namespace graceloop::campaign {
@@ -85,7 +86,7 @@ void run_one(const StageFunction& f, const std::string& stage, const Campaign& c
   auto t0 = std::chrono::steady_clock::now();
   if (comm.rank() == 0) spdlog::info("{} {}: started", stage, s.name);
   config::Node node = scenario_config(s, c.overrides);
-  StageOutcome out = f(StageContext{comm, s, node, o.output / s.name});
+  StageOutcome out = f(StageContext{comm, s, node, o.output / s.name, c.stages});
   double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   book.done(stage, dt, out.skipped);
   if (comm.rank() == 0)
@@ -118,13 +119,26 @@ void run(const Campaign& c, const StageTable& table, const RunOptions& o, const 
   for (std::size_t i = 0; i < c.scenarios.size(); ++i)
     if (o.scenario_index < 0 || static_cast<long>(i) == o.scenario_index) all.push_back(i);
 
+  std::vector<io::Lock> locks;  // one per scenario directory, held by rank 0 for the whole run
   parallel::collective(world, [&] {
+    io::check_output_directory(o.output, "-o");
     for (std::size_t i : all) {
       const config::Node node = scenario_config(c.scenarios[i], c.overrides);
-      for (const auto& [stage, check] : table.checks)
-        if (selected(c, o, stage)) check(StageContext{world, c.scenarios[i], node, o.output / c.scenarios[i].name});
+      for (const std::string& stage : all_stages)  // in pipeline order: the scenario's own keys first
+        for (const auto& [name, check] : table.checks)
+          if (name == stage && selected(c, o, stage))
+            check(StageContext{world, c.scenarios[i], node, o.output / c.scenarios[i].name, c.stages});
     }
-    if (world.rank() == 0) write_run_description(c, all, o);
+    if (world.rank() == 0) {
+      // Two runs in one directory would mix their files: each scenario's folder is locked
+      // (scenario folders, not the whole run, so that Slurm's array tasks run side by side).
+      for (std::size_t i : all) {
+        std::filesystem::create_directories(o.output / c.scenarios[i].name);
+        locks.emplace_back(o.output / c.scenarios[i].name / ".lock",
+                           "graceloop run " + c.file.string() + ", scenario " + c.scenarios[i].name);
+      }
+      write_run_description(c, all, o);
+    }
   });
   Assignment a = assign(world.size(), world.rank(), all.size());
   std::map<std::string, int> planned;

@@ -30,6 +30,7 @@ struct StageContext {
   const Scenario& scenario;
   const config::Node& config;
   std::filesystem::path directory;
+  std::vector<std::string> campaign_stages = {};  ///< the campaign's stages (a stage's inputs come from them)
 };
 
 /// What a stage did: its output and whether an identical complete one was already there.

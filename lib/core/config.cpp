@@ -1,9 +1,70 @@
 #include "core/config.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace graceloop::config {
+
+namespace {
+
+/// Reads the parser's events (not the loaded tree, so that aliases are never expanded) and
+/// throws an InputError at the first mapping that has the same key twice: YAML 1.2 requires
+/// keys to be unique, and yaml-cpp would keep both (the first wins on lookup, a merge takes
+/// the last).
+class DuplicateKeys : public YAML::EventHandler {
+ public:
+  explicit DuplicateKeys(std::string file) : file_(std::move(file)) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m, nullptr); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m, nullptr); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string& value) override {
+    node(m, &value);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m, nullptr);
+    frames_.push_back({false, true, {}});
+  }
+  void OnSequenceEnd() override { frames_.pop_back(); }
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    node(m, nullptr);
+    frames_.push_back({true, true, {}});
+  }
+  void OnMapEnd() override { frames_.pop_back(); }
+
+ private:
+  struct Frame {
+    bool map;
+    bool expect_key;
+    std::map<std::string, int> keys;  // key -> 1-based line
+  };
+  void node(const YAML::Mark& m, const std::string* scalar) {
+    if (frames_.empty() || !frames_.back().map) return;
+    Frame& f = frames_.back();
+    if (f.expect_key && scalar) {
+      auto [it, fresh] = f.keys.emplace(*scalar, m.line + 1);
+      if (!fresh)
+        throw InputError({file_, m.line + 1, *scalar}, "duplicate key '" + *scalar + "' (first at line " +
+                                                         std::to_string(it->second) + "): each key may appear once");
+    }
+    f.expect_key = !f.expect_key;
+  }
+  std::string file_;
+  std::vector<Frame> frames_;
+};
+
+void reject_duplicate_keys(const std::string& text, const std::string& name) {
+  std::stringstream in(text);
+  YAML::Parser parser(in);
+  DuplicateKeys handler(name);
+  while (parser.HandleNextDocument(handler)) {
+  }
+}
+
+}  // namespace
 
 std::optional<std::string> positive(const double& v) {
   if (!(v > 0)) return "must be > 0";
@@ -70,6 +131,7 @@ Node Node::from_string(const std::string& text, const std::string& name) {
   } catch (const YAML::ParserException& e) {
     throw InputError({name, e.mark.line + 1}, "YAML syntax error: " + e.msg);
   }
+  reject_duplicate_keys(text, name);
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError({name, root.Mark().line + 1}, "expected a mapping of keys at the top level");
   auto state = std::make_shared<State>();

@@ -77,12 +77,33 @@ void pack(const SatelliteSample& s, double* o) {
   *o++ = s.sunlight_fraction < 1.0 ? 1.0 : 0.0;
 }
 
+namespace {
+/// FNV-1a 64-bit: prime 2^40 + 2^8 + 0xb3 (Fowler, Noll, Vo; IETF draft-eastlake-fnv).
+std::uint64_t fnv1a(std::uint64_t h, const char* p, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(p[i]);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+}  // namespace
+
 RowLog::RowLog(std::filesystem::path path, long keep_rows) : path_(std::move(path)) {
   if (keep_rows >= 0) {
-    GRACELOOP_REQUIRE(std::filesystem::exists(path_), "row log " + path_.string() + " missing for --resume");
+    if (!std::filesystem::exists(path_)) throw InputError({path_.string()}, "--resume: the row log is missing");
     auto bytes = static_cast<std::uintmax_t>(keep_rows) * row_width() * sizeof(double);
-    GRACELOOP_REQUIRE(std::filesystem::file_size(path_) >= bytes, "row log " + path_.string() + " shorter than its checkpoint");
+    if (std::filesystem::file_size(path_) < bytes)
+      throw InputError({path_.string()}, "--resume: the row log is shorter than its checkpoint says");
     std::filesystem::resize_file(path_, bytes);
+    std::ifstream in(path_, std::ios::binary);
+    std::vector<char> buf(1 << 20);
+    for (std::uintmax_t left = bytes; left > 0;) {
+      const auto n = static_cast<std::size_t>(std::min<std::uintmax_t>(left, buf.size()));
+      in.read(buf.data(), static_cast<std::streamsize>(n));
+      GRACELOOP_REQUIRE(in.good(), "reading the row log " + path_.string());
+      fnv_ = fnv1a(fnv_, buf.data(), n);
+      left -= n;
+    }
     out_.open(path_, std::ios::binary | std::ios::app);
     rows_ = keep_rows;
   } else {
@@ -93,13 +114,15 @@ RowLog::RowLog(std::filesystem::path path, long keep_rows) : path_(std::move(pat
 
 void RowLog::append(const std::vector<double>& row) {
   GRACELOOP_REQUIRE(static_cast<int>(row.size()) == row_width(), "row width");
-  out_.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(double)));
+  const char* bytes = reinterpret_cast<const char*>(row.data());
+  out_.write(bytes, static_cast<std::streamsize>(row.size() * sizeof(double)));
+  fnv_ = fnv1a(fnv_, bytes, row.size() * sizeof(double));
   ++rows_;
 }
 
 void RowLog::flush() {
   out_.flush();
-  GRACELOOP_REQUIRE(out_.good(), "writing the row log " + path_.string() + " failed");
+  if (!out_.good()) throw Error("writing the row log " + path_.string() + " failed (disk full?)");
 }
 
 namespace {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -54,6 +55,9 @@ class RowLog {
   RowLog(std::filesystem::path path, long keep_rows);
   void append(const std::vector<double>& row);
   long rows() const { return rows_; }
+  /// FNV-1a (64 bit; Fowler, Noll, Vo) of the rows so far, kept in the checkpoint and checked
+  /// on resume so that an edited or damaged log is refused.
+  std::uint64_t checksum() const { return fnv_; }
   void flush();
   const std::filesystem::path& path() const { return path_; }
 
@@ -61,6 +65,7 @@ class RowLog {
   std::filesystem::path path_;
   std::ofstream out_;
   long rows_ = 0;
+  std::uint64_t fnv_ = 0xcbf29ce484222325ULL;  // FNV-1a 64-bit offset basis
 };
 
 /// What the file records about the run besides the series.

@@ -8,6 +8,8 @@
 #include "atmosphere/nrlmsise00.hpp"
 #include "atmosphere/space_weather.hpp"
 #include "core/datadir.hpp"
+#include "core/error.hpp"
+#include "time/leap_seconds.hpp"
 #include "geometry/lut.hpp"
 #include "geometry/shape.hpp"
 #include "gravity/field.hpp"
@@ -65,6 +67,22 @@ std::filesystem::path relative_to(const config::Node& n, const std::string& f) {
   return std::filesystem::path(n.file()).parent_path() / p;
 }
 
+/// Refuses an initial state that is not a satellite in a bound low orbit: the distance from
+/// the geocentre between 100 km above the equatorial radius and 100 000 km, and negative
+/// two-body energy v^2/2 - GM/r (GM of EGM2008); NaN and infinity fail too.
+void check_initial_state(const config::Node& n, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& v_gcrf_m_s) {
+  constexpr double gm_m3_s2 = 3.986004415e14, radius_m = 6378137.0;
+  const double r = r_gcrf_m.norm(), v = v_gcrf_m_s.norm();
+  if (!(r >= radius_m + 100e3 && r <= 1e8))
+    n.fail("r_gcrf_m", "|r| = " + std::to_string(r) + " m, expected a distance between " + std::to_string(radius_m + 100e3) +
+                           " m (100 km altitude) and 1e8 m");
+  const double energy = 0.5 * v * v - gm_m3_s2 / r;
+  if (!(energy < 0))
+    n.fail("v_gcrf_m_s", "|v| = " + std::to_string(v) + " m/s at |r| = " + std::to_string(r) +
+                             " m is not a bound orbit (v^2/2 - GM/r = " + std::to_string(energy) +
+                             " J/kg, expected < 0; escape speed " + std::to_string(std::sqrt(2 * gm_m3_s2 / r)) + " m/s)");
+}
+
 SatelliteConfig read_satellite(const config::Node& n, const std::string& name, const config::Node& attitude_node) {
   SatelliteConfig s;
   s.name = name;
@@ -109,10 +127,12 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
   }
   s.r0_gcrf_m = vector3(n, "r_gcrf_m", "m", "initial position in GCRF (the paper's table)");
   s.v0_gcrf_m_s = vector3(n, "v_gcrf_m_s", "m/s", "initial velocity in GCRF");
+  if (!n.documenting()) check_initial_state(n, s.r0_gcrf_m, s.v0_gcrf_m_s);
   n.finish();
   s.pid = attitude::read_pid_settings(attitude_node, s.body.inertia_kg_m2);
   return s;
 }
+
 
 void read_forces(const config::Node& f, Scenario& sc) {
   auto g = f.child_or_empty("gravity", "Earth's gravity field");
@@ -170,7 +190,11 @@ Scenario read_scenario(const config::Node& root) {
   std::string epoch = root.get<std::string>("epoch_utc", "2008-01-08T00:00:00", "", "start epoch (UTC, ISO 8601)");
   sc.epoch_utc = root.documenting() ? time::TimeUTC() : time::parse_utc(epoch, sc.file.string() + ": epoch_utc");
   sc.span_location = root.location("span_days");
-  sc.span_s = root.get<double>("span_days", 30.0, "d", "simulated span", config::positive) * time::seconds_per_day;
+  sc.span_s = root.get<double>("span_days", 30.0, "d", "simulated span (at most 3660 d)",
+                               [](const double& v) -> std::optional<std::string> {
+                                 if (!(v > 0 && v <= 3660)) return "must be within 0..3660 d (ten years)";
+                                 return std::nullopt;
+                               }) * time::seconds_per_day;
   sc.output_step_s = root.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
 
   auto att = root.child_or_empty("attitude", "attitude dynamics and LoS control");
@@ -202,6 +226,8 @@ Scenario read_scenario(const config::Node& root) {
   sc.rotation.model = rot.get<std::string>("model", "iers", "", "iers (IAU 2006/2000A with EOP) or uniform (R3(theta0 + omega t), for tests)",
                                            config::one_of({"iers", "uniform"}));
   sc.rotation.eop_file = rot.get<std::string>("eop_file", "eop/finals2000A.all", "", "IERS finals2000A file (data directory relative)");
+  sc.rotation.leap_second_file = rot.get<std::string>("leap_second_file", "eop/tai-utc.dat", "",
+                                                      "USNO tai-utc.dat (data directory relative): TAI-UTC over the span must equal ERFA's");
   sc.rotation.omega_rad_s = rot.get<double>("omega_rad_s", frames::earth_rotation_rate_rad_s, "rad/s", "rate of the uniform model");
   sc.rotation.theta0_rad = rot.get<double>("theta0_rad", 0.0, "rad", "angle of the uniform model at the epoch");
   rot.finish();
@@ -315,6 +341,19 @@ std::optional<DensityModel> make_density(const Scenario& sc, const Epoch& epoch)
   return nrlmsise(sc, epoch);
 }
 
+/// TAI-UTC of the leap-second file at both ends of the span must equal ERFA's built-in table
+/// (which the time scales use): a library older than the file would put UTC a second off.
+void check_leap_seconds(const std::filesystem::path& file, const time::TimeUTC& start, const time::TimeUTC& end) {
+  const auto table = time::read_tai_utc(file);
+  for (const time::TimeUTC& t : {start, end}) {
+    const double from_file = time::tai_minus_utc_s(table, t.mjd() + 2400000.5), from_erfa = time::tai_minus_utc_s(t);
+    if (std::abs(from_file - from_erfa) > 1e-6)
+      throw InputError({file.string()}, "TAI-UTC at " + time::iso(t) + " is " + std::to_string(from_file) +
+                                            " s in this file but " + std::to_string(from_erfa) +
+                                            " s in ERFA's built-in table (update liberfa, or the file)");
+  }
+}
+
 }  // namespace
 
 ForceModel prepare_models(const Scenario& sc) {
@@ -327,6 +366,7 @@ ForceModel prepare_models(const Scenario& sc) {
       throw InputError(sc.epoch_location, "epoch " + time::iso(sc.epoch_utc) + " to " + time::iso(end) +
                                               " is outside the EOP data of " + eop.source().string() + " (MJD " +
                                               std::to_string(eop.first_mjd()) + " to " + std::to_string(eop.last_mjd()) + ")");
+    check_leap_seconds(data_file(sc.rotation.leap_second_file), sc.epoch_utc, end);
     auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0));
     rotation = EarthRotationModel::iers(eo, epoch);
   }

@@ -52,6 +52,7 @@ struct DensityConfig {
 struct RotationConfig {
   std::string model = "iers";                 ///< iers | uniform
   std::string eop_file = "eop/finals2000A.all";
+  std::string leap_second_file = "eop/tai-utc.dat";  ///< USNO tai-utc.dat, checked against ERFA over the span
   double omega_rad_s = frames::earth_rotation_rate_rad_s;  ///< uniform model rate [rad/s]
   double theta0_rad = 0;                      ///< uniform model angle at the epoch [rad]
 };

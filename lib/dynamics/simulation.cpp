@@ -11,9 +11,12 @@
 #include "attitude/pointing.hpp"
 #include "attitude/rigid_body.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
+#include "graceloop_version.hpp"
 #include "core/log.hpp"
 #include "dynamics/output.hpp"
 #include "ephemeris/sun_moon.hpp"
+#include "io/guard.hpp"
 #include "io/provenance.hpp"
 
 namespace graceloop::dynamics {
@@ -35,10 +38,29 @@ struct Checkpoint {
   std::array<attitude::PidState, 2> pid;
   IntegratorStats stats;  // accumulated before this restart
   std::array<long, 2> unloadings{0, 0};
+  std::uint64_t rows_checksum = 0;  // FNV-1a of the row log's first `rows` rows
+  std::string writer;               // the program that wrote it (version, commit)
 };
 
-constexpr char kMagic[8] = {'G', 'L', 'O', 'R', 'B', 'C', 'K', '2'};
+constexpr char kMagic[8] = {'G', 'L', 'O', 'R', 'B', 'C', 'K', '3'};
+constexpr std::size_t kWriterBytes = 96;  // "graceloop VERSION commit COMMIT", space-padded
 
+/// The identity of this program as a checkpoint records it.
+std::string writer_identity() {
+  std::string w = std::string("graceloop ") + build::version + " commit " + build::git_commit;
+  w.resize(kWriterBytes, ' ');
+  return w;
+}
+
+template <class T>
+void put(std::string& out, const T* data, std::size_t count) {
+  out.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+}
+
+// Layout: magic, config hash (64 hex), 8 int64 (tick, rows, steps, rhs evaluations, error
+// test failures, state count, unloadings A, B), the states (doubles), the row log's FNV-1a
+// checksum of its first `rows` rows (uint64), the writer's identity (96 bytes), and the
+// SHA-256 (64 hex) of everything before it, checked on resume.
 void write_checkpoint(const std::filesystem::path& path, const std::string& hash, const Checkpoint& c) {
   std::vector<double> d(c.y);
   for (int k = 0; k < 2; ++k) {
@@ -50,16 +72,20 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& hash
   }
   std::int64_t head[8] = {c.tick, c.rows, c.stats.steps, c.stats.rhs_evaluations, c.stats.error_test_failures,
                           static_cast<std::int64_t>(d.size()), c.unloadings[0], c.unloadings[1]};
+  GRACELOOP_REQUIRE(hash.size() == 64, "config hash length");
+  std::string body(kMagic, 8);
+  body += hash;
+  put(body, head, 8);
+  put(body, d.data(), d.size());
+  put(body, &c.rows_checksum, 1);
+  body += writer_identity();
+  body += sha256_hex(body);
   std::filesystem::path tmp = path.string() + ".tmp";
   {
     std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    o.write(kMagic, 8);
-    GRACELOOP_REQUIRE(hash.size() == 64, "config hash length");
-    o.write(hash.data(), 64);
-    o.write(reinterpret_cast<const char*>(head), sizeof head);
-    o.write(reinterpret_cast<const char*>(d.data()), static_cast<std::streamsize>(d.size() * sizeof(double)));
+    o.write(body.data(), static_cast<std::streamsize>(body.size()));
     o.flush();
-    GRACELOOP_REQUIRE(o.good(), "writing the checkpoint " + tmp.string() + " failed");
+    if (!o.good()) throw Error("writing the checkpoint " + tmp.string() + " failed (disk full?)");
   }
   std::filesystem::rename(tmp, path);
 }
@@ -79,18 +105,28 @@ namespace {
 Checkpoint read_checkpoint(const std::filesystem::path& path, const std::string& hash) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path.string()}, "--resume: no checkpoint file here (the run has not written one yet)");
-  char magic[8], h[64];
-  std::int64_t head[8];
-  in.read(magic, 8);
-  in.read(h, 64);
-  in.read(reinterpret_cast<char*>(head), sizeof head);
-  if (!in || std::memcmp(magic, kMagic, 8) != 0) throw InputError({path.string()}, "--resume: not a graceloop orbit checkpoint");
-  if (std::string(h, 64) != hash)
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  constexpr std::size_t n_states = 12 + 2 * 13;
+  constexpr std::size_t size = 8 + 64 + 8 * 8 + n_states * 8 + 8 + kWriterBytes + 64;
+  if (all.size() < 8 || std::memcmp(all.data(), kMagic, 8) != 0)
+    throw InputError({path.string()}, "--resume: not a graceloop orbit checkpoint of this format (delete it to start over)");
+  if (all.size() != size)
+    throw InputError({path.string()}, "--resume: checkpoint has " + std::to_string(all.size()) + " bytes, expected " +
+                                          std::to_string(size) + " (truncated?)");
+  if (sha256_hex(std::string_view(all).substr(0, size - 64)) != all.substr(size - 64))
+    throw InputError({path.string()}, "--resume: the checkpoint's SHA-256 does not match its contents (corrupted or edited; "
+                                      "delete it to start the orbit over)");
+  if (all.substr(8, 64) != hash)
     throw InputError({path.string()}, "--resume: the checkpoint belongs to a different scenario configuration (config hash differs)");
-  std::vector<double> d(static_cast<std::size_t>(head[5]));
-  in.read(reinterpret_cast<char*>(d.data()), static_cast<std::streamsize>(d.size() * sizeof(double)));
-  if (!in || d.size() != 12 + 2 * 13) throw InputError({path.string()}, "--resume: truncated checkpoint");
+  std::int64_t head[8];
+  std::memcpy(head, all.data() + 72, sizeof head);
+  if (head[5] != static_cast<std::int64_t>(n_states)) throw InputError({path.string()}, "--resume: unexpected state count");
+  std::vector<double> d(n_states);
+  std::memcpy(d.data(), all.data() + 72 + sizeof head, n_states * 8);
   Checkpoint c;
+  std::memcpy(&c.rows_checksum, all.data() + 72 + sizeof head + n_states * 8, 8);
+  c.writer = all.substr(72 + sizeof head + n_states * 8 + 8, kWriterBytes);
+  while (!c.writer.empty() && c.writer.back() == ' ') c.writer.pop_back();
   c.tick = head[0];
   c.rows = head[1];
   c.stats.steps = head[2];
@@ -161,6 +197,9 @@ class Loop {
       stats_acc_ = c.stats;
       unloadings_ = c.unloadings;
       keep_rows = c.rows;
+      resume_rows_checksum_ = c.rows_checksum;
+      if (c.writer != writer_identity().substr(0, c.writer.size()) || c.writer.size() == 0)
+        spdlog::warn("orbit {}: the checkpoint was written by {} (this is {})", sc_.name, c.writer, writer_identity());
       spdlog::info("orbit {}: resuming at t = {} s ({} rows kept)", sc_.name, k0 * period_, c.rows);
     } else {
       for (int k = 0; k < 2; ++k) {
@@ -173,7 +212,19 @@ class Loop {
       }
       initial_attitude(PairState::from_array(y0.data()));
     }
+    // The row log and then the orbit file hold every row: refuse at once when the disk
+    // cannot take both (rather than failing at the end of the run).
+    const double row_bytes = static_cast<double>(row_width()) * 8.0;
+    const double rows_total = static_cast<double>(n_ticks_ / ticks_per_output_ + 1);
+    const double rows_done = keep_rows > 0 ? static_cast<double>(keep_rows) : 0.0;
+    io::require_free_space(opt_.output, (2 * rows_total - rows_done) * row_bytes,
+                           "orbit " + sc_.name + " (row log and orbit file, " + std::to_string(long(rows_total)) + " rows)");
     RowLog log(rows_path(opt_.output), keep_rows);
+    if (opt_.resume && log.checksum() != resume_rows_checksum_)
+      throw InputError({rows_path(opt_.output).string()},
+                       "--resume: the row log's checksum does not match its checkpoint (corrupted or edited; delete " +
+                           rows_path(opt_.output).filename().string() + " and " + checkpoint_path(opt_.output).filename().string() +
+                           " to start the orbit over)");
     Integrator integ(12, [this](double t, const double* y, double* yd) { rhs(t, y, yd); }, sc_.integrator, k0 * period_, y0);
     Progress progress("orbit " + sc_.name, sc_.span_s);
     RunSummary sum;
@@ -188,7 +239,7 @@ class Loop {
           integ.restart(t, integ.state());
         }
         log.flush();
-        write_checkpoint(checkpoint_path(opt_.output), sc_.config_hash, {k, log.rows(), integ.state(), attitude_, pid_, stats_acc_, unloadings_});
+        write_checkpoint(checkpoint_path(opt_.output), sc_.config_hash, {k, log.rows(), integ.state(), attitude_, pid_, stats_acc_, unloadings_, log.checksum(), ""});
         if (opt_.stop_after_s && t >= *opt_.stop_after_s && k != k0) {
           sum.rows = log.rows();
           sum.wall_s = since(wall0);
@@ -261,6 +312,7 @@ class Loop {
     info.stats = sum.integrator;
     info.wall_s = sum.wall_s;
     auto t0 = Clock::now();
+    io::require_free_space(opt_.output, static_cast<double>(log.rows()) * row_width() * 8.0, "the orbit file of " + sc_.name);
     sum.diagnostics = write_orbit_file(opt_.output, rows_path(opt_.output), log.rows(), info, io::make_provenance("orbit", sc_.resolved_yaml));
     sum.output_s += since(t0);
     std::filesystem::remove(rows_path(opt_.output));
@@ -400,6 +452,7 @@ class Loop {
   std::array<attitude::Inertia, 2> inertia_;
   double period_ = 1;
   long n_ticks_ = 0, ticks_per_output_ = 1, ticks_per_checkpoint_ = 0;
+  std::uint64_t resume_rows_checksum_ = 0;
   std::array<attitude::AttitudeState, 2> attitude_;
   std::array<attitude::PidState, 2> pid_;
   std::array<Eigen::Quaterniond, 2> errors_;

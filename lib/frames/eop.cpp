@@ -40,6 +40,23 @@ double number(const std::string& text, const std::filesystem::path& file, int li
   return v;
 }
 
+/// Physical bounds of the values read (a corrupted file is refused, not used): UTC is kept
+/// within 0.9 s of UT1 (ITU-R TF.460-6), polar motion stays below 1 arcsec (it has not
+/// exceeded 0.6 arcsec since 1900), LOD excess within 10 ms, celestial pole offsets w.r.t.
+/// IAU 2006/2000A within 100 mas.
+void check_range(const std::filesystem::path& file, int line, const EopValues& v, double ut1_utc_s) {
+  auto bad = [&](const char* what, double value, const char* limit) {
+    throw InputError({file.string(), line}, std::string(what) + " = " + std::to_string(value) + " is outside " + limit +
+                                                " (corrupted EOP file?)");
+  };
+  if (std::abs(ut1_utc_s) > 1.0) bad("UT1-UTC [s]", ut1_utc_s, "-1..1 s (UTC stays within 0.9 s of UT1)");
+  if (std::abs(v.xp_rad) > arcsec) bad("PM-x [arcsec]", v.xp_rad / arcsec, "-1..1 arcsec");
+  if (std::abs(v.yp_rad) > arcsec) bad("PM-y [arcsec]", v.yp_rad / arcsec, "-1..1 arcsec");
+  if (std::abs(v.lod_s) > 0.01) bad("LOD [ms]", v.lod_s * 1e3, "-10..10 ms");
+  if (std::abs(v.dx_rad) > 100 * mas) bad("dX [mas]", v.dx_rad / mas, "-100..100 mas");
+  if (std::abs(v.dy_rad) > 100 * mas) bad("dY [mas]", v.dy_rad / mas, "-100..100 mas");
+}
+
 }  // namespace
 
 EopSeries EopSeries::read_finals2000a(const std::filesystem::path& file, Bulletin bulletin, OutsideSpan outside) {
@@ -67,6 +84,7 @@ EopSeries EopSeries::read_finals2000a(const std::filesystem::path& file, Bulleti
     std::string dx = field(line, use_b ? 166 : 98, use_b ? 10 : 9), dy = field(line, use_b ? 176 : 117, use_b ? 10 : 9);
     v.dx_rad = dx.empty() ? 0.0 : number(dx, file, n, "dX") * mas;
     v.dy_rad = dy.empty() ? 0.0 : number(dy, file, n, "dY") * mas;
+    check_range(file, n, v, ut1_utc);
     // UT1-TAI is continuous across leap seconds; TAI-UTC at 0h UTC of this day.
     int y = 0, mo = 0, d = 0;
     double fd = 0, dat = 0;

@@ -52,8 +52,14 @@ LutOptions read_lut_options(const config::Node& node) {
       node.fail("resolution_deg", "value " + std::to_string(o.resolution_deg) + " does not divide 180 deg into "
                                                                                   "at least 2 steps");
   }
+  if (!node.documenting() && o.resolution_deg < 0.25)
+    node.fail("resolution_deg", "value " + std::to_string(o.resolution_deg) +
+                                    " deg is below 0.25 deg (over a million directions; docs/faults.md)");
   o.sample_spacing_m = node.get<double>("sample_spacing_m", o.sample_spacing_m, "m",
-                                        "ray sample spacing on facets that can be shadowed", config::positive);
+                                        "ray sample spacing on facets that can be shadowed (>= 1 mm)", config::positive);
+  if (!node.documenting() && o.sample_spacing_m < 1e-3)
+    node.fail("sample_spacing_m", "value " + std::to_string(o.sample_spacing_m) +
+                                      " m is below 1 mm (billions of rays on a metre-sized satellite; docs/faults.md)");
   return o;
 }
 

@@ -71,7 +71,12 @@ ShadowCaster::ShadowCaster(const Shape& shape, double sample_spacing_m) : spacin
       if (t.facet != i) continue;
       const Eigen::Vector3d ab = t.b_srf_m - t.a_srf_m, ac = t.c_srf_m - t.a_srf_m;
       double longest = std::max({ab.norm(), ac.norm(), (t.c_srf_m - t.b_srf_m).norm()});
-      const int n = std::max(1, static_cast<int>(std::ceil(longest / spacing_m_)));
+      const double n_real = std::ceil(longest / spacing_m_);
+      if (n_real * n_real > max_ray_samples)
+        throw InputError({"", 0, "sample_spacing_m"}, "spacing " + std::to_string(spacing_m_) + " m gives " +
+                                                          std::to_string(n_real * n_real) + " ray samples on one triangle; at most " +
+                                                          std::to_string(max_ray_samples) + " are accepted (docs/faults.md)");
+      const int n = std::max(1, static_cast<int>(n_real));
       const long count = static_cast<long>(n) * n;
       const double w = t.area_m2 / double(count);
       // R2 low-discrepancy sequence (Roberts 2018: alpha = (1/g, 1/g^2), g the plastic number

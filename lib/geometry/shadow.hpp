@@ -24,6 +24,10 @@
 
 namespace graceloop::geometry {
 
+/// Most ray samples on one triangle (memory: 40 bytes each; docs/faults.md).
+inline constexpr double max_ray_samples = 2e7;
+
+
 /// The lit part of one facet for one direction.
 struct LitFacet {
   double lit_area_m2 = 0.0;  ///< lit area [m^2] (0 when the facet faces away)

@@ -39,6 +39,10 @@ void check_facet(std::size_t i, const Facet& f, const std::string& source) {
   if (f.vertices_srf_m.size() < 3)
     throw InputError({source}, who + ": has " + std::to_string(f.vertices_srf_m.size()) +
                                    " vertices, expected at least 3");
+  for (std::size_t k = 0; k < f.vertices_srf_m.size(); ++k)
+    if (!f.vertices_srf_m[k].allFinite())
+      throw InputError({source}, who + ": vertex " + std::to_string(k) + " (" + point_text(f.vertices_srf_m[k]) +
+                                     ") is not finite (NaN or infinity)");
   const double size = facet_size_m(f);
   if (!(f.area_m2 > 1e-12 * std::max(1.0, size * size)))
     throw InputError({source}, who + ": zero-area facet (area " + std::to_string(f.area_m2) +
@@ -205,6 +209,9 @@ Facet complete_facet(Facet f) {
 Shape Shape::make(std::string name, std::vector<Facet> facets, const MassProperties& mass, bool closed,
                   const std::string& source, double drag_coefficient) {
   if (facets.empty()) throw InputError({source}, "the shape has no facets");
+  if (facets.size() > max_facets)
+    throw InputError({source}, "the shape has " + std::to_string(facets.size()) + " facets; at most " +
+                                   std::to_string(max_facets) + " are accepted (the shadow test pairs every two facets; docs/faults.md)");
   for (auto& f : facets) f = complete_facet(std::move(f));
   for (std::size_t i = 0; i < facets.size(); ++i) check_facet(i, facets[i], source);
   if (closed) check_closed(facets, source);

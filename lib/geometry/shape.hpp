@@ -19,6 +19,11 @@
 
 namespace graceloop::geometry {
 
+/// Most facets a shape may have: the shadowing set-up compares every pair of facets (about
+/// 13 s for 40 000 facets on one core; docs/faults.md).
+inline constexpr std::size_t max_facets = 50000;
+
+
 /// Visible-light optical properties of a surface (fractions of the incident photons).
 struct Optics {
   double specular = 0.0;    ///< specular reflectivity c_s [1]

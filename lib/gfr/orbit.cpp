@@ -58,8 +58,11 @@ void write_vectors(io::Writer& w, const std::string& name, const std::vector<Eig
 
 PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   io::Reader r(path);
+  r.require_complete();
   PairOrbit o;
   o.source = path;
+  if (r.has_attribute("/", "config_sha256")) o.config_sha256 = r.attribute("/", "config_sha256");
+  if (r.has_attribute("/time", "epoch_utc")) o.epoch_utc = r.attribute("/time", "epoch_utc");
   o.t_s = read_time(r);
   std::size_t n = o.t_s.size();
   o.r_a_itrf_m = read_vectors(r, "/satellites/A/r_itrf_m", n, "m");
@@ -79,8 +82,11 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
 
 NoiseSeries read_noise(const std::string& path) {
   io::Reader r(path);
+  r.require_complete();
   NoiseSeries s;
   s.source = path;
+  if (r.has_attribute("/", "orbit_config_sha256")) s.orbit_config_sha256 = r.attribute("/", "orbit_config_sha256");
+  if (r.has_attribute("/", "orbit_epoch_utc")) s.orbit_epoch_utc = r.attribute("/", "orbit_epoch_utc");
   if (!r.has_attribute("/", "sampling_s")) throw InputError({path, 0, "sampling_s"}, "root attribute missing (sampling interval in s)");
   const double dt = r.attribute_number("/", "sampling_s");
   const char* lri = "/lri/range_acceleration_m_s2";
@@ -146,6 +152,14 @@ double uniform_sampling_s(const std::vector<double>& t_s, const std::string& sou
 }
 
 void check_same_epochs(const PairOrbit& orbit, const NoiseSeries& noise) {
+  // A noise series made from an orbit (its areas, densities) belongs to that orbit.
+  if (!noise.orbit_epoch_utc.empty() && !orbit.epoch_utc.empty() && noise.orbit_epoch_utc != orbit.epoch_utc)
+    throw InputError({noise.source, 0, "orbit_epoch_utc"}, "the noise was made for an orbit starting " + noise.orbit_epoch_utc +
+                                                               ", but " + orbit.source + " starts " + orbit.epoch_utc);
+  if (!noise.orbit_config_sha256.empty() && !orbit.config_sha256.empty() && noise.orbit_config_sha256 != orbit.config_sha256)
+    throw InputError({noise.source, 0, "orbit_config_sha256"},
+                     "the noise was made for another orbit (config_sha256 " + noise.orbit_config_sha256.substr(0, 12) +
+                         "..., " + orbit.source + " has " + orbit.config_sha256.substr(0, 12) + "...)");
   double dt_o = uniform_sampling_s(orbit.t_s, orbit.source);
   double dt_n = uniform_sampling_s(noise.t_s, noise.source);
   auto span = [](const std::vector<double>& t) { return std::to_string(t.front()) + ".." + std::to_string(t.back()) + " s"; };

@@ -31,6 +31,8 @@ struct PairOrbit {
   std::vector<Eigen::Vector3d> r_a_gcrf_m, r_b_gcrf_m;      ///< inertial positions [m] (may be empty)
   std::vector<Eigen::Vector3d> v_a_gcrf_m_s, v_b_gcrf_m_s;  ///< inertial velocities [m/s] (may be empty)
   std::vector<Eigen::Quaterniond> q_a_gcrf_to_srf, q_b_gcrf_to_srf;  ///< attitudes, v_srf = q v_gcrf (may be empty)
+  std::string config_sha256;            ///< identity of the run that wrote it (root attribute; may be empty)
+  std::string epoch_utc;                ///< /time attribute epoch_utc (may be empty)
   std::size_t size() const { return t_s.size(); }
   bool has_inertial() const { return !v_a_gcrf_m_s.empty(); }
 };
@@ -41,6 +43,8 @@ struct NoiseSeries {
   std::vector<double> t_s;                                 ///< epochs [s]
   std::vector<double> lri_m_s2;                            ///< LRI range-acceleration noise [m/s^2] (may be empty)
   std::vector<Eigen::Vector3d> acc_a_srf_m_s2, acc_b_srf_m_s2;  ///< accelerometer noise, SRF axes [m/s^2] (may be empty)
+  std::string orbit_config_sha256;  ///< identity of the orbit it was made for (root attribute; empty: none)
+  std::string orbit_epoch_utc;      ///< that orbit's epoch (root attribute; empty: none)
 };
 
 /// Reads an orbit file; `inertial` also requires the GCRF positions and velocities (read

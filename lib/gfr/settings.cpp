@@ -25,6 +25,11 @@ Settings Settings::read(const config::Node& n) {
   s.batch_size = n.get<int>("batch_size", s.batch_size, "1", "epochs per design-matrix batch (rank-k update size)", config::positive_int);
   s.filter_order = n.get<int>("filter_order", s.filter_order, "1", "order p of the Levinson-Durbin prediction-error filter",
                               config::non_negative_int);
+  if (!n.documenting() && s.filter_order >= s.arc_length_s / s.sampling_s)
+    n.fail("filter_order", "value " + std::to_string(s.filter_order) + " must be below the epochs per arc (arc_length_s / sampling_s = " +
+                               std::to_string(s.arc_length_s / s.sampling_s) + ")");
+  if (!n.documenting() && s.max_degree > 2000)
+    n.fail("max_degree", "value " + std::to_string(s.max_degree) + " must be within 1..2000");
   s.iterations = n.get<int>("iterations", s.iterations, "1",
                             "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals",
                             config::positive_int);

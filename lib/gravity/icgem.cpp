@@ -90,6 +90,7 @@ double log_pi(int n, int m) {
 }  // namespace
 
 IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
+  if (std::filesystem::is_directory(file)) throw InputError({file.string()}, "is a directory, expected an ICGEM .gfc file");
   Parser p(file);
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the gravity field file");

@@ -2,6 +2,8 @@
 
 #include <mpi.h>
 
+#include <cerrno>
+#include <cmath>
 #include <numeric>
 
 #include "core/error.hpp"
@@ -10,14 +12,28 @@ namespace graceloop::io {
 
 namespace {
 
+/// The error of a failed HDF5 call on `file`; says so when the disk is full (ENOSPC, or less
+/// than 16 MB left where the file is), which is the usual reason for a failing write.
+[[noreturn]] void fail_call(const std::string& what, const std::filesystem::path& file) {
+  const int err = errno;
+  std::string why;
+  std::error_code ec;
+  const auto dir = std::filesystem::absolute(file, ec).parent_path();
+  const auto space = std::filesystem::space(dir, ec);
+  if (err == ENOSPC || (!ec && space.available < (16u << 20)))
+    why = ": the disk is full (" + std::to_string(ec ? 0 : space.available) + " bytes available on the file system of " +
+          dir.string() + ")";
+  throw Error("HDF5: " + what + " failed for " + file.string() + why);
+}
+
 /// Turns a negative HDF5 return into an exception naming the call and the file.
 hid_t checked(hid_t id, const char* what, const std::filesystem::path& file) {
-  if (id < 0) throw Error("HDF5: " + std::string(what) + " failed for " + file.string());
+  if (id < 0) fail_call(what, file);
   return id;
 }
 
 void checked_status(herr_t st, const char* what, const std::filesystem::path& file) {
-  if (st < 0) throw Error("HDF5: " + std::string(what) + " failed for " + file.string());
+  if (st < 0) fail_call(what, file);
 }
 
 Handle link_creation_with_groups() {
@@ -238,6 +254,27 @@ Reader::Reader(std::filesystem::path path) : path_(std::move(path)) {
 
 void Reader::fail(const std::string& what) const { throw InputError({path_.string()}, what); }
 
+void Reader::require_finite(const std::string& name, const std::vector<double>& values, const std::vector<hsize_t>& dims,
+                            hsize_t first_row) const {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (std::isfinite(values[i])) continue;
+    const std::size_t cols = dims.size() < 2 ? 1 : static_cast<std::size_t>(values.size() / std::max<hsize_t>(dims[0], 1));
+    const std::string where = dims.size() < 2 ? "index " + std::to_string(first_row + i)
+                                              : "row " + std::to_string(first_row + i / cols) + ", column " + std::to_string(i % cols);
+    throw InputError({path_.string(), 0, name}, "dataset '" + name + "' has a non-finite value (" + std::to_string(values[i]) +
+                                                    ") at " + where + ": inputs must be finite numbers");
+  }
+}
+
+void Reader::require_complete() const {
+  if (!has_attribute("/", "complete"))
+    throw InputError({path_.string(), 0, "complete"}, "root attribute 'complete' missing: not a finished graceloop output");
+  const std::string c = attribute("/", "complete");
+  if (c != "yes")
+    throw InputError({path_.string(), 0, "complete"}, "root attribute complete = '" + c +
+                                                         "': the file is not finished (left by a crash?); run its stage again");
+}
+
 bool Reader::has(const std::string& name) const {
   // Check each link along the path, as H5Lexists requires.
   std::string partial;
@@ -269,6 +306,7 @@ Dataset Reader::read(const std::string& name) const {
   Handle ds(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT));
   if (n > 0 && H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()) < 0)
     fail("cannot read dataset '" + name + "' as numbers");
+  require_finite(name, out.values, out.dims);
   if (has_attribute(name, "units")) out.units = attribute(name, "units");
   return out;
 }
@@ -342,6 +380,7 @@ std::vector<double> Reader::read_slab(const std::string& name, const std::vector
   Handle ms(H5Screate_simple(1, &n, nullptr));
   if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), H5P_DEFAULT, v.data()) < 0)
     fail("cannot read a slab of '" + name + "'");
+  require_finite(name, v, count, offset.empty() ? 0 : offset[0]);
   return v;
 }
 

@@ -105,7 +105,11 @@ class Writer {
 class Reader {
  public:
   explicit Reader(std::filesystem::path path);
+  /// InputError unless the file's root attribute `complete` is "yes" (written by commit()):
+  /// an input must be a finished output, not a file left by a crash or copied half-way.
+  void require_complete() const;
   bool has(const std::string& name) const;
+  /// The dataset's values; an InputError naming dataset and index when one is NaN or infinite.
   Dataset read(const std::string& name) const;
   std::vector<long> read_int(const std::string& name) const;
   std::vector<std::string> read_strings(const std::string& name) const;
@@ -121,6 +125,9 @@ class Reader {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  /// InputError naming the dataset and index of the first NaN or infinity.
+  void require_finite(const std::string& name, const std::vector<double>& values, const std::vector<hsize_t>& dims,
+                      hsize_t first_row = 0) const;
   std::filesystem::path path_;
   Handle file_;
 };

@@ -1,6 +1,9 @@
 #include "parallel/mpi.hpp"
 
+#include <chrono>
+#include <cstdlib>
 #include <limits>
+#include <thread>
 
 namespace graceloop::parallel {
 
@@ -74,7 +77,44 @@ Comm Comm::split(int color, int key) const {
   return Comm(out, true);
 }
 
-void Comm::barrier() const { GRACELOOP_MPI(MPI_Barrier(comm_)); }
+namespace {
+
+/// Limit of an idle wait [s] from $GRACELOOP_WAIT_TIMEOUT_S; 0 (unset): no limit.
+double wait_timeout_s() {
+  const char* text = std::getenv("GRACELOOP_WAIT_TIMEOUT_S");
+  if (!text || !*text) return 0.0;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  return end && *end == '\0' && v > 0 ? v : 0.0;
+}
+
+/// Completes a non-blocking collective while sleeping between tests (from 0.1 ms up to
+/// 20 ms), so that ranks that wait for a slow or stopped peer take no CPU; past the limit
+/// of $GRACELOOP_WAIT_TIMEOUT_S it throws (main then aborts the job).
+void idle_wait(MPI_Request& request, const char* what) {
+  const double limit_s = wait_timeout_s();
+  const auto start = std::chrono::steady_clock::now();
+  auto pause = std::chrono::microseconds(100);
+  for (;;) {
+    int done = 0;
+    GRACELOOP_MPI(MPI_Test(&request, &done, MPI_STATUS_IGNORE));
+    if (done) return;
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (limit_s > 0 && waited > limit_s)
+      throw Error(std::string("waited ") + std::to_string(waited) + " s in " + what +
+                  " for the other ranks (GRACELOOP_WAIT_TIMEOUT_S): a rank has stopped or hangs");
+    std::this_thread::sleep_for(pause);
+    pause = std::min(pause * 2, std::chrono::microseconds(20000));
+  }
+}
+
+}  // namespace
+
+void Comm::barrier() const {
+  MPI_Request request;
+  GRACELOOP_MPI(MPI_Ibarrier(comm_, &request));
+  idle_wait(request, "a barrier");
+}
 
 namespace {
 template <class T>
@@ -104,7 +144,10 @@ void Comm::sum_in_place(std::vector<double>& v) const {
 
 void agree(const Comm& comm, const std::string& my_error) {
   int mine = my_error.empty() ? std::numeric_limits<int>::max() : comm.rank();
-  int first = comm.min(mine);
+  int first = 0;
+  MPI_Request request;
+  GRACELOOP_MPI(MPI_Iallreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm.raw(), &request));
+  idle_wait(request, "the error agreement of a collective step");
   if (first == std::numeric_limits<int>::max()) return;
   std::string message = comm.broadcast(my_error, first);
   throw CollectiveError(first, comm.size() > 1 ? "rank " + std::to_string(first) + ": " + message : message);

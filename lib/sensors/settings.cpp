@@ -39,6 +39,10 @@ NoiseSettings read_noise_settings(const config::Node& n) {
                                  config::non_negative);
   if (!n.documenting()) {
     if (s.sampling_s * 2 > s.duration_s) n.fail("duration_s", "must hold at least two samples");
+    if (s.duration_s / s.sampling_s > max_noise_samples)
+      n.fail("duration_s", "value " + config::flow_text(n.yaml()["duration_s"]) + " s at " + std::to_string(s.sampling_s) +
+                               " s sampling is " + std::to_string(s.duration_s / s.sampling_s) + " samples; at most " +
+                               std::to_string(max_noise_samples) + " per series are accepted (docs/faults.md)");
     if (s.f_floor_hz >= 0.5 / s.sampling_s)
       n.fail("f_floor_hz", "value " + std::to_string(s.f_floor_hz) + " must be below the Nyquist frequency");
     if (s.satellites.empty()) n.fail("satellites", "needs at least one satellite");

@@ -16,6 +16,10 @@
 
 namespace graceloop::sensors {
 
+/// Most samples a noise series may have (6.3 years at 0.2 Hz; docs/faults.md): far beyond a
+/// mission's months, well short of a request that would fill a disk.
+inline constexpr double max_noise_samples = 1e9;
+
 struct NoiseSettings {
   std::string scenario;                     ///< scenario name (keys the random streams)
   std::uint64_t seed = 0;                   ///< random seed (required)

@@ -14,7 +14,8 @@ construction (analytic references, not a second run of the report's own code):
     degrees 60 and 90 are above max_degree 40 and must be blank (null);
   * sigma0 per iteration and the wall times (root attribute wall_time_s, summed per scenario);
   * a partial run: one scenario lacks noise.h5 and one gfr.h5 is truncated: the report must
-    still be written (exit 0), name the missing and unreadable files, and skip only what needs them;
+    still be written, name the missing and unreadable files, skip only what needs them, and
+    exit 1 because of the unreadable file (a missing file alone is not an error);
   * the figures (PNG signature) and index.html (images, provenance strings) exist, and no
     temporary file is left; a run directory that does not exist gives exit code 1.
 Usage: test_report.py path/to/tools/report.py
@@ -175,7 +176,9 @@ def main():
         r = subprocess.run([sys.executable, report, run, "-o", out, "--title", "synthetic test"],
                            capture_output=True, text=True)
         print(r.stdout, r.stderr)
-        check(r.returncode == 0, f"exit code {r.returncode}")
+        # the truncated gfr.h5 makes the exit code 1 (issue 16: no silent success), report still written
+        check(r.returncode == 1, f"exit code {r.returncode}, expected 1 for the truncated gfr.h5")
+        check("single_bottom/gfr.h5" in r.stderr, "the truncated gfr.h5 is not named on stderr")
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         rows = {s["scenario"]: s for s in summary["scenarios"]}

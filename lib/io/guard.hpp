@@ -1,0 +1,53 @@
+// Guards of an output before any work: the path can be written (parent writable, not a
+// directory, a name short enough for the side files graceloop and MPI-IO add), the disk has
+// room for what a command estimates it will write, and no other process writes the same
+// output at the same time (a lock file naming its holder). docs/faults.md lists the limits.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+namespace graceloop::io {
+
+/// Longest output file name graceloop accepts [characters]: NAME_MAX (255) less room for the
+/// suffixes of its side files (.tmp, .ckpt.tmp, .rows, .lock) and of MPI-IO's shared-file
+/// pointers.
+inline constexpr std::size_t max_output_name = 200;
+
+/// InputError naming `option` unless `path` can be created as a file: not an existing
+/// directory, a name of at most max_output_name characters, and an existing or creatable
+/// parent that this process may write into.
+void check_output_file(const std::filesystem::path& path, const std::string& option);
+/// The same for a directory that will hold outputs (it may exist).
+void check_output_directory(const std::filesystem::path& path, const std::string& option);
+
+/// InputError unless the file system that will hold `path` has `bytes` (+5 %) available;
+/// `what` says what needs the room (e.g. "the noise series: 3.2e9 samples").
+void require_free_space(const std::filesystem::path& path, double bytes, const std::string& what);
+
+/// Human-readable size ("2.50 GB").
+std::string bytes_text(double bytes);
+
+/// An exclusive lock on `file` (created if absent; flock, so that it ends with the process,
+/// even after kill -9) that records its holder (pid, host, time, what). A second process gets
+/// an InputError naming the holder. The lock file is removed when the lock is released.
+class Lock {
+ public:
+  Lock() = default;
+  Lock(const std::filesystem::path& file, const std::string& purpose);
+  Lock(Lock&& o) noexcept;
+  Lock& operator=(Lock&& o) noexcept;
+  Lock(const Lock&) = delete;
+  Lock& operator=(const Lock&) = delete;
+  ~Lock();
+  bool held() const { return fd_ >= 0; }
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  void release();
+  std::filesystem::path file_;
+  int fd_ = -1;
+};
+
+}  // namespace graceloop::io

@@ -1,0 +1,319 @@
+#!/usr/bin/env bash
+# The bad-input corpus of issue 16: each case gives graceloop one wrong input, as a careless
+# user would, and passes when graceloop refuses it clearly: exit code 1, a message matching
+# the case's pattern (which names the file, key or dataset), the output it was asked for not
+# written and no temporary file (*.tmp*) left behind.
+#
+# Usage: bad_input.sh GRACELOOP SRCDIR WORKDIR CASE      (one case; CTest runs each as a test)
+#        bad_input.sh GRACELOOP SRCDIR WORKDIR fixture   (the valid inputs the cases damage)
+#        bad_input.sh --list                             (the case names)
+#
+# The fixture (WORKDIR/fixture) is a 0.5-day orbit of configs/scenarios/standard.yaml at
+# d/o 20 with a coarse start-up force table, its noise series and a gravity recovery to
+# degree 8: small, but written by the real stages.
+set -uo pipefail
+
+cases() { declare -F | awk '{print $3}' | sed -n 's/^case_//p'; }
+if [ "${1:-}" = --list ]; then set -- - - - --list; fi
+exe=$1 src=$2 work=$3 name=$4
+fix=$work/fixture
+data=${GRACELOOP_DATA:-$src/../shared/data}
+h5edit=$src/tests/faults/h5edit.py
+py=/usr/bin/python3
+
+# expect PATTERN OUTPUT -- COMMAND...: COMMAND must exit 1 with PATTERN (extended regex) in its
+# output, OUTPUT (a path, or "-" for none) must not exist afterwards, and the case's folder
+# must hold no temporary file.
+expect() {
+  local pattern=$1 output=$2
+  shift 3
+  local log=$dir/log rc
+  ( cd "$dir" && timeout 120 "$@" ) >"$log" 2>&1
+  rc=$?
+  cat "$log"
+  local fail=0
+  [ $rc -eq 1 ] || { echo "FAIL: exit code $rc, expected 1"; fail=1; }
+  grep -Eq -- "$pattern" "$log" || { echo "FAIL: the output does not match '$pattern'"; fail=1; }
+  if [ "$output" != - ] && [ -e "$output" ]; then echo "FAIL: $output was written"; fail=1; fi
+  local left
+  left=$(find "$dir" -name '*.tmp*' 2>/dev/null)
+  [ -z "$left" ] || { echo "FAIL: temporary files left: $left"; fail=1; }
+  [ $fail -eq 0 ] && echo "ok: refused with exit code 1 and '$pattern'"
+  return $fail
+}
+
+# A copy of the fixture's scenario with `sed` edits applied (prints its path).
+scenario() {
+  local out=$dir/S.yaml
+  cp "$fix/S.yaml" "$out"
+  for e in "$@"; do sed -i "$e" "$out"; done
+  echo "$out"
+}
+# A copy of a fixture file (prints its path).
+copy() { cp "$fix/$1" "$dir/$1" && echo "$dir/$1"; }
+gfr_settings() {  # gfr_settings [extra line...]
+  printf 'max_degree: 8\nsampling_s: 5\narc_length_s: 1800\nfilter_order: 10\niterations: 2\n' > "$dir/G.yaml"
+  for l in "$@"; do printf '%s\n' "$l" >> "$dir/G.yaml"; done
+  echo "$dir/G.yaml"
+}
+campaign() {  # campaign OVERRIDE_LINES...  (a one-scenario campaign of the fixture's scenario)
+  { printf 'name: corpus\nscenarios: [%s]\nstages: [lut, orbit, noise, gfr]\noverrides:\n' "$fix/S.yaml"
+    for l in "$@"; do printf '  %s\n' "$l"; done; } > "$dir/J.yaml"
+  echo "$dir/J.yaml"
+}
+# A data directory whose file DATA_REL is a copy edited by the command after it.
+data_with() {  # data_with REL_PATH SED_EXPR
+  local d=$dir/data
+  mkdir -p "$d"
+  for sub in gravity nrlmsise00 spaceweather eop; do
+    mkdir -p "$d/$sub"
+    for f in "$data/$sub"/*; do ln -sf "$f" "$d/$sub/"; done
+  done
+  rm -f "$d/$1" && cp "$data/$1" "$d/$1" && sed -i "$2" "$d/$1"
+  echo "$d"
+}
+long_name() { printf 'x%.0s' $(seq 260); }
+
+# ---------------------------------------------------------------- the fixture
+fixture() {
+  rm -rf "$fix" && mkdir -p "$fix"
+  sed -e 's/^span_days: .*/span_days: 0.5/' -e 's/degree: 90}/degree: 20}/' \
+      -e 's#\.\./shapes/#'"$src"'/configs/shapes/#' -e 's/c_d: 2.25$/c_d: 2.25\n    lut_resolution_deg: 10/' \
+      -e 's/interval_h: 24/interval_h: 1/' \
+      -e 's#^noise:#noise:\n  accelerometer: '"$src"'/configs/instruments/sgrs.yaml\n  lri: '"$src"'/configs/instruments/lri_2033.yaml#' \
+      "$src/configs/scenarios/standard.yaml" > "$fix/S.yaml"
+  "$exe" orbit "$fix/S.yaml" -o "$fix/orbit.h5" || return 1
+  printf 'scenario: corpus\nseed: 1\nsampling_s: 5\nduration_s: %s\norbit: %s\naccelerometer: %s\nlri: %s\n' \
+    43205 "$fix/orbit.h5" "$src/configs/instruments/sgrs.yaml" "$src/configs/instruments/lri_2033.yaml" > "$fix/N.yaml"
+  "$exe" noise series "$fix/N.yaml" -o "$fix/noise.h5" || return 1
+  printf 'max_degree: 8\nsampling_s: 5\narc_length_s: 1800\nfilter_order: 10\niterations: 2\n' > "$fix/G.yaml"
+  "$exe" gfr "$fix/G.yaml" --orbit "$fix/orbit.h5" --noise "$fix/noise.h5" -o "$fix/gfr.h5" || return 1
+  mkdir -p "$fix/run/standard" && cp "$fix/S.yaml" "$fix/run/standard/scenario.yaml"
+  cp "$fix/orbit.h5" "$fix/noise.h5" "$fix/gfr.h5" "$fix/run/standard/"
+  echo "fixture written to $fix"
+}
+
+# ---------------------------------------------------------------- command line (findings 8, 12)
+case_cli_unknown_option() { expect "bogus" - -- "$exe" gfr "$fix/G.yaml" --orbit "$fix/orbit.h5" -o "$dir/g.h5" --bogus; }
+case_cli_missing_required() { expect "required" - -- "$exe" gfr; }
+case_cli_not_a_number() { expect "frequencies" "$dir/a.h5" -- "$exe" spectrum "$fix/noise.h5:/lri/range_acceleration_m_s2" --frequencies abc -o "$dir/a.h5"; }
+case_cli_unknown_subcommand() { expect "subcommand" - -- "$exe" fly; }
+case_cli_scenario_index_negative() { expect "scenario-index" "$dir/R" -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R" --scenario-index -1; }
+case_cli_scenario_index_beyond() { expect "scenario-index" "$dir/R/S/lut" -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R" --scenario-index 5; }
+case_cli_stage_not_in_campaign() { expect "stage 'report'" "$dir/R" -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R" --stages report; }
+case_cli_triple_not_numbers() { expect "three comma-separated" - -- "$exe" shape info "$src/configs/shapes/standard.yaml" --dir 1,x,0; }
+
+# ---------------------------------------------------------------- YAML and keys (findings 7, 8, 11)
+case_yaml_duplicate_key() { expect "S.yaml.*duplicate key 'span_days'" - -- "$exe" orbit "$(scenario '/^span_days/a span_days: 0.2')" -o "$dir/o.h5"; }
+case_yaml_duplicate_nested_key() { expect "duplicate key 'c_d'" "$dir/o.h5" -- "$exe" orbit "$(scenario '0,/c_d: 2.25/s//c_d: 2.25\n    c_d: 3.0/')" -o "$dir/o.h5"; }
+case_yaml_duplicate_override() { expect "J.yaml.*duplicate key 'span_days'" "$dir/R" -- "$exe" run "$(campaign 'span_days: 0.5' 'span_days: 0.2')" -o "$dir/R"; }
+case_yaml_duplicate_gfr_key() { expect "G.yaml.*duplicate key 'max_degree'" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings 'max_degree: 6')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_yaml_syntax_error() { expect "S.yaml.*YAML syntax error" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^span_days: .*/span_days: [0.1/')" -o "$dir/o.h5"; }
+case_yaml_not_a_mapping() { printf -- '- 1\n- 2\n' > "$dir/S.yaml"; expect "S.yaml.*mapping" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5"; }
+case_yaml_alias_bomb() {
+  local s; s=$(scenario)
+  { echo 'bomb0: &a0 [x, x, x, x, x, x, x, x, x, x]'
+    for i in $(seq 1 9); do echo "bomb$i: &a$i [*a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1)), *a$((i-1))]"; done; } >> "$s"
+  expect "S.yaml.*bomb0.*unknown key" "$dir/o.h5" -- "$exe" orbit "$s" -o "$dir/o.h5"
+}
+case_key_unknown() { expect "S.yaml.*span_dayz.*unknown key" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^span_days/span_dayz/')" -o "$dir/o.h5"; }
+case_key_bad_conversion() { expect "S.yaml.*span_days.*not a valid number" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^span_days: .*/span_days: "0.5x"/')" -o "$dir/o.h5"; }
+case_key_span_huge() { expect "span_days.*3660" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^span_days: .*/span_days: 1e9/')" -o "$dir/o.h5"; }
+case_key_span_negative() { expect "span_days.*must" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^span_days: .*/span_days: -1/')" -o "$dir/o.h5"; }
+case_key_epoch_impossible() { expect "epoch_utc" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^epoch_utc: .*/epoch_utc: "2008-13-45T00:00:00"/')" -o "$dir/o.h5"; }
+case_key_output_step_not_multiple() { expect "output_step_s" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^output_step_s: .*/output_step_s: 2.5/')" -o "$dir/o.h5"; }
+case_key_satellites_missing() { expect "satellites.*missing" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^satellites:/satellitez:/')" -o "$dir/o.h5"; }
+case_key_degree_negative() { expect "degree.*must be" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/degree: 20}/degree: -3}/')" -o "$dir/o.h5"; }
+case_key_density_model_unknown() { expect "density.*not one of" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/density: nrlmsise00/density: msis90/')" -o "$dir/o.h5"; }
+
+# ---------------------------------------------------------------- initial states (finding 3)
+case_state_velocity_10x() { expect "S.yaml.*v_gcrf_m_s.*bound orbit" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/1.68961e3, 6.30209e3, 3.93698e3/1.68961e4, 6.30209e4, 3.93698e4/')" -o "$dir/o.h5"; }
+case_state_inside_earth() { expect "S.yaml.*r_gcrf_m.*100 km" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/1.04106912e6, 3.37233841e6, -5.87039994e6/1.0e6, 3.0e6, -5.0e6/')" -o "$dir/o.h5"; }
+case_state_nan() { expect "S.yaml.*r_gcrf_m" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/1.04106912e6, 3.37233841e6/.nan, 3.37233841e6/')" -o "$dir/o.h5"; }
+case_state_far_away() { expect "r_gcrf_m.*1e8" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/1.04106912e6, 3.37233841e6, -5.87039994e6/1.0e9, 3.0e6, -5.0e6/')" -o "$dir/o.h5"; }
+
+# ---------------------------------------------------------------- data files (findings 3, 12)
+eop_line_2008_01_08() { grep -n '^ 8 1 8' "$data/eop/finals2000A.all" | cut -d: -f1; }
+case_eop_ut1_corrupt() {
+  local d; d=$(data_with eop/finals2000A.all "$(eop_line_2008_01_08)s/^\(.\{58\}\).\{10\}/\1 99.999999/")
+  expect "finals2000A.all:[0-9]+: UT1-UTC" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+case_eop_polar_motion_corrupt() {
+  local d; d=$(data_with eop/finals2000A.all "$(eop_line_2008_01_08)s/^\(.\{18\}\).\{9\}/\1 9.094411/")
+  expect "finals2000A.all.*PM-x" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+case_eop_not_a_number() {
+  local d; d=$(data_with eop/finals2000A.all "$(eop_line_2008_01_08)s/^\(.\{58\}\).\{10\}/\1 -0.27x2602/")
+  expect "finals2000A.all.*not a number" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+sw_line_2008_01_08() { grep -n '^2008 01 08' "$data/spaceweather/SpaceWeather-All-v1.2.txt" | cut -d: -f1; }
+case_spaceweather_f107_negative() {
+  local d; d=$(data_with spaceweather/SpaceWeather-All-v1.2.txt "$(sw_line_2008_01_08)s/^\(.\{93\}\).\{5\}/\1-71.0/")
+  expect "SpaceWeather.*F10.7" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+case_spaceweather_ap_huge() {
+  local d; d=$(data_with spaceweather/SpaceWeather-All-v1.2.txt "$(sw_line_2008_01_08)s/^\(.\{46\}\).\{4\}/\1 999/")
+  expect "SpaceWeather.*ap.*0..400" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+case_gfc_is_directory() { mkdir -p "$dir/field.gfc"; expect "field.gfc.*is a directory" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: $dir/field.gfc#")" -o "$dir/o.h5"; }
+case_gfc_truncated_header() { head -5 "$data/gravity/eigen-6s.gfc" > "$dir/cut.gfc"; expect "cut.gfc.*end_of_head" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: $dir/cut.gfc#")" -o "$dir/o.h5"; }
+case_gfc_missing() { expect "nothere.gfc" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: $dir/nothere.gfc#")" -o "$dir/o.h5"; }
+
+# ---------------------------------------------------------------- shapes and tables (findings 10, 12)
+shape_with() { sed "$1" "$src/configs/shapes/standard.yaml" > "$dir/shape.yaml"; echo "$dir/shape.yaml"; }
+case_shape_nan_vertex() { expect "shape.yaml.*front.*not finite" - -- "$exe" shape info "$(shape_with '0,/1.5615000000, -0.3785661967/s//.nan, -0.3785661967/')"; }
+case_shape_unknown_material() { expect "shape.yaml.*material" - -- "$exe" shape info "$(shape_with 's/material: nadir/material: gold/')"; }
+case_shape_too_many_facets() {
+  $py - "$dir/big.obj" <<'EOF'
+import sys
+n = 230  # a 230 x 230 grid of quads, two triangles each: 105 800 facets
+with open(sys.argv[1], "w") as f:
+    for i in range(n + 1):
+        for j in range(n + 1):
+            f.write(f"v {i * 0.01} {j * 0.01} 0\n")
+    for i in range(n):
+        for j in range(n):
+            a = i * (n + 1) + j + 1
+            f.write(f"f {a} {a + 1} {a + n + 2}\nf {a} {a + n + 2} {a + n + 1}\n")
+EOF
+  printf 'name: big\nmass_kg: 1\ncenter_of_mass_m: [0, 0, 0]\nclosed: false\nmaterials: {m: {specular: 0.1, diffuse: 0.1}}\nmesh: {file: big.obj, material: m}\ninertia_kg_m2: {xx: 1, yy: 1, zz: 1}\n' > "$dir/big.yaml"
+  expect "big.yaml.*at most 50000" - -- "$exe" shape info "$dir/big.yaml"
+}
+case_shape_spacing_tiny() { expect "sample_spacing_m.*at most" - -- "$exe" shape info "$src/configs/shapes/single_top.yaml" --dir 1,0,0 --spacing-m 1e-5; }
+case_lut_spacing_tiny() { expect "sample_spacing_m.*1 mm" "$dir/t.h5" -- "$exe" lut build "$src/configs/shapes/standard.yaml" -o "$dir/t.h5" --spacing-m 1e-5; }
+case_lut_resolution_tiny() { expect "resolution_deg.*0.25" "$dir/t.h5" -- "$exe" lut build "$src/configs/shapes/standard.yaml" -o "$dir/t.h5" --resolution-deg 0.0001; }
+case_lut_resolution_not_divisor() { expect "resolution_deg.*divide" "$dir/t.h5" -- "$exe" lut build "$src/configs/shapes/standard.yaml" -o "$dir/t.h5" --resolution-deg 7; }
+
+# ---------------------------------------------------------------- outputs (findings 2, 11)
+case_output_name_too_long() { expect "characters" - -- "$exe" gfr "$(gfr_settings)" --orbit "$fix/orbit.h5" -o "$dir/$(long_name).h5"; }
+case_output_is_directory() { mkdir -p "$dir/out.h5"; expect "out.h5.*directory" - -- "$exe" gfr "$(gfr_settings)" --orbit "$fix/orbit.h5" -o "$dir/out.h5"; }
+case_output_parent_is_file() { : > "$dir/plain"; expect "plain.*not a directory" - -- "$exe" noise series "$fix/N.yaml" -o "$dir/plain/n.h5"; }
+case_output_orbit_name_too_long() { expect "characters" - -- "$exe" orbit "$(scenario)" -o "$dir/$(long_name).h5"; }
+case_output_noise_is_directory() { mkdir -p "$dir/n.h5"; expect "n.h5.*directory" - -- "$exe" noise series "$fix/N.yaml" -o "$dir/n.h5"; }
+case_output_spectrum_name_too_long() { expect "characters" - -- "$exe" spectrum "$fix/noise.h5:/lri/range_acceleration_m_s2" -o "$dir/$(long_name).h5"; }
+case_output_run_dir_is_file() { : > "$dir/R"; expect "R.*not a directory" - -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R"; }
+
+# ---------------------------------------------------------------- huge requests (finding 10)
+case_noise_duration_huge() { sed 's/^duration_s: .*/duration_s: 1e12/' "$fix/N.yaml" > "$dir/N.yaml"; expect "N.yaml.*duration_s.*at most" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"; }
+case_spectrum_frequencies_huge() { expect "frequencies.*at most" "$dir/a.h5" -- "$exe" spectrum "$fix/noise.h5:/lri/range_acceleration_m_s2" --frequencies 100000000 -o "$dir/a.h5"; }
+case_noise_no_seed() { grep -v '^seed' "$fix/N.yaml" > "$dir/N.yaml"; expect "N.yaml.*seed" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"; }
+
+# ---------------------------------------------------------------- campaigns: checked before any stage (findings 8, 11)
+# Each must fail before the lut stage made anything: the scenario folder has no lut/.
+run_refused() { expect "$1" "$dir/R/S/lut" -- "$exe" run "$2" -o "$dir/R"; }
+case_campaign_stages_out_of_order() { sed -i 's/stages: .*/stages: [gfr, orbit]/' "$(campaign)"; run_refused "J.yaml.*stages.*pipeline order" "$dir/J.yaml"; }
+case_campaign_stage_unknown() { sed -i 's/stages: .*/stages: [lut, fly]/' "$(campaign)"; run_refused "J.yaml.*unknown stage 'fly'" "$dir/J.yaml"; }
+case_campaign_scenario_missing() { sed -i "s#scenarios: .*#scenarios: [$dir/none.yaml]#" "$(campaign)"; run_refused "J.yaml.*none.yaml.*not found" "$dir/J.yaml"; }
+case_campaign_override_bad_conversion() { run_refused "span_days.*not a valid number" "$(campaign 'span_days: "0.5x"')"; }
+case_campaign_override_span_huge() { run_refused "span_days.*3660" "$(campaign 'span_days: 1e9')"; }
+case_campaign_gfr_degree_huge() { run_refused "section gfr.*max_degree" "$(campaign 'span_days: 0.5' 'gfr: {max_degree: 100000}')"; }
+case_campaign_gfr_degree_above_field() { run_refused "max_degree 300 is above the reference field's degree 240" "$(campaign 'span_days: 0.5' 'gfr: {max_degree: 300}')"; }
+case_campaign_gfr_sampling_differs() { run_refused "sampling.*differs from the scenario's output_step_s" "$(campaign 'span_days: 0.5' 'gfr: {sampling_s: 10, max_degree: 8}')"; }
+case_campaign_filter_order_huge() { run_refused "filter_order.*epochs per arc" "$(campaign 'span_days: 0.5' 'gfr: {max_degree: 8, filter_order: 100000}')"; }
+case_campaign_noise_key_unknown() { run_refused "section noise.*sed.*unknown key" "$(campaign 'span_days: 0.5' 'noise: {sed: 3}')"; }
+case_campaign_noise_duration_huge() { run_refused "duration_s.*at most" "$(campaign 'span_days: 0.5' 'noise: {duration_s: 1e12}')"; }
+case_campaign_lut_resolution_tiny() { run_refused "resolution_deg.*0.25" "$(campaign 'span_days: 0.5' 'lut: {resolution_deg: 0.0001}')"; }
+case_campaign_gfr_without_noise_output() {
+  # --stages gfr of a campaign that lists the noise stage, before noise.h5 exists: refused
+  # (not a silent noise-free recovery).
+  mkdir -p "$dir/R/S" && cp "$fix/orbit.h5" "$dir/R/S/orbit.h5"
+  expect "noise.h5.*noise stage" "$dir/R/S/gfr.h5" -- "$exe" run "$(campaign 'span_days: 0.5' 'gfr: {max_degree: 8, arc_length_s: 1800, filter_order: 10, iterations: 2}')" -o "$dir/R" --stages gfr
+}
+
+# ---------------------------------------------------------------- gfr inputs (findings 5, 6)
+gfr_refused() { local p=$1; shift; expect "$p" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings)" "$@" -o "$dir/g.h5"; }
+case_gfr_orbit_not_complete() { local o; o=$(copy orbit.h5); $py "$h5edit" attr "$o" / complete no; gfr_refused "orbit.h5.*complete.*not finished" --orbit "$o"; }
+case_gfr_orbit_without_complete() { local o; o=$(copy orbit.h5); $py "$h5edit" delattr "$o" / complete; gfr_refused "orbit.h5.*'complete' missing" --orbit "$o"; }
+case_gfr_noise_not_complete() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / complete no; gfr_refused "noise.h5.*not finished" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_noise_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /lri/range_acceleration_m_s2 100; gfr_refused "noise.h5.*range_acceleration_m_s2.*non-finite.*index 100" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_noise_accelerometer_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /satellites/B/accelerometer/a_srf_m_s2 31; gfr_refused "a_srf_m_s2.*non-finite.*row 10, column 1" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_orbit_nan_position() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /satellites/B/r_gcrf_m 0; gfr_refused "orbit.h5.*r_gcrf_m.*non-finite.*row 0" --orbit "$o"; }
+case_gfr_orbit_nan_time() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /time/t_tt_s 5; gfr_refused "orbit.h5.*t_tt_s.*non-finite.*index 5" --orbit "$o"; }
+case_gfr_noise_other_orbit() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / orbit_config_sha256 0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef; gfr_refused "noise.h5.*another orbit" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_noise_other_epoch() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / orbit_epoch_utc 2008-03-01T00:00:00.000000; gfr_refused "noise.h5.*2008-03-01.*starts" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_orbit_missing() { gfr_refused "none.h5.*not found" --orbit "$dir/none.h5"; }
+case_gfr_orbit_not_hdf5() { echo "not hdf5" > "$dir/o.h5"; gfr_refused "o.h5.*not a readable HDF5" --orbit "$dir/o.h5"; }
+gfr_settings_sed() { local g; g=$(gfr_settings) && sed -i "$1" "$g" && echo "$g"; }
+case_gfr_degree_huge() { expect "G.yaml.*max_degree" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings_sed 's/max_degree: 8/max_degree: 100000/')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_gfr_filter_order_huge() { expect "G.yaml.*filter_order" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings_sed 's/filter_order: 10/filter_order: 100000/')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_gfr_sampling_differs() { expect "G.yaml.*sampling.*differs" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings_sed 's/sampling_s: 5/sampling_s: 10/')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_gfr_reference_is_directory() {
+  mkdir -p "$dir/ref.gfc"
+  expect "ref.gfc.*is a directory" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings "reference_field: $dir/ref.gfc")" --orbit "$fix/orbit.h5" -o "$dir/g.h5"
+}
+
+# ---------------------------------------------------------------- spectrum and report (finding 6)
+case_spectrum_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /lri/range_acceleration_m_s2 7; expect "noise.h5.*non-finite.*index 7" "$dir/a.h5" -- "$exe" spectrum "$n:/lri/range_acceleration_m_s2" -o "$dir/a.h5"; }
+case_spectrum_not_complete() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / complete no; expect "noise.h5.*not finished" "$dir/a.h5" -- "$exe" spectrum "$n:/lri/range_acceleration_m_s2" -o "$dir/a.h5"; }
+case_spectrum_no_dataset() { expect "noise.h5.*no dataset /nothing" "$dir/a.h5" -- "$exe" spectrum "$fix/noise.h5:/nothing" -o "$dir/a.h5"; }
+case_spectrum_not_hdf5() { echo x > "$dir/x.h5"; expect "x.h5.*not a readable HDF5" "$dir/a.h5" -- "$exe" spectrum "$dir/x.h5:/a" -o "$dir/a.h5"; }
+report_run() { cp -r "$fix/run" "$dir/run"; }
+# The report is still written (it names the problem), but the exit code is 1.
+case_report_gfr_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/gfr.h5" /degree_rms/geoid_height_m 3; expect "gfr.h5.*geoid_height_m.*non-finite.*index 3" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_report_gfr_truncated() { report_run; head -c 2000 "$fix/gfr.h5" > "$dir/run/standard/gfr.h5"; expect "standard/gfr.h5" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_report_orbit_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/orbit.h5" /satellites/A/r_gcrf_m 4; expect "orbit.h5.*r_gcrf_m.*non-finite" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_report_run_missing() { expect "does not exist|not found" - -- "$exe" report "$dir/none" -o "$dir/rep"; }
+
+# ---------------------------------------------------------------- checkpoints (finding 4)
+stopped_orbit() {  # an orbit stopped at its first checkpoint (1 h): o.h5.ckpt and o.h5.rows
+  "$exe" orbit "$(scenario)" -o "$dir/o.h5" --stop-after-h 1 > "$dir/stop.log" 2>&1
+  [ -e "$dir/o.h5.ckpt" ] || { cat "$dir/stop.log"; echo "FAIL: no checkpoint written"; return 1; }
+}
+case_checkpoint_state_changed() {
+  stopped_orbit || return 1
+  # add 1000 m to satellite A's x (the first state double, after magic, hash and 8 int64)
+  $py - "$dir/o.h5.ckpt" <<'EOF'
+import struct, sys
+p = sys.argv[1]
+b = bytearray(open(p, "rb").read())
+off = 8 + 64 + 64
+x = struct.unpack_from("<d", b, off)[0]
+struct.pack_into("<d", b, off, x + 1000.0)
+open(p, "wb").write(b)
+EOF
+  expect "o.h5.ckpt.*SHA-256 does not match" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" --resume
+}
+case_checkpoint_row_log_changed() {
+  stopped_orbit || return 1
+  $py - "$dir/o.h5.rows" <<'EOF'
+import struct, sys
+p = sys.argv[1]
+b = bytearray(open(p, "rb").read())
+x = struct.unpack_from("<d", b, 8 * 10)[0]
+struct.pack_into("<d", b, 8 * 10, x + 1000.0)
+open(p, "wb").write(b)
+EOF
+  expect "o.h5.rows.*checksum does not match" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" --resume
+}
+case_checkpoint_truncated() { stopped_orbit || return 1; truncate -s 100 "$dir/o.h5.ckpt"; expect "o.h5.ckpt.*truncated" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" --resume; }
+case_checkpoint_other_scenario() { stopped_orbit || return 1; sed -i 's/c_d: 2.25$/c_d: 2.3/' "$dir/S.yaml"; expect "o.h5.ckpt.*different scenario" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" --resume; }
+
+# ---------------------------------------------------------------- locks (finding 9)
+case_lock_held_orbit() {
+  # Another process holds the output's lock (flock(1) takes the same kind of lock).
+  flock "$dir/o.h5.lock" sleep 20 &
+  local holder=$!
+  sleep 0.3
+  expect "o.h5.lock.*in use by" "$dir/o.h5" -- "$exe" orbit "$(scenario)" -o "$dir/o.h5"
+  local rc=$?
+  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  return $rc
+}
+case_lock_held_run() {
+  mkdir -p "$dir/R/S"
+  flock "$dir/R/S/.lock" sleep 20 &
+  local holder=$!
+  sleep 0.3
+  expect "R/S/.lock.*in use by" "$dir/R/S/lut" -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R"
+  local rc=$?
+  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  return $rc
+}
+
+if [ "$name" = --list ]; then cases; exit 0; fi
+if [ "$name" = fixture ]; then fixture; exit $?; fi
+declare -F "case_$name" >/dev/null || { echo "bad_input.sh: no case '$name' (see --list)"; exit 2; }
+[ -s "$fix/gfr.h5" ] || { echo "bad_input.sh: the fixture is missing: run the 'fixture' case first"; exit 2; }
+dir=$work/$name
+rm -rf "$dir" && mkdir -p "$dir"
+"case_$name"

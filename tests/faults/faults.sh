@@ -1,0 +1,156 @@
+#!/usr/bin/env bash
+# Fault cases of issue 16 (docs/faults.md), each run as its own CTest test:
+#   disk_full_hdf5     io::Writer on a 1 MB tmpfs, serial and 2 MPI ranks: a clear error naming
+#                      the file and the full disk, no .tmp left, no crash in MPI_Finalize
+#   disk_full_orbit    an orbit into an 11 MB tmpfs: refused before the run (free space), exit 1
+#   disk_full_noise    a 2-rank noise series into a 2 MB tmpfs: refused, exit 1, nothing left
+#   concurrent_orbit   two `orbit -o` of the same file at once: one completes, the other is
+#                      refused naming the holder; no stale checkpoint
+#   concurrent_run     two `run -o DIR` at once: the second is refused naming the holder
+#   killed_rank        kill -9 of one of 2 ranks: the job ends within 10 s
+#   stopped_rank       SIGSTOP of one of 2 ranks: the other waits idle (not at 99 % CPU) and
+#                      ends the job after GRACELOOP_WAIT_TIMEOUT_S
+# The disk cases mount a tmpfs (root only): without root they exit 77 (CTest: skipped).
+# Usage: faults.sh GRACELOOP DISK_FULL_WRITER MPIEXEC SRCDIR WORKDIR CASE
+set -uo pipefail
+exe=$1 writer=$2 mpiexec=$3 src=$4 work=$5 name=$6
+fix=$work/fixture  # the corpus fixture (bad_input.sh fixture)
+dir=$work/fault-$name
+mpirun=("$mpiexec" -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1 -x GRACELOOP_WAIT_TIMEOUT_S)
+rm -rf "$dir" && mkdir -p "$dir"
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+ok() { echo "ok: $*"; }
+no_tmp() { local left; left=$(find "$1" -name '*.tmp*' 2>/dev/null); [ -z "$left" ] && ok "no temporary file left" || bad "temporary files left: $left"; }
+
+mounted=""
+cleanup() { [ -n "$mounted" ] && umount "$mounted" 2>/dev/null; }
+trap cleanup EXIT
+small_disk() {  # small_disk SIZE: a tmpfs at $dir/disk, or exit 77 (skipped)
+  mkdir -p "$dir/disk"
+  if ! mount -t tmpfs -o size="$1" tmpfs "$dir/disk" 2>"$dir/mount.log"; then
+    echo "skipped: cannot mount a tmpfs (needs root): $(cat "$dir/mount.log")"
+    exit 77
+  fi
+  mounted=$dir/disk
+}
+
+case_disk_full_hdf5() {
+  small_disk 1m
+  "$writer" "$dir/disk" serial > "$dir/serial.log" 2>&1; local rc=$?
+  cat "$dir/serial.log"
+  [ $rc -eq 0 ] && ok "serial: the full disk is named" || bad "serial writer: exit code $rc (139 = the old segfault)"
+  "${mpirun[@]}" "$writer" "$dir/disk" parallel > "$dir/parallel.log" 2>&1; rc=$?
+  cat "$dir/parallel.log"
+  [ $rc -eq 0 ] && ok "2 ranks: the full disk is named, MPI_Finalize passed" || bad "parallel writer: exit code $rc"
+  no_tmp "$dir/disk"
+}
+
+case_disk_full_orbit() {
+  small_disk 11m
+  "$exe" orbit "$fix/S.yaml" -o "$dir/disk/orbit.h5" > "$dir/log" 2>&1; local rc=$?
+  cat "$dir/log"
+  [ $rc -eq 1 ] || bad "exit code $rc, expected 1"
+  grep -q "orbit.h5.*available (disk full?)" "$dir/log" && ok "refused naming the file and the free space" || bad "no disk-full message"
+  [ ! -e "$dir/disk/orbit.h5" ] || bad "orbit.h5 written"
+  no_tmp "$dir/disk"
+}
+
+case_disk_full_noise() {
+  small_disk 2m
+  sed 's/^duration_s: .*/duration_s: 864005/' "$fix/N.yaml" > "$dir/N.yaml"
+  "${mpirun[@]}" "$exe" noise series "$dir/N.yaml" -o "$dir/disk/noise.h5" > "$dir/log" 2>&1; local rc=$?
+  cat "$dir/log"
+  [ $rc -eq 1 ] || bad "exit code $rc, expected 1"
+  grep -q "noise.h5.*available (disk full?)" "$dir/log" && ok "refused naming the file and the free space" || bad "no disk-full message"
+  [ ! -e "$dir/disk/noise.h5" ] || bad "noise.h5 written"
+  no_tmp "$dir/disk"
+}
+
+case_concurrent_orbit() {
+  sed 's/^span_days: .*/span_days: 2/' "$fix/S.yaml" > "$dir/S.yaml"
+  "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" > "$dir/first.log" 2>&1 &
+  local first=$!
+  for _ in $(seq 200); do [ -e "$dir/o.h5.lock" ] && break; sleep 0.05; done
+  "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" > "$dir/second.log" 2>&1; local rc=$?
+  wait $first; local rc1=$?
+  cat "$dir/second.log"
+  [ $rc -eq 1 ] || bad "second run: exit code $rc, expected 1"
+  grep -q "o.h5.lock: in use by pid $first" "$dir/second.log" && ok "second run refused naming the holder (pid $first)" || bad "no holder named"
+  [ $rc1 -eq 0 ] || { cat "$dir/first.log"; bad "first run: exit code $rc1"; }
+  /usr/bin/python3 -c "import h5py,sys; f=h5py.File(sys.argv[1]); sys.exit(0 if f.attrs['complete']==b'yes' or f.attrs['complete']=='yes' else 1)" "$dir/o.h5" \
+    && ok "the first run's orbit is complete" || bad "orbit.h5 not complete"
+  [ ! -e "$dir/o.h5.ckpt" ] && [ ! -e "$dir/o.h5.lock" ] && ok "no stale checkpoint or lock" || bad "stale side files: $(ls "$dir")"
+}
+
+case_concurrent_run() {
+  printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 2}\n' "$fix/S.yaml" > "$dir/J.yaml"
+  "$exe" run "$dir/J.yaml" -o "$dir/R" > "$dir/first.log" 2>&1 &
+  local first=$!
+  for _ in $(seq 200); do [ -e "$dir/R/S/.lock" ] && break; sleep 0.05; done
+  "$exe" run "$dir/J.yaml" -o "$dir/R" > "$dir/second.log" 2>&1; local rc=$?
+  wait $first; local rc1=$?
+  cat "$dir/second.log"
+  [ $rc -eq 1 ] || bad "second run: exit code $rc, expected 1"
+  grep -q "R/S/.lock: in use by pid $first" "$dir/second.log" && ok "second run refused naming the holder" || bad "no holder named"
+  [ $rc1 -eq 0 ] || { cat "$dir/first.log"; bad "first run: exit code $rc1"; }
+  [ -s "$dir/R/S/orbit.h5" ] && ok "the first run completed" || bad "no orbit.h5"
+}
+
+# The pid of MPI rank R among the processes whose command line matches PATTERN.
+rank_pid() {  # rank_pid R PATTERN
+  local p
+  for p in $(pgrep -f -- "$2"); do
+    tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$1" && { echo $p; return; }
+  done
+}
+cpu_ticks() { awk '{print $14 + $15}' /proc/$1/stat 2>/dev/null; }
+
+case_killed_rank() {
+  # A 2-rank recovery with many iterations; kill -9 of rank 1 once it has started.
+  printf 'max_degree: 20\nsampling_s: 5\narc_length_s: 1800\nfilter_order: 10\niterations: 50\n' > "$dir/G.yaml"
+  setsid "${mpirun[@]}" "$exe" gfr "$dir/G.yaml" --orbit "$fix/orbit.h5" --noise "$fix/noise.h5" -o "$dir/g.h5" > "$dir/log" 2>&1 &
+  local job=$! rank1=""
+  for _ in $(seq 400); do
+    grep -q "unknowns" "$dir/log" 2>/dev/null && rank1=$(rank_pid 1 "gfr $dir/G.yaml") && [ -n "$rank1" ] && break
+    sleep 0.05
+  done
+  [ -n "$rank1" ] || { cat "$dir/log"; bad "rank 1 not found"; kill -9 -- -$job; return; }
+  local t0=$SECONDS
+  kill -9 "$rank1"
+  for _ in $(seq 200); do kill -0 $job 2>/dev/null || break; sleep 0.05; done
+  if kill -0 $job 2>/dev/null; then bad "the job still runs 10 s after a rank was killed"; kill -9 -- -$job; else ok "the job ended $((SECONDS - t0)) s after kill -9 of rank 1"; fi
+  wait $job 2>/dev/null
+  [ ! -e "$dir/g.h5" ] || bad "g.h5 written"
+}
+
+case_stopped_rank() {
+  # A 2-rank campaign of one scenario: rank 0 runs the orbit while rank 1 waits for it. Stop
+  # rank 0: rank 1 must wait idle and end the job when GRACELOOP_WAIT_TIMEOUT_S has passed.
+  export GRACELOOP_WAIT_TIMEOUT_S=4
+  printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 5}\n' "$fix/S.yaml" > "$dir/J.yaml"
+  setsid "${mpirun[@]}" "$exe" run "$dir/J.yaml" -o "$dir/R" > "$dir/log" 2>&1 &
+  local job=$! rank0="" rank1=""
+  for _ in $(seq 400); do
+    grep -q "orbit S: started" "$dir/log" 2>/dev/null && rank0=$(rank_pid 0 "run $dir/J.yaml") && rank1=$(rank_pid 1 "run $dir/J.yaml") &&
+      [ -n "$rank0" ] && [ -n "$rank1" ] && break
+    sleep 0.05
+  done
+  [ -n "$rank0" ] && [ -n "$rank1" ] || { cat "$dir/log"; bad "ranks not found"; kill -9 -- -$job; return; }
+  kill -STOP "$rank0"
+  sleep 0.5
+  local c0 c1
+  c0=$(cpu_ticks "$rank1"); sleep 2; c1=$(cpu_ticks "$rank1")
+  local pct=$(( (c1 - c0) / 2 ))  # ticks of 1/100 s over 2 s
+  [ "$pct" -lt 20 ] && ok "the waiting rank used $pct % CPU" || bad "the waiting rank used $pct % CPU (spins)"
+  for _ in $(seq 300); do kill -0 $job 2>/dev/null || break; sleep 0.05; done
+  if kill -0 $job 2>/dev/null; then bad "the job still runs after the wait limit"; kill -CONT "$rank0"; kill -9 -- -$job 2>/dev/null; fi
+  kill -CONT "$rank0" 2>/dev/null
+  wait $job 2>/dev/null
+  tail -5 "$dir/log"
+  grep -q "GRACELOOP_WAIT_TIMEOUT_S" "$dir/log" && ok "the waiting rank ended the job, naming the limit" || bad "no wait-limit message"
+}
+
+declare -F "case_$name" >/dev/null || { echo "faults.sh: no case '$name'"; exit 2; }
+"case_$name"
+exit $fail
