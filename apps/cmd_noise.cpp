@@ -244,7 +244,7 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
   w.attribute("/", "scenario", s.scenario);
   if (s.orbit) {  // the orbit the series belongs to: gfr refuses it with another orbit
     const io::Reader orbit(*s.orbit);
-    w.attribute("/", "orbit_config_sha256", orbit.attribute("/", "config_sha256"));
+    if (orbit.has_attribute("/", "config_sha256")) w.attribute("/", "orbit_config_sha256", orbit.attribute("/", "config_sha256"));
     if (orbit.has_attribute("/time", "epoch_utc")) w.attribute("/", "orbit_epoch_utc", orbit.attribute("/time", "epoch_utc"));
   }
   w.attribute("/", "wall_time_s", app::seconds_since(t0));

@@ -140,7 +140,8 @@ def load_orbit(path):
         for s in ("A", "B"):
             d = f"/diagnostics/{s}"
             area = finite(f, f"/satellites/{s}/cross_section_area_m2")
-            finite(f, f"/satellites/{s}/r_gcrf_m")
+            if f"/satellites/{s}/r_gcrf_m" in f:
+                finite(f, f"/satellites/{s}/r_gcrf_m")
             mean = f[d + "/mean_cross_section_area_m2"]
             out["sat"][s] = {"max_height_m": f[d + "/max_height_m"][:], "max_height_t_s": f[d + "/max_height_t_s"][:],
                              **mean_height_per_revolution(f, s, out["t_s"]),

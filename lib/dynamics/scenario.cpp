@@ -192,7 +192,7 @@ Scenario read_scenario(const config::Node& root) {
   sc.span_location = root.location("span_days");
   sc.span_s = root.get<double>("span_days", 30.0, "d", "simulated span (at most 3660 d)",
                                [](const double& v) -> std::optional<std::string> {
-                                 if (!(v > 0 && v <= 3660)) return "must be within 0..3660 d (ten years)";
+                                 if (!(v > 0 && v <= 3660)) return "must be > 0 and <= 3660 d (ten years)";
                                  return std::nullopt;
                                }) * time::seconds_per_day;
   sc.output_step_s = root.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);

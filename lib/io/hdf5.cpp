@@ -1,6 +1,7 @@
 #include "io/hdf5.hpp"
 
 #include <mpi.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
@@ -113,8 +114,25 @@ void Writer::open(const Provenance& p) {
   attribute("/", "complete", "no");
 }
 
+namespace {
+
+/// Frees the blocks of a file that will be discarded, so that closing it (which flushes the
+/// metadata cache) succeeds on a full disk: a close that fails leaves the file open inside
+/// HDF5, whose clean-up in MPI_Finalize then crashes. Collective for MPI-IO files.
+void truncate_for_discard(hid_t file) {
+  Handle fapl(H5Fget_access_plist(file));
+  void* vfd = nullptr;
+  if (fapl.get() < 0 || H5Fget_vfd_handle(file, fapl.get(), &vfd) < 0 || !vfd) return;
+  const hid_t driver = H5Pget_driver(fapl.get());
+  if (driver == H5FD_MPIO) MPI_File_set_size(*static_cast<MPI_File*>(vfd), 0);
+  else if (driver == H5FD_SEC2 && ::ftruncate(*static_cast<int*>(vfd), 0) != 0) return;
+}
+
+}  // namespace
+
 Writer::~Writer() {
   if (committed_) return;
+  if (file_.get() >= 0) truncate_for_discard(file_.get());
   file_.close();
   if (!comm_ || comm_->rank() == 0) {
     std::error_code ec;

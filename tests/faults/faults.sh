@@ -16,7 +16,7 @@ set -uo pipefail
 exe=$1 writer=$2 mpiexec=$3 src=$4 work=$5 name=$6
 fix=$work/fixture  # the corpus fixture (bad_input.sh fixture)
 dir=$work/fault-$name
-mpirun=("$mpiexec" -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1 -x GRACELOOP_WAIT_TIMEOUT_S)
+mpirun=("$mpiexec" -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
 rm -rf "$dir" && mkdir -p "$dir"
 fail=0
 bad() { echo "FAIL: $*"; fail=1; }
@@ -129,7 +129,7 @@ case_stopped_rank() {
   # rank 0: rank 1 must wait idle and end the job when GRACELOOP_WAIT_TIMEOUT_S has passed.
   export GRACELOOP_WAIT_TIMEOUT_S=4
   printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 5}\n' "$fix/S.yaml" > "$dir/J.yaml"
-  setsid "${mpirun[@]}" "$exe" run "$dir/J.yaml" -o "$dir/R" > "$dir/log" 2>&1 &
+  setsid "${mpirun[@]}" -x GRACELOOP_WAIT_TIMEOUT_S "$exe" run "$dir/J.yaml" -o "$dir/R" > "$dir/log" 2>&1 &
   local job=$! rank0="" rank1=""
   for _ in $(seq 400); do
     grep -q "orbit S: started" "$dir/log" 2>/dev/null && rank0=$(rank_pid 0 "run $dir/J.yaml") && rank1=$(rank_pid 1 "run $dir/J.yaml") &&
