@@ -125,3 +125,31 @@ TEST(Slurm, ScriptsCarryArrayDependenciesAndResources) {
   EXPECT_NE(s.find("--dependency=aftercorr:$prepare gfr.sbatch"), std::string::npos) << s;
   EXPECT_NE(s.find("--dependency=afterok:$gfr report.sbatch"), std::string::npos) << s;
 }
+
+// Issue 16, finding 7: RUN/campaign.yaml (the campaign's resolved text) recorded
+// `overrides: {}`, losing what was merged into every scenario.
+TEST(Campaign, ProvenanceRecordsTheOverrides) {
+  auto dir = setup("campaign_provenance", "name: q\nscenarios: [a.yaml]\noverrides: {span_days: 3, gfr: {max_degree: 20}}\n");
+  Campaign c = read_campaign(dir / "job.yaml");
+  YAML::Node resolved = YAML::Load(c.resolved_yaml);
+  EXPECT_EQ(resolved["overrides"]["span_days"].as<double>(), 3.0) << c.resolved_yaml;
+  EXPECT_EQ(resolved["overrides"]["gfr"]["max_degree"].as<int>(), 20) << c.resolved_yaml;
+}
+
+// Issue 16, findings 7 and 8: a key given twice is an error (it was: first wins in a scenario,
+// last wins in the overrides), and stages must come in pipeline order (`[gfr, orbit]` ran).
+TEST(Campaign, DuplicateKeysAndStageOrderAreErrors) {
+  auto dir = setup("campaign_duplicates", "name: q\nscenarios: [a.yaml]\noverrides: {span_days: 3, span_days: 4}\n");
+  std::string e = error_of(dir / "job.yaml");
+  EXPECT_NE(e.find("job.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("duplicate key 'span_days'"), std::string::npos) << e;
+  write(dir / "job.yaml", "name: q\nscenarios: [a.yaml]\n");
+  write(dir / "a.yaml", "name: a\nspan_days: 30\nspan_days: 2\n");
+  e = error_of(dir / "job.yaml");
+  EXPECT_NE(e.find("a.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("first at line 2"), std::string::npos) << e;
+  write(dir / "a.yaml", "name: a\nspan_days: 30\n");
+  write(dir / "job.yaml", "name: q\nscenarios: [a.yaml]\nstages: [gfr, orbit]\n");
+  e = error_of(dir / "job.yaml");
+  EXPECT_NE(e.find("pipeline order"), std::string::npos) << e;
+}

@@ -155,6 +155,10 @@ case_spaceweather_ap_huge() {
   local d; d=$(data_with spaceweather/SpaceWeather-All-v1.2.txt "$(sw_line_2008_01_08)s/^\(.\{46\}\).\{4\}/\1 999/")
   expect "SpaceWeather.*ap.*0..400" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
 }
+case_leap_seconds_disagree() {
+  local d; d=$(data_with eop/tai-utc.dat 's/TAI-UTC=  33.0 /TAI-UTC=  34.0 /')
+  expect "tai-utc.dat.*TAI-UTC at 2008-01-08.*ERFA" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
 case_gfc_is_directory() { mkdir -p "$dir/field.gfc"; expect "field.gfc.*is a directory" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: $dir/field.gfc#")" -o "$dir/o.h5"; }
 case_gfc_truncated_header() { head -5 "$data/gravity/eigen-6s.gfc" > "$dir/cut.gfc"; expect "cut.gfc.*end_of_head" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: $dir/cut.gfc#")" -o "$dir/o.h5"; }
 case_gfc_missing() { expect "nothere.gfc" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: $dir/nothere.gfc#")" -o "$dir/o.h5"; }
