@@ -11,12 +11,26 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(GRACELOOP_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 option(GRACELOOP_TESTS "Build the tests" ON)
+option(GRACELOOP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; preset fuzz, tools/run-fuzzers)" OFF)
+option(GRACELOOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 # The C API of MPI only (OpenMPI would otherwise pull in its removed C++ bindings).
 add_compile_definitions(OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 if(GRACELOOP_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(GRACELOOP_FUZZ)
+  # Coverage for libFuzzer in every library, and the sanitizers that turn bugs into findings.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GRACELOOP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # ---- Dependencies (all Debian packages; tools/install-deps installs them) ----

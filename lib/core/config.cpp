@@ -60,8 +60,7 @@ void reject_duplicate_keys(const std::string& text, const std::string& name) {
   std::stringstream in(text);
   YAML::Parser parser(in);
   DuplicateKeys handler(name);
-  while (parser.HandleNextDocument(handler)) {
-  }
+  parser.HandleNextDocument(handler);  // the first document, the one YAML::Load reads
 }
 
 }  // namespace

@@ -13,7 +13,7 @@ InputError::InputError(const InputLocation& where, const std::string& problem)
     : Error(where.str() + ": " + problem), where_(where) {}
 
 PreconditionError::PreconditionError(const char* check, const std::string& message,
-                                     std::source_location loc)
+                                     SourceLocation loc)
     : Error(std::string("precondition '") + check + "' failed in " + loc.function_name() + " (" +
             loc.file_name() + ":" + std::to_string(loc.line()) + "): " + message) {}
 

@@ -10,8 +10,36 @@
 #include <source_location>
 #include <stdexcept>
 #include <string>
+#include <version>
 
 namespace graceloop {
+
+#if defined(__cpp_lib_source_location)
+/// Where a check sits in the source.
+using SourceLocation = std::source_location;
+#else
+/// Where a check sits in the source, for compilers whose standard library lacks
+/// std::source_location (clang 14 with libstdc++ 12: the fuzzing build, tests/fuzz).
+class SourceLocation {
+ public:
+  static constexpr SourceLocation current(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE(),
+                                          const char* function = __builtin_FUNCTION()) noexcept {
+    SourceLocation l;
+    l.file_ = file;
+    l.line_ = line;
+    l.function_ = function;
+    return l;
+  }
+  constexpr const char* file_name() const noexcept { return file_; }
+  constexpr const char* function_name() const noexcept { return function_; }
+  constexpr unsigned line() const noexcept { return line_; }
+
+ private:
+  const char* file_ = "";
+  unsigned line_ = 0;
+  const char* function_ = "";
+};
+#endif
 
 /// Base of all graceloop exceptions.
 class Error : public std::runtime_error {
@@ -42,12 +70,12 @@ class InputError : public Error {
 /// A broken precondition: a bug in the caller, not bad input.
 class PreconditionError : public Error {
  public:
-  PreconditionError(const char* check, const std::string& message, std::source_location loc);
+  PreconditionError(const char* check, const std::string& message, SourceLocation loc);
 };
 
 }  // namespace graceloop
 
 #define GRACELOOP_REQUIRE(cond, message)                                                       \
   do {                                                                                          \
-    if (!(cond)) throw ::graceloop::PreconditionError(#cond, (message), std::source_location::current()); \
+    if (!(cond)) throw ::graceloop::PreconditionError(#cond, (message), ::graceloop::SourceLocation::current()); \
   } while (0)

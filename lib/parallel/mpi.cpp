@@ -16,7 +16,7 @@ std::string mpi_error_text(int code) {
 }
 }  // namespace
 
-MpiError::MpiError(const char* call, int code, std::source_location loc)
+MpiError::MpiError(const char* call, int code, SourceLocation loc)
     : Error(std::string(call) + " failed: " + mpi_error_text(code) + " (" + loc.file_name() + ":" +
             std::to_string(loc.line()) + ")"),
       code_(code) {}
@@ -24,7 +24,7 @@ MpiError::MpiError(const char* call, int code, std::source_location loc)
 CollectiveError::CollectiveError(int failing_rank, const std::string& message)
     : Error(message), rank_(failing_rank) {}
 
-void check_mpi(int rc, const char* call, std::source_location loc) {
+void check_mpi(int rc, const char* call, SourceLocation loc) {
   if (rc != MPI_SUCCESS) throw MpiError(call, rc, loc);
 }
 

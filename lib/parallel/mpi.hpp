@@ -20,7 +20,7 @@ namespace graceloop::parallel {
 /// An MPI call that failed: the call, MPI_Error_string of its code, and where.
 class MpiError : public Error {
  public:
-  MpiError(const char* call, int code, std::source_location loc);
+  MpiError(const char* call, int code, SourceLocation loc);
   int code() const { return code_; }
 
  private:
@@ -37,7 +37,7 @@ class CollectiveError : public Error {
   int rank_;
 };
 
-void check_mpi(int rc, const char* call, std::source_location loc = std::source_location::current());
+void check_mpi(int rc, const char* call, SourceLocation loc = SourceLocation::current());
 
 /// Initialises MPI (thread level FUNNELED) for the life of the object and makes
 /// MPI_COMM_WORLD return errors instead of aborting, so that they become MpiErrors.

@@ -1,0 +1,2 @@
+,defaults &d {resolu-ion_deĞ: 5.0}
+redes
