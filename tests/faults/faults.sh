@@ -101,27 +101,28 @@ case_concurrent_run() {
 rank_pid() {  # rank_pid R PATTERN
   local p
   for p in $(pgrep -f -- "$2"); do
-    tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$1" && { echo $p; return; }
+    { tr '\0' '\n' < /proc/$p/environ; } 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$1" && { echo $p; return; }
   done
 }
 cpu_ticks() { awk '{print $14 + $15}' /proc/$1/stat 2>/dev/null; }
 
 case_killed_rank() {
-  # A 2-rank recovery with many iterations; kill -9 of rank 1 once it has started.
-  printf 'max_degree: 20\nsampling_s: 5\narc_length_s: 1800\nfilter_order: 10\niterations: 50\n' > "$dir/G.yaml"
-  setsid "${mpirun[@]}" "$exe" gfr "$dir/G.yaml" --orbit "$fix/orbit.h5" --noise "$fix/noise.h5" -o "$dir/g.h5" > "$dir/log" 2>&1 &
-  local job=$! rank1=""
+  # A 2-rank campaign of one scenario: kill -9 of rank 0 while it runs the orbit (rank 1
+  # waits for it): mpiexec must end the job, and no orbit.h5 may appear.
+  printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 5}\n' "$fix/S.yaml" > "$dir/J.yaml"
+  setsid "${mpirun[@]}" "$exe" run "$dir/J.yaml" -o "$dir/R" > "$dir/log" 2>&1 &
+  local job=$! rank0=""
   for _ in $(seq 400); do
-    grep -q "unknowns" "$dir/log" 2>/dev/null && rank1=$(rank_pid 1 "gfr $dir/G.yaml") && [ -n "$rank1" ] && break
+    grep -q "orbit S: started" "$dir/log" 2>/dev/null && rank0=$(rank_pid 0 "run $dir/J.yaml") && [ -n "$rank0" ] && break
     sleep 0.05
   done
-  [ -n "$rank1" ] || { cat "$dir/log"; bad "rank 1 not found"; kill -9 -- -$job; return; }
+  [ -n "$rank0" ] || { cat "$dir/log"; bad "rank 0 not found"; kill -9 -- -$job 2>/dev/null; return; }
   local t0=$SECONDS
-  kill -9 "$rank1"
+  kill -9 "$rank0"
   for _ in $(seq 200); do kill -0 $job 2>/dev/null || break; sleep 0.05; done
-  if kill -0 $job 2>/dev/null; then bad "the job still runs 10 s after a rank was killed"; kill -9 -- -$job; else ok "the job ended $((SECONDS - t0)) s after kill -9 of rank 1"; fi
+  if kill -0 $job 2>/dev/null; then bad "the job still runs 10 s after a rank was killed"; kill -9 -- -$job; else ok "the job ended $((SECONDS - t0)) s after kill -9 of rank 0"; fi
   wait $job 2>/dev/null
-  [ ! -e "$dir/g.h5" ] || bad "g.h5 written"
+  [ ! -e "$dir/R/S/orbit.h5" ] && ok "no orbit.h5" || bad "orbit.h5 written"
 }
 
 case_stopped_rank() {
