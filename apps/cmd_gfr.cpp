@@ -180,7 +180,9 @@ app::Registration reg("gfr", "Gravity field recovery from the orbit and noise fi
     });
     io::Lock lock;
     parallel::collective(world, [&] {
-      if (world.rank() == 0) lock = io::Lock(o->output + ".lock", "graceloop gfr -o " + o->output);
+      if (world.rank() != 0) return;
+      if (fs::path(o->output).has_parent_path()) fs::create_directories(fs::path(o->output).parent_path());
+      lock = io::Lock(o->output + ".lock", "graceloop gfr -o " + o->output);
     });
     std::string problem = run_gfr(job, o->orbit, o->noise, o->output, world);
     if (problem.empty()) return 0;
