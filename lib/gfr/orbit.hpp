@@ -41,6 +41,8 @@ struct PairOrbit {
   /// How the orbit's gravity field followed time: "interpolated", "epoch", "none", or empty
   /// when the file does not say (dynamics::GravityModel::time_variable).
   std::string gravity_time_variable;
+  std::string config_sha256;            ///< identity of the run that wrote it (root attribute; may be empty)
+  std::string epoch_utc;                ///< /time attribute epoch_utc (may be empty)
   std::size_t size() const { return t_s.size(); }
   bool has_inertial() const { return !v_a_gcrf_m_s.empty(); }
 };
@@ -54,6 +56,8 @@ struct NoiseSeries {
   /// The line-of-sight noise PSD of the targets: LRI plus both accelerometers (each axis has
   /// the same target, so any projection has it too); empty when the file has no targets.
   NoisePsd target_psd;
+  std::string orbit_config_sha256;  ///< identity of the orbit it was made for (root attribute; empty: none)
+  std::string orbit_epoch_utc;      ///< that orbit's epoch (root attribute; empty: none)
 };
 
 /// Reads an orbit file; `inertial` also requires the GCRF positions and velocities (read
