@@ -231,6 +231,7 @@ Eigen::MatrixXd ArcWeighting::polynomial_rows(std::size_t lo, std::size_t hi, st
   GRACELOOP_REQUIRE(lo <= first && first + count <= hi && hi - lo > 1, "rows must lie within an arc of >= 2 epochs");
   const Eigen::Index k = arc_parameters();
   Eigen::MatrixXd b(static_cast<Eigen::Index>(count), k);
+  if (k == 0) return b;
   const double scale = 2.0 / static_cast<double>(hi - lo - 1);
   for (std::size_t i = 0; i < count; ++i) {
     const double tau = scale * static_cast<double>(first + i - lo) - 1.0;
