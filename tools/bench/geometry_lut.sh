@@ -2,7 +2,7 @@
 # Benchmark of the force lookup tables (docs/performance.md): builds the table of each
 # configured shape at the default 1 degree on one rank, then measures the interpolation
 # error against direct ray tracing at 1,000 random directions and the lookup time per call.
-# Usage (from the source tree, after building): flock /tmp/graceloop-build.lock tools/bench/geometry_lut.sh [build/release]
+# Usage (from the source tree, after building): tools/bench/geometry_lut.sh [build/release]
 set -eu
 build=${1:-build/release}
 out=$(mktemp -d)
