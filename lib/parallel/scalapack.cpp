@@ -33,8 +33,14 @@ CholeskyResult cholesky(BlockCyclicMatrix<Structure::symmetric_upper>&& n) {
   return result;
 }
 
-BlockCyclicMatrix<Structure::general> solve(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
-                                            BlockCyclicMatrix<Structure::general>&& b) {
+namespace {
+
+/// Checks that b matches the factor, then runs `routine(n, nrhs, a, desca, b, descb, info)` (a
+/// ScaLAPACK solve with the factor) on b's local storage; b is consumed and returned as X.
+template <class Routine>
+BlockCyclicMatrix<Structure::general> solve_with_factor(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
+                                                        BlockCyclicMatrix<Structure::general>&& b, const char* name,
+                                                        Routine routine) {
   const Layout& fl = factor.layout();
   Layout bl = b.layout();
   GRACELOOP_REQUIRE(bl.rows == fl.rows && bl.nb == fl.nb && bl.context == fl.context,
@@ -43,25 +49,27 @@ BlockCyclicMatrix<Structure::general> solve(const BlockCyclicMatrix<Structure::u
   auto da = fl.descriptor();
   auto db = bl.descriptor();
   int info = 0;
-  pdpotrs_("U", &fl.rows, &bl.cols, factor.data(), &one, &one, da.data(), local.data(), &one, &one, db.data(), &info);
-  GRACELOOP_REQUIRE(info == 0, "PDPOTRS: illegal argument " + std::to_string(-info));
+  routine(&fl.rows, &bl.cols, factor.data(), da.data(), local.data(), db.data(), &info);
+  // INFO > 0 (PDTRTRS: a zero diagonal entry of R) is impossible for a successful PDPOTRF.
+  GRACELOOP_REQUIRE(info == 0, std::string(name) + (info < 0 ? ": illegal argument " + std::to_string(-info)
+                                                             : " failed with INFO = " + std::to_string(info)));
   return BlockCyclicMatrix<Structure::general>(bl, std::move(local));
+}
+
+}  // namespace
+
+BlockCyclicMatrix<Structure::general> solve(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
+                                            BlockCyclicMatrix<Structure::general>&& b) {
+  return solve_with_factor(factor, std::move(b), "PDPOTRS",
+                           [](const int* n, const int* nrhs, const double* a, const int* da, double* x, const int* dx,
+                              int* info) { pdpotrs_("U", n, nrhs, a, &one, &one, da, x, &one, &one, dx, info); });
 }
 
 BlockCyclicMatrix<Structure::general> triangular_solve(const BlockCyclicMatrix<Structure::upper_triangular>& factor,
                                                        BlockCyclicMatrix<Structure::general>&& b) {
-  const Layout& fl = factor.layout();
-  Layout bl = b.layout();
-  GRACELOOP_REQUIRE(bl.rows == fl.rows && bl.nb == fl.nb && bl.context == fl.context,
-                    "right-hand side does not match the factor's rows, block size or grid");
-  std::vector<double> local = std::move(b).release();
-  auto da = fl.descriptor();
-  auto db = bl.descriptor();
-  int info = 0;
-  pdtrtrs_("U", "N", "N", &fl.rows, &bl.cols, factor.data(), &one, &one, da.data(), local.data(), &one, &one, db.data(), &info);
-  // INFO > 0 would mean a zero diagonal entry of R, impossible for a successful PDPOTRF.
-  GRACELOOP_REQUIRE(info == 0, "PDTRTRS failed with INFO = " + std::to_string(info));
-  return BlockCyclicMatrix<Structure::general>(bl, std::move(local));
+  return solve_with_factor(factor, std::move(b), "PDTRTRS",
+                           [](const int* n, const int* nrhs, const double* a, const int* da, double* x, const int* dx,
+                              int* info) { pdtrtrs_("U", "N", "N", n, nrhs, a, &one, &one, da, x, &one, &one, dx, info); });
 }
 
 BlockCyclicMatrix<Structure::symmetric_upper> inverse(BlockCyclicMatrix<Structure::upper_triangular>&& factor) {

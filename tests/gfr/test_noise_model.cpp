@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "coloured_series.hpp"
 #include "core/config.hpp"
 #include "gfr/noise_model.hpp"
 #include "gfr/normals.hpp"
@@ -39,20 +40,7 @@ NoisePsd tabulated(const std::function<double(double)>& s, double f_lo, double f
   return p;
 }
 
-/// The AR(2)-plus-white series of test_stochastic.cpp's kind (fixed seed).
-std::vector<double> coloured(std::size_t n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<double> x(n);
-  double x1 = 0, x2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    double v = 1.2 * x1 - 0.5 * x2 + g(rng);
-    x2 = x1;
-    x1 = v;
-    x[i] = v + 0.3 * g(rng);
-  }
-  return x;
-}
+using fixture::coloured;
 
 PredictionErrorFilter filter_of(const std::vector<double>& r, int order) {
   std::vector<double> c(r.begin(), r.begin() + order + 1);

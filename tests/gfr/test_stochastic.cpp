@@ -4,26 +4,15 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "coloured_series.hpp"
 #include "gfr/stochastic.hpp"
 
 using namespace graceloop::gfr;
 
 namespace {
 
-/// A coloured series: AR(2) x_t = 1.2 x_{t-1} - 0.5 x_{t-2} + w_t plus white noise (fixed seed).
-std::vector<double> coloured(std::size_t n) {
-  std::mt19937 rng(3);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<double> x(n);
-  double x1 = 0, x2 = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    double v = 1.2 * x1 - 0.5 * x2 + g(rng);
-    x2 = x1;
-    x1 = v;
-    x[i] = v + 0.3 * g(rng);
-  }
-  return x;
-}
+/// A coloured series (coloured_series.hpp) with the seed these tests were written for.
+std::vector<double> coloured(std::size_t n) { return fixture::coloured(n, 3); }
 
 Eigen::MatrixXd toeplitz(const std::vector<double>& r, std::size_t n) {
   Eigen::MatrixXd c(n, n);
