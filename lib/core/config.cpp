@@ -11,9 +11,9 @@ namespace graceloop::config {
 namespace {
 
 /// Reads the parser's events (not the loaded tree, so that aliases are never expanded) and
-/// throws an InputError at the first mapping that has the same key twice: YAML 1.2 requires
-/// keys to be unique, and yaml-cpp would keep both (the first wins on lookup, a merge takes
-/// the last).
+/// throws an InputError at the first mapping that has the same key twice (YAML 1.2 requires
+/// keys to be unique, and yaml-cpp would keep both: the first wins on lookup, a merge takes
+/// the last) or a key that is not a plain scalar (`? [a, b]: 1`), which no key reader names.
 class DuplicateKeys : public YAML::EventHandler {
  public:
   explicit DuplicateKeys(std::string file) : file_(std::move(file)) {}
@@ -44,7 +44,9 @@ class DuplicateKeys : public YAML::EventHandler {
   void node(const YAML::Mark& m, const std::string* scalar) {
     if (frames_.empty() || !frames_.back().map) return;
     Frame& f = frames_.back();
-    if (f.expect_key && scalar) {
+    if (f.expect_key && !scalar)
+      throw InputError({file_, m.line + 1}, "a key must be a plain name (a scalar), not a list, mapping, null or alias");
+    if (f.expect_key) {
       auto [it, fresh] = f.keys.emplace(*scalar, m.line + 1);
       if (!fresh)
         throw InputError({file_, m.line + 1, *scalar}, "duplicate key '" + *scalar + "' (first at line " +

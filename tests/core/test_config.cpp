@@ -107,3 +107,20 @@ TEST(Config, NestedSectionsAndSequences) {
     EXPECT_NE(std::string(e.what()).find("shapes[1].x"), std::string::npos) << e.what();
   }
 }
+
+// A key that is not a plain scalar (a complex key `? [a]: 1`, a mapping or null as key) is an
+// input error at its line, not an uncaught conversion exception in the unknown-key check: the
+// fuzz_yaml harness found `? !: : 363e6` aborting finish().
+TEST(Config, NonScalarKeysAreInputErrors) {
+  for (const std::string text : {"span_days: 1\n? [a, b]\n: 3\n", "span_days: 1\n? {a: 1}\n: 2\n",
+                                 "span_days: 1\n~: 4\n", "? !: : 363e6,\n"}) {
+    try {
+      Node::from_string(text, "k.yaml").finish();
+      FAIL() << "accepted: " << text;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("k.yaml"), std::string::npos) << what;
+      EXPECT_NE(what.find("plain name"), std::string::npos) << what;
+    }
+  }
+}

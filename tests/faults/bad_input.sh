@@ -110,6 +110,7 @@ case_yaml_duplicate_override() { expect "J.yaml.*duplicate key 'span_days'" "$di
 case_yaml_duplicate_gfr_key() { expect "G.yaml.*duplicate key 'max_degree'" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings 'max_degree: 6')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
 case_yaml_syntax_error() { expect "S.yaml.*YAML syntax error" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^span_days: .*/span_days: [0.1/')" -o "$dir/o.h5"; }
 case_yaml_not_a_mapping() { printf -- '- 1\n- 2\n' > "$dir/S.yaml"; expect "S.yaml.*mapping" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5"; }
+case_yaml_complex_key() { printf -- "span_days: 1\n? [a, b]\n: 3\n" > "$dir/S.yaml"; expect "S.yaml:2.*plain name" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5"; }
 case_yaml_alias_bomb() {
   local s; s=$(scenario)
   { echo 'bomb0: &a0 [x, x, x, x, x, x, x, x, x, x]'
