@@ -89,7 +89,8 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
                  params.min_degree(), params.max_degree(), in.orbit.size(), world.size(), grid.nprow(), grid.npcol(),
                  gfr::to_string(settings.model));
   if (world.rank() == 0) spdlog::info("gfr: reference field {}: {}", in.reference_path, in.reference_time);
-  gfr::Observations obs = gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world);
+  gfr::Observations obs =
+      gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree);
   gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
   if (!result.ok()) return result.problem;
   for (const auto& it : result.iterations)

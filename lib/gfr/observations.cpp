@@ -138,7 +138,7 @@ const Eigen::MatrixXd& DesignRows::compute(std::size_t first, std::size_t count,
 
 Observations synthesise(const GradientBasis& basis, const Parameters& params, const Coefficients& reference,
                         const PairOrbit& orbit, const std::vector<double>& noise, FunctionalModel model,
-                        const parallel::Comm& comm) {
+                        const parallel::Comm& comm, int model_degree) {
   const std::size_t n = orbit.size();
   GRACELOOP_REQUIRE(noise.empty() || noise.size() == n, "noise series length differs from the orbit");
   GRACELOOP_REQUIRE(model == FunctionalModel::gradient_only || orbit.has_inertial(),
@@ -151,6 +151,9 @@ Observations synthesise(const GradientBasis& basis, const Parameters& params, co
   obs.signal_m_s2.assign(n, 0.0);
   obs.centrifugal_m_s2.assign(n, 0.0);
   obs.noise_m_s2 = noise.empty() ? std::vector<double>(n, 0.0) : noise;
+  const bool split = model_degree >= params.min_degree() && model_degree < degree;
+  obs.model_degree = split ? model_degree : degree;
+  if (split) obs.l_model_m_s2.assign(n, 0.0);
   Difference d(basis.max_degree);
   // Contiguous share of the epochs per rank; the others stay zero and the sum fills them.
   std::size_t per = (n + static_cast<std::size_t>(comm.size()) - 1) / static_cast<std::size_t>(comm.size());
@@ -171,7 +174,9 @@ Observations synthesise(const GradientBasis& basis, const Parameters& params, co
     // numerical artefact far below any instrument noise but above the noise-free test's
     // tolerance.
     obs.l_m_s2[i] = unknown + obs.noise_m_s2[i];
+    if (split) obs.l_model_m_s2[i] = d.contract(reference, params.min_degree(), model_degree) + obs.noise_m_s2[i];
   }
+  if (split) comm.sum_in_place(obs.l_model_m_s2);
   comm.sum_in_place(obs.l_m_s2);
   comm.sum_in_place(obs.signal_m_s2);
   comm.sum_in_place(obs.centrifugal_m_s2);

@@ -100,16 +100,22 @@ struct Observations {
   std::vector<double> signal_m_s2;      ///< gradient term of the reference field (all degrees) [m/s^2]
   std::vector<double> centrifugal_m_s2; ///< centrifugal term (zero for gradient_only) [m/s^2]
   std::vector<double> noise_m_s2;       ///< noise added [m/s^2]
+  /// l reduced also by the reference's degrees above model_degree (taken as known by the
+  /// solutions before the last, Settings::model_degree); empty when model_degree >= the
+  /// parameters' degree [m/s^2]
+  std::vector<double> l_model_m_s2;
+  int model_degree = 0;                 ///< highest unknown degree in l_model_m_s2 [1]
   FunctionalModel model = FunctionalModel::with_centrifugal;
 };
 
 /// Synthesises the closed-loop observations from the reference field (truncated to the
 /// basis degree) at the orbit's epochs, adds `noise` (empty: none), and reduces them by the
 /// centrifugal term (with_centrifugal) and by the reference's degrees below
-/// params.min_degree() (treated as known). Epochs are shared out over comm's ranks and the
-/// result is the same on every rank.
+/// params.min_degree() (treated as known); with model_degree below params.max_degree() also
+/// l_model_m_s2, further reduced by the degrees above model_degree. Epochs are shared out over
+/// comm's ranks and the result is the same on every rank.
 Observations synthesise(const GradientBasis& basis, const Parameters& params, const Coefficients& reference,
                         const PairOrbit& orbit, const std::vector<double>& noise, FunctionalModel model,
-                        const parallel::Comm& comm);
+                        const parallel::Comm& comm, int model_degree = -1);
 
 }  // namespace graceloop::gfr

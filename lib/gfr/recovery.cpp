@@ -292,21 +292,28 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     spdlog::info("gfr: stochastic model budget is fixed: one solution ({} iterations requested)", s.iterations);
   ArcWeighting weighting(fixed ? budget_filter(s, budget, order) : PredictionErrorFilter(), s.arc_polynomial_degree);
   out.arc_parameter_count = weighting.arc_parameters();
-  const long redundancy = static_cast<long>(orbit.size()) - params.size() -
-                          static_cast<long>(arcs.size()) * weighting.arc_parameters();
   out.spectrum_hz = spectrum_axis(s.sampling_s);
   if (!budget.empty())
     for (double f : out.spectrum_hz) out.target_psd.push_back(budget.at(f));
-  DesignRows design(basis, params, orbit);  // for residuals and refinement (buffers reused)
+  // The solutions before the last only estimate the noise model: they may stop at a lower degree.
+  const Parameters model_params(params.min_degree(), std::min(s.model_degree, params.max_degree()));
+  GRACELOOP_REQUIRE(model_params.max_degree() == params.max_degree() ||
+                        (obs.model_degree == model_params.max_degree() && obs.l_model_m_s2.size() == obs.l_m_s2.size()),
+                    "observations synthesised without the reduction to model_degree");
+  DesignRows design(basis, params, orbit), model_design(basis, model_params, orbit);  // buffers reused
   std::optional<parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>> factor;
   for (int it = 0; it < iterations; ++it) {
+    const bool last = it + 1 == iterations;
+    const Parameters& p = last ? params : model_params;
+    DesignRows& rows = last ? design : model_design;
+    const std::vector<double>& l = last || p.max_degree() == params.max_degree() ? obs.l_m_s2 : obs.l_model_m_s2;
     IterationSummary sum;
     sum.filter_order = weighting.filter().order();
-    sum.redundancy = redundancy;
-    AssemblyResult assembled =
-        assemble(grid, basis, params, orbit, obs.l_m_s2, arcs, weighting, s.block_size, s.batch_size);
+    sum.max_degree = p.max_degree();
+    sum.redundancy = static_cast<long>(orbit.size()) - p.size() - static_cast<long>(arcs.size()) * weighting.arc_parameters();
+    const long redundancy = sum.redundancy;
+    AssemblyResult assembled = assemble(grid, basis, p, orbit, l, arcs, weighting, s.block_size, s.batch_size);
     sum.assembly = assembled.timing;
-    bool last = it + 1 == iterations;
     if (last && s.write_normals) out.normals = assembled.normals;
     auto t0 = Clock::now();
     parallel::CholeskyResult chol = parallel::cholesky(std::move(assembled.normals.n));
@@ -314,27 +321,27 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
       out.failing_minor = chol.failing_minor;
       out.failed_iteration = it;
       out.problem = "normal matrix of iteration " + std::to_string(it) + " is not positive definite: leading minor " +
-                    std::to_string(chol.failing_minor) + " (parameter " + params[chol.failing_minor - 1].name() + ")";
+                    std::to_string(chol.failing_minor) + " (parameter " + p[chol.failing_minor - 1].name() + ")";
       return out;
     }
     auto x_dist = parallel::solve(*chol.factor, std::move(assembled.normals.w));
     sum.solve_s = since(t0);
     t0 = Clock::now();
-    Refined refined = refine(comm, grid, *chol.factor, design, obs.l_m_s2, arcs, weighting, s, x_dist.gather(comm).col(0));
+    Refined refined = refine(comm, grid, *chol.factor, rows, l, arcs, weighting, s, x_dist.gather(comm).col(0));
     sum.refinement_s = since(t0);
     sum.refinement_dx = std::move(refined.dx_norms);
     const Eigen::VectorXd& x = refined.x;
     out.x.assign(x.data(), x.data() + x.size());
-    PostFit fit = post_fit(residuals(comm, design, obs.l_m_s2, x, s.batch_size), arcs, weighting);
+    PostFit fit = post_fit(residuals(comm, rows, l, x, s.batch_size), arcs, weighting);
     out.residuals_m_s2 = std::move(fit.v);
     out.arc_parameters = std::move(fit.arc_params);
     sum.vpv = fit.vpv;
     sum.sigma0_m_s2 = std::sqrt(sum.vpv / static_cast<double>(redundancy));
     sum.model_psd = filter_psd(weighting.filter(), sum.sigma0_m_s2 * sum.sigma0_m_s2, s.sampling_s, out.spectrum_hz);
     sum.residual_psd = arc_welch_psd(out.residuals_m_s2, arcs, s.sampling_s, out.spectrum_hz);
-    spdlog::info("gfr iteration {}: sigma0 {:.4e} m/s^2 (model {}, filter order {}, {} arc parameters), assembly {:.2f} s, "
-                 "solve {:.2f} s, {} refinement steps {:.2f} s",
-                 it, sum.sigma0_m_s2, to_string(s.stochastic), sum.filter_order,
+    spdlog::info("gfr iteration {}: sigma0 {:.4e} m/s^2 (degree {}, model {}, filter order {}, {} arc parameters), "
+                 "assembly {:.2f} s, solve {:.2f} s, {} refinement steps {:.2f} s",
+                 it, sum.sigma0_m_s2, sum.max_degree, to_string(s.stochastic), sum.filter_order,
                  arcs.size() * static_cast<std::size_t>(weighting.arc_parameters()), sum.assembly.total_s, sum.solve_s,
                  sum.refinement_dx.size(), sum.refinement_s);
     out.iterations.push_back(sum);
@@ -349,7 +356,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     std::vector<std::vector<double>> draws;
     if (s.stochastic == StochasticModel::welch && s.absorbed_noise_draws > 0 && it >= 2) {
       t0 = Clock::now();
-      draws = absorbed_draws(comm, grid, *chol.factor, design, orbit.size(), arcs, weighting, sum.sigma0_m_s2,
+      draws = absorbed_draws(comm, grid, *chol.factor, rows, orbit.size(), arcs, weighting, sum.sigma0_m_s2,
                              s.absorbed_noise_draws, it, s.batch_size);
       out.iterations.back().absorbed_s = since(t0);
     }
@@ -464,6 +471,9 @@ void write_stochastic(io::Writer& out, const Recovery& r) {
   std::vector<double> redundancy;
   for (const auto& it : r.iterations) redundancy.push_back(static_cast<double>(it.redundancy));
   out.write("/iterations/redundancy", redundancy, "1", "observations minus unknowns minus arc parameters (sigma0's degrees of freedom)");
+  std::vector<double> degree;
+  for (const auto& it : r.iterations) degree.push_back(static_cast<double>(it.max_degree));
+  out.write("/iterations/max_degree", degree, "1", "highest degree of each iteration's solution (model_degree before the last)");
   if (r.arc_parameter_count > 0) {
     const hsize_t k = static_cast<hsize_t>(r.arc_parameter_count);
     out.write("/arc_parameters/values", r.arc_parameters, std::vector<hsize_t>{r.arc_parameters.size() / k, k}, "m/s^2",

@@ -40,6 +40,7 @@ struct IterationSummary {
   std::vector<double> refinement_dx;  ///< |dx| of each refinement step [1]
   double refinement_s = 0;            ///< all refinement steps [s]
   long redundancy = 0;                ///< s - r - arc parameters [1]
+  int max_degree = 0;                 ///< highest degree of this solution (model_degree before the last) [1]
   double absorbed_s = 0;              ///< the absorbed-noise draws after this solution [s]
   std::vector<double> model_psd;      ///< sigma0^2 times the model's correlation PSD on Recovery::spectrum_hz [(m/s^2)^2/Hz]
   std::vector<double> residual_psd;   ///< Welch PSD of the post-fit residuals (one Hann segment per arc) [(m/s^2)^2/Hz]

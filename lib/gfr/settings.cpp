@@ -33,6 +33,14 @@ Settings Settings::read(const config::Node& n) {
   s.iterations = n.get<int>("iterations", s.iterations, "1",
                             "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; the paper used 3; budget computes one)",
                             config::positive_int);
+  s.model_degree = n.get<int>(
+      "model_degree", s.model_degree, "1",
+      "highest degree of the solutions before the last, whose residuals only estimate the noise model (capped at "
+      "max_degree; the last solution is always to max_degree). Closed-loop residuals hold no signal above it, and the "
+      "redundancy correction is that of the truncated solution; docs/gfr.md",
+      degree_ok);
+  if (!n.documenting() && s.model_degree < s.min_degree)
+    n.fail("model_degree", "value " + std::to_string(s.model_degree) + " below min_degree " + std::to_string(s.min_degree));
   s.refinement_steps = n.get<int>(
       "refinement_steps", s.refinement_steps, "1",
       "iterative refinement steps of each solution with residuals recomputed from the observations "

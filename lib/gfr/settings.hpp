@@ -19,6 +19,7 @@ struct Settings {
   int batch_size = 1024;           ///< epochs per design-matrix batch [1]
   int filter_order = 100;          ///< order p of the prediction-error filter [1]
   int iterations = 4;              ///< solutions computed: iteration 0 with P = I, then re-weighted [1]
+  int model_degree = 40;           ///< highest degree of the solutions before the last (capped at max_degree) [1]
   int refinement_steps = 2;        ///< iterative refinement steps per solution (0: none) [1]
   FunctionalModel model = FunctionalModel::with_centrifugal;
   StochasticModel stochastic = StochasticModel::welch;  ///< where each iteration's filter comes from

@@ -322,6 +322,54 @@ TEST(ClosedLoop, WhiteNoiseDefaultModelFormalErrorsTellTheTruth) {
   EXPECT_LT(pooled, 1.1);
 }
 
+// Guards: solutions before the last at a lower degree (Settings::model_degree) estimate the
+// same noise model: with model_degree 8 of d/o 16 the iterations before the last solve for
+// degrees 2..8 only, with the reference's degrees 9..16 reduced from their observations
+// (Observations::l_model_m_s2), and the last solution to d/o 16 keeps the pooled RMS of
+// true / formal error in [0.9, 1.1] over 4 white-noise realisations, with degrees 9..16 as
+// accurate as the rest (a last solution fitted to the reduced observations would miss them
+// by the whole signal).
+TEST(ClosedLoop, LowerDegreeModelSolutionsKeepTheFormalErrors) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(16, 1.0);
+  lp.settings.iterations = 4;
+  lp.settings.refinement_steps = 1;
+  lp.settings.model_degree = 8;
+  std::vector<double> ref = lp.params.values(lp.reference);
+  double sum = 0, sum_high = 0;
+  long count = 0, count_high = 0;
+  for (unsigned k = 0; k < 4; ++k) {
+    std::mt19937 rng(200 + k);
+    std::normal_distribution<double> g(0.0, 1e-9);
+    std::vector<double> noise(lp.orbit.size());
+    for (double& v : noise) v = g(rng);
+    Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, noise, lp.settings.model, world, 8);
+    ASSERT_EQ(obs.model_degree, 8);
+    Recovery r = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
+    ASSERT_TRUE(r.ok()) << r.problem;
+    ASSERT_EQ(r.iterations.size(), 4u);
+    EXPECT_EQ(r.iterations[0].max_degree, 8);
+    EXPECT_EQ(r.iterations[2].max_degree, 8);
+    EXPECT_EQ(r.iterations[3].max_degree, 16);
+    EXPECT_EQ(r.iterations[0].redundancy - r.iterations[3].redundancy, parameter_count(2, 16) - parameter_count(2, 8));
+    for (std::size_t i = 0; i < ref.size(); ++i, ++count) {
+      const double q = std::pow((r.x[i] - ref[i]) / r.formal[i], 2);
+      sum += q;
+      if (lp.params[static_cast<int>(i)].n > 8) sum_high += q, ++count_high;
+    }
+  }
+  const double pooled = std::sqrt(sum / static_cast<double>(count));
+  const double pooled_high = std::sqrt(sum_high / static_cast<double>(count_high));
+  if (world.rank() == 0)
+    std::printf("model_degree 8 of 16, 4 realisations: pooled RMS(true/formal) %.3f, degrees 9..16 %.3f\n", pooled,
+                pooled_high);
+  EXPECT_GT(pooled, 0.9);
+  EXPECT_LT(pooled, 1.1);
+  EXPECT_GT(pooled_high, 0.85);
+  EXPECT_LT(pooled_high, 1.15);
+}
+
 // Guards: the iterative stochastic model does its job on coloured noise. AR(1) noise
 // (phi = 0.95, innovation sigma 1e-10 m/s^2) on d/o 20 over 2 days: P = I's formal errors
 // (white-noise assumption) are 6.7x too optimistic; after one re-weighting (filter order 5)
