@@ -18,6 +18,7 @@
 #include "core/hash.hpp"
 #include "gfr/recovery.hpp"
 #include "gravity/icgem.hpp"
+#include "gravity/signal.hpp"
 #include "io/guard.hpp"
 #include "parallel/blacs.hpp"
 #include "parallel/gram.hpp"
@@ -49,6 +50,8 @@ struct GfrInputs {
   gfr::PairOrbit orbit;
   std::vector<double> noise;  ///< line-of-sight noise per epoch [m/s^2]; empty: noise-free
   gfr::NoisePsd noise_psd;    ///< the noise file's line-of-sight target PSD (empty: none)
+  std::vector<double> monthly_signal_m;  ///< signal reference by degree (gravity/signal.hpp); empty: none [m]
+  int signal_year = 0;                   ///< the calendar year it is for
 };
 
 GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, const fs::path& noise,
@@ -58,7 +61,12 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
     fs::path ref(settings.reference_field);
     in.reference_path = ref.is_absolute() ? ref.string() : default_data_dir().file(settings.reference_field).string();
     in.orbit = gfr::read_pair_orbit(orbit, settings.model == gfr::FunctionalModel::with_centrifugal);
-    gfr::Reference ref_field = gfr::reference_for_orbit(gravity::IcgemModel::read(in.reference_path), in.orbit);
+    const gravity::IcgemModel model = gravity::IcgemModel::read(in.reference_path);
+    gfr::Reference ref_field = gfr::reference_for_orbit(model, in.orbit);
+    if (model.time_variable() && in.orbit.epoch_mjd_tt) {
+      in.signal_year = gravity::calendar_year_of_mjd(*in.orbit.epoch_mjd_tt);
+      in.monthly_signal_m = gravity::monthly_signal_degree_rms_m(model, in.signal_year, settings.max_degree);
+    }
     in.reference = std::move(ref_field.field);
     in.reference_time = ref_field.how;
     gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path, in.reference.max_degree);
@@ -100,6 +108,13 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
                    it.assembly.design_s, it.assembly.whiten_s, it.assembly.update_s);
   io::Writer out(output, io::make_provenance("gfr", job.resolved), world);
   gfr::write_recovery(out, world, settings, params, reference, in.orbit, obs, result);
+  if (!in.monthly_signal_m.empty()) {
+    out.write("/degree_rms/monthly_signal_geoid_height_m", in.monthly_signal_m, "m",
+              "time-variable signal reference: degree RMS of the reference model's monthly means minus their mean over "
+              "the calendar year of the orbit's epoch, RMS over the 12 months (trend and periodic terms only; a proxy "
+              "of the seed paper's mean monthly HIS signal; zero above the model's time-variable degree)");
+    out.attribute("/degree_rms/monthly_signal_geoid_height_m", "year", static_cast<double>(in.signal_year));
+  }
   out.attribute("/", "reference_field", in.reference_path);
   out.attribute("/", "reference_time", in.reference_time);
   out.attribute("/", "orbit_file", orbit_file.string());

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "gravity/basis.hpp"
 #include "gravity/icgem.hpp"
+#include "gravity/signal.hpp"
 #include "testing/testing.hpp"
 
 namespace graceloop::gravity {
@@ -174,6 +175,38 @@ TEST(Icgem, RejectsMalformedFiles) {
   expect_rejected("order_above_degree.gfc", replace(ok, "gfc 3 3", "gfc 3 4"), 23, "0 <= M <= L");
   expect_rejected("term_without_t0.gfc", ok + "trnd 3 1 1e-12 0 0 0\n", 24, "without a gfct");
   expect_rejected("bad_norm.gfc", replace(ok, "norm fully_normalized", "norm schmidt"), 8, "fully_normalized");
+}
+
+// Guards the monthly-signal reference (gravity/signal.hpp) against its closed form: C20 with
+// a trend and annual cosine and sine (the synthetic file above, t0 = 2000-01-01 12:00) has
+// monthly means given by the integrals of t, cos and sin over each month of 2008 (month
+// lengths of a leap year from MJD 54466 = 2008-01-01, written out here, not from ERFA);
+// sigma_2 = R * RMS over months of (monthly mean - mean over the year). Degree 3 has no
+// time-variable term: zero. Also the calendar year of an MJD.
+TEST(Icgem, MonthlySignalMatchesTheClosedForm) {
+  const auto m = IcgemModel::read(write("signal.gfc", std::string(kHead) + kBody));
+  const double t0 = 51544.5, year_d = 365.25, two_pi = 2 * std::numbers::pi;
+  auto mean = [&](double a, double b) {  // mean of C20(t) - gfct over [a, b] (MJD)
+    const double ta = (a - t0) / year_d, tb = (b - t0) / year_d, span = tb - ta;
+    return 1.0e-11 * 0.5 * (ta + tb) + 2.0e-11 * (std::sin(two_pi * tb) - std::sin(two_pi * ta)) / (two_pi * span) +
+           3.0e-11 * (std::cos(two_pi * ta) - std::cos(two_pi * tb)) / (two_pi * span);
+  };
+  const int days[12] = {31, 29, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  std::vector<double> starts{54466.0};
+  for (int d : days) starts.push_back(starts.back() + d);
+  const double annual = mean(starts.front(), starts.back());
+  double sum = 0;
+  for (int k = 0; k < 12; ++k) sum += std::pow(mean(starts[k], starts[k + 1]) - annual, 2);
+  const double expected = 6378136.3 * std::sqrt(sum / 12.0);
+  const std::vector<double> sigma = monthly_signal_degree_rms_m(m, 2008, 4);
+  ASSERT_EQ(sigma.size(), 5u);
+  // 1e-6: the differences of ~1e-11 are taken between totals of ~5e-4 (rounding ~1e-20).
+  EXPECT_NEAR(sigma[2] / expected, 1.0, 1e-6) << sigma[2] << " vs " << expected;
+  EXPECT_GT(expected, 1e-5);  // ~ R * 3.6e-11 * 0.7: the annual terms dominate the trend
+  EXPECT_EQ(sigma[3], 0.0);
+  EXPECT_EQ(sigma[4], 0.0);  // above the file's degree
+  EXPECT_EQ(calendar_year_of_mjd(54473.0), 2008);
+  EXPECT_EQ(calendar_year_of_mjd(54465.999), 2007);
 }
 
 }  // namespace
