@@ -55,10 +55,33 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 
+# ---- The report scripts' Python: the first python3 with h5py and matplotlib ----
+include(GNUInstallDirs)
+set(GRACELOOP_PYTHON "" CACHE FILEPATH "Python 3 with h5py and matplotlib for the report scripts (empty: found now; GRACELOOP_PYTHON in the environment overrides it at run time)")
+if(NOT GRACELOOP_PYTHON)
+  find_program(GRACELOOP_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(GRACELOOP_PATH_PYTHON3 python3)
+  foreach(candidate ${GRACELOOP_SYSTEM_PYTHON3} ${GRACELOOP_PATH_PYTHON3})
+    execute_process(COMMAND ${candidate} -c "import h5py, matplotlib" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+    if(rc EQUAL 0)
+      set(GRACELOOP_PYTHON ${candidate} CACHE FILEPATH "Python 3 with h5py and matplotlib for the report scripts" FORCE)
+      break()
+    endif()
+  endforeach()
+endif()
+if(NOT GRACELOOP_PYTHON)
+  message(WARNING "no python3 with h5py and matplotlib found (Debian: python3-h5py python3-matplotlib): the report stage will not run")
+  set(graceloop_python python3)
+else()
+  set(graceloop_python ${GRACELOOP_PYTHON})
+endif()
+message(STATUS "report scripts' Python: ${graceloop_python}")
+
 # ---- Version and git commit, refreshed at every build ----
 add_custom_target(graceloop_version_file
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DDST=${CMAKE_BINARY_DIR}/generated/graceloop_version.hpp
-          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+          -DVERSION=${PROJECT_VERSION} -DPYTHON=${graceloop_python} -DDATADIR=${CMAKE_INSTALL_DATADIR}
+          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/graceloop_version.hpp
   COMMENT "Reading the git commit")
 

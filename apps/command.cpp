@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/install.hpp"
 #include "graceloop_version.hpp"
 
 extern char** environ;
@@ -48,20 +49,28 @@ std::array<double, 3> parse_triple(const std::string& text, const std::string& o
 }
 
 std::string tool_script(const std::string& name, const std::string& explicit_path) {
-  std::string script = explicit_path.empty() ? (std::filesystem::path(build::source_dir) / "tools" / name).string() : explicit_path;
-  if (!std::filesystem::exists(script)) throw InputError({script}, "script not found (give --script tools/" + name + ")");
-  return script;
+  if (!explicit_path.empty()) {
+    if (!std::filesystem::exists(explicit_path)) throw InputError({explicit_path}, "script not found");
+    return explicit_path;
+  }
+  const auto script = share_dir() / "tools" / name;
+  if (!std::filesystem::exists(script))
+    throw InputError({script.string()}, "script not found (an installed graceloop has it in <prefix>/share/graceloop/tools; "
+                                        "give --script PATH)");
+  return script.string();
 }
 
 int run_python(const std::string& script, const std::vector<std::string>& args) {
-  std::vector<std::string> all = {"/usr/bin/python3", script};
+  const std::string python = python_interpreter();
+  std::vector<std::string> all = {python, script};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& s : all) argv.push_back(s.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-    throw Error("cannot start /usr/bin/python3 for " + script + " (install python3-matplotlib and python3-h5py)");
+  if (posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+    throw Error("cannot start the Python interpreter '" + python + "' for " + script +
+                " (install python3-matplotlib and python3-h5py, or set GRACELOOP_PYTHON)");
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 1;

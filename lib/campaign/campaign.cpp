@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "graceloop_version.hpp"
 
 namespace graceloop::campaign {
 
@@ -21,11 +20,11 @@ Resources read_resources(const config::Node& n, const std::string& time, const s
   return r;
 }
 
+/// A path of the campaign file: absolute, or relative to the campaign file's folder (never to
+/// the source tree or the working directory).
 std::filesystem::path resolve(const std::string& rel, const std::filesystem::path& base_dir) {
   std::filesystem::path p(rel);
-  if (p.is_absolute()) return p;
-  if (std::filesystem::exists(base_dir / p)) return base_dir / p;
-  return std::filesystem::path(build::source_dir) / p;
+  return p.is_absolute() ? p : base_dir / p;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "core/error.hpp"
+#include "core/install.hpp"
 #include "graceloop_version.hpp"
 
 namespace graceloop {
@@ -13,6 +14,8 @@ DataDir DataDir::resolve(const std::optional<std::string>& option,
   if (option && !option->empty()) return DataDir(*option, "--data-dir");
   if (const char* env = std::getenv("GRACELOOP_DATA"); env && *env) return DataDir(env, "GRACELOOP_DATA");
   if (config_value && !config_value->empty()) return DataDir(*config_value, "config data_dir");
+  if (auto share = installed_share_dir(); share && std::filesystem::is_directory(*share / "data"))
+    return DataDir(*share / "data", "default (<prefix>/share/graceloop/data of the installation)");
   return DataDir(std::filesystem::path(build::source_dir) / ".." / "shared" / "data",
                  "default (../shared/data beside the source tree)");
 }

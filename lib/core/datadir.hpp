@@ -2,7 +2,9 @@
 // NRLMSISE-00 files that it reads at run time (they are never part of the repository).
 //
 // Resolution order (first that is set wins): the --data-dir option, the GRACELOOP_DATA
-// environment variable, the config's data_dir key, then ../shared/data next to the source tree.
+// environment variable, the config's data_dir key, <prefix>/share/graceloop/data of an
+// installed graceloop (core/install.hpp) if that folder exists, then ../shared/data next to
+// the source tree of the build (the development tree).
 #pragma once
 
 #include <filesystem>

@@ -1,0 +1,31 @@
+// Where graceloop finds what it ships besides the executable: the report scripts, the
+// default configs and jobs, and the Python interpreter that runs the scripts.
+//
+// An installed prefix (`cmake --install BUILD --prefix P`) holds P/bin/graceloop and
+// P/share/graceloop/{tools,configs,jobs}; the executable finds that folder from its own
+// location (/proc/self/exe), so a prefix can be moved. A build tree, which has no such
+// folder beside it, uses the source tree it was built from. The interpreter is
+// GRACELOOP_PYTHON from the environment, else the one chosen when the build was configured
+// (CMake cache variable GRACELOOP_PYTHON: the first python3 with h5py and matplotlib).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace graceloop {
+
+/// The running executable's path (empty when the system does not say).
+std::filesystem::path executable_path();
+
+/// <prefix>/share/graceloop when the executable runs from an installed prefix.
+std::optional<std::filesystem::path> installed_share_dir();
+
+/// The folder that holds tools/, configs/ and jobs/: the installed share folder, else the
+/// source tree of the build.
+std::filesystem::path share_dir();
+
+/// The Python interpreter for the report scripts.
+std::string python_interpreter();
+
+}  // namespace graceloop
