@@ -6,9 +6,13 @@ Usage: tools/plot_gfr_degree_rms.py OUT.png LABEL=gfr1.h5 [LABEL=gfr2.h5 ...]
 For every file: the degree RMS of estimated minus reference coefficients in geoid height
 (/degree_rms/geoid_height_m, solid) and of the formal errors
 (/degree_rms/formal_geoid_height_m, dashed, when present); the reference signal of the first
-file in grey. Log scale, geoid height [m] against degree. Degrees not estimated are skipped.
-draw_degree_rms() and style_degree_rms_axes() are also used by tools/report.py.
+file in grey; the time-variable signal proxy (/degree_rms/monthly_signal_geoid_height_m, gfr
+files since it exists) black dash-dot over the degrees where it is positive, once per calendar
+year among the files. Log scale, geoid height [m] against degree. Degrees not estimated are
+skipped. draw_degree_rms(), draw_signal_proxy() and style_degree_rms_axes() are also used by
+tools/report.py.
 """
+import os
 import sys
 
 import h5py
@@ -22,10 +26,54 @@ def text_attr(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def draw_degree_rms(ax, runs, signal=True):
+SIGNAL_DATASET = "/degree_rms/monthly_signal_geoid_height_m"
+PROXY_COLOURS = ("black", "0.4", "0.65")  # one per calendar year drawn, in order
+
+
+def signal_proxy(f):
+    """(degrees, values [m], year, model name) of the file's time-variable signal proxy over the
+    estimated degrees where it is positive, or None when the file has no proxy. The dataset has
+    one value per degree 0..max_degree (gravity/signal.hpp); the model name is the stem of the
+    root attribute reference_field (the .gfc file), upper case, as ICGEM names models."""
+    if SIGNAL_DATASET not in f:
+        return None
+    d = f[SIGNAL_DATASET]
+    values = d[:]
+    deg = list(range(len(values)))
+    keep = [n for n in deg if n >= int(f.attrs["min_degree"]) and values[n] > 0]
+    ref = text_attr(f.attrs.get("reference_field", ""))
+    model = os.path.splitext(os.path.basename(ref))[0].upper() or "reference model"
+    year = float(d.attrs["year"]) if "year" in d.attrs else None
+    return keep, [float(values[n]) for n in keep], year, model
+
+
+def proxy_label(year, model):
+    when = f", {year:.0f}" if year is not None else ""
+    return f"time-variable signal proxy ({model} trend + seasonal, monthly{when})"
+
+
+def draw_signal_proxy(ax, paths):
+    """Draws the time-variable signal proxy of the first file of each calendar year that has one
+    (dash-dot; black for the first year). Returns the years drawn (None for a file without the
+    year attribute); empty when no file has a proxy."""
+    years = []
+    for path in paths:
+        with h5py.File(path, "r") as f:
+            proxy = signal_proxy(f)
+        if proxy is None or proxy[2] in years or not proxy[0]:
+            continue
+        deg, values, year, model = proxy
+        ax.semilogy(deg, values, "-.", lw=1.5, color=PROXY_COLOURS[min(len(years), len(PROXY_COLOURS) - 1)],
+                    label=proxy_label(year, model))
+        years.append(year)
+    return years
+
+
+def draw_degree_rms(ax, runs, signal=True, proxy=True):
     """Draws each run's true-error (solid) and formal-error (dashed) degree RMS on `ax`; runs
     are (label, path) or (label, path, colour); with `signal`, the first file's reference
-    signal in grey. Returns the functional model of the last file."""
+    signal in grey; with `proxy`, the time-variable signal proxy (draw_signal_proxy). Returns
+    the functional model of the last file."""
     model = ""
     for i, run in enumerate(runs):
         label, path = run[0], run[1]
@@ -42,6 +90,8 @@ def draw_degree_rms(ax, runs, signal=True):
                 sig = f["/degree_rms/reference_geoid_height_m"][:]
                 ax.semilogy(deg[keep], sig[keep], "-", color="0.6", label="reference signal")
             model = text_attr(f.attrs.get("functional_model", ""))
+    if proxy:
+        draw_signal_proxy(ax, [run[1] for run in runs])
     return model
 
 

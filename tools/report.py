@@ -47,23 +47,28 @@ except ImportError:  # the HDF5 files carry shape and c_D too
 
 STAGES = ("lut", "orbit", "noise", "gfr")
 TABLE_DEGREES = (10, 30, 60, 90)
-SOLAR_FLUX_W_M2 = 1368.0  # the seed paper's constant W
+DEFAULT_SOLAR_FLUX_W_M2 = 1368.0  # default of forces.srp.flux_w_m2 (lib/dynamics/scenario.cpp; the paper's W)
+DEFAULT_EPOCH_UTC = "2008-01-08T00:00:00"  # default of epoch_utc (lib/dynamics/scenario.cpp)
 SPEED_OF_LIGHT_M_S = 299792458.0
 DAY_S = 86400.0
+# Figures of every campaign; besides them one degree_rms_<family>.png per shape family
+# (degree_rms_figures), all matched by FIGURE_PATTERNS when stale ones are removed.
 FIGURES = ("srp_standard.png", "srp_differences.png", "altitude_standard.png", "altitude_differences.png",
-           "distance.png", "area.png", "asd_sgrs.png", "asd_lri.png", "degree_rms_single.png",
-           "degree_rms_double.png", "degree_rms_cd_study.png", "stochastic_model.png")
+           "distance.png", "area.png", "asd_sgrs.png", "asd_lri.png", "degree_rms_cd_study.png",
+           "degree_rms_epochs.png", "stochastic_model.png")
+FIGURE_PATTERNS = ("degree_rms_*.png",)
+OTHER_SHAPES_FIGURE = "degree_rms_other_shapes.png"  # family names have no underscore: no clash
 DECAY_METHOD = ("For each satellite, a straight line h(t) = a + b t is fitted by least squares to the mean "
                 "geodetic height per revolution (/satellites/X/height_m averaged between /diagnostics/X/"
                 "revolution_start_t_s and revolution_end_t_s of the orbit file, at the revolutions' mid "
                 "times); the decay over the span is -b T, with T the scenario's span (span_days, else the "
                 "orbit file's time span). The extra decay of a scenario is -b' T for the line through the "
-                "difference of its mean heights and the standard-shape scenario's, both averaged over the "
-                "standard's revolution windows (positive: it lost more height). The mean rather than the maximum "
+                "difference of its mean heights and the reference scenario's (the campaign's first), both "
+                "averaged over the reference's revolution windows (positive: it lost more height). The mean rather than the maximum "
                 "per revolution: the height profile of a revolution has two nearly equal maxima, and the "
                 "maximum jumps between them at slightly different revolutions in different scenarios (a "
-                "30-40 m artefact in the differences); the maximum is still drawn for the standard shape, as "
-                "in the paper. Orbit files without height_m fall back to the maximum per revolution.")
+                "30-40 m artefact in the differences); the maximum is still drawn for the reference scenario, "
+                "as in the paper. Orbit files without height_m fall back to the maximum per revolution.")
 
 
 # ---------------------------------------------------------------- reading
@@ -149,6 +154,7 @@ def load_orbit(path):
                              "c_d": scalar(f[f"/satellites/{s}/c_d"]) if f"/satellites/{s}/c_d" in f else None}
         out["distance"] = {k: f["/diagnostics/distance_" + k][:] for k in ("revolution_start_t_s", "min_m", "max_m")}
         out["config"] = text(f.attrs.get("config", ""))
+        out["epoch_utc"] = text(f["/time"].attrs["epoch_utc"]) if "epoch_utc" in f["/time"].attrs else None
     return out
 
 
@@ -235,6 +241,9 @@ def finite(f, name):
     return v
 
 
+SIGNAL = plot_gfr_degree_rms.SIGNAL_DATASET  # time-variable signal proxy, one value per degree 0..max
+
+
 def load_gfr(path):
     with h5py.File(path, "r") as f:
         return {"degree": f["/degree_rms/degree"][:].astype(int), "rms_m": finite(f, "/degree_rms/geoid_height_m"),
@@ -243,6 +252,8 @@ def load_gfr(path):
                 "formal_m": f["/degree_rms/formal_geoid_height_m"][:] if "/degree_rms/formal_geoid_height_m" in f else None,
                 "model": text(f.attrs.get("functional_model", "")),
                 "stochastic_model": text(f.attrs.get("stochastic_model", "paper")),
+                "signal_m": finite(f, SIGNAL) if SIGNAL in f else None,
+                "signal_year": float(f[SIGNAL].attrs["year"]) if SIGNAL in f and "year" in f[SIGNAL].attrs else None,
                 "stochastic": {k: f["/stochastic/" + k][:] for k in ("frequency_hz", "model_asd", "residual_asd",
                                                                       "target_asd") if "/stochastic/" + k in f}}
 
@@ -269,10 +280,51 @@ def shape_and_cd(config):
     return shape, float(cd) if cd is not None else None
 
 
+def parse_epoch(value):
+    """A naive UTC datetime from an ISO 8601 text (e.g. 2008-01-08T00:00:00, with or without
+    fraction or Z) or a datetime (YAML reads an unquoted timestamp as one); None when unparsable."""
+    if isinstance(value, datetime.datetime):
+        return value.replace(tzinfo=None)
+    if isinstance(value, datetime.date):
+        return datetime.datetime(value.year, value.month, value.day)
+    try:
+        return datetime.datetime.fromisoformat(str(value).strip().rstrip("Z").replace(" ", "T")).replace(tzinfo=None)
+    except ValueError:
+        return None
+
+
+def epoch_text(epoch):
+    """2008-01-08 at midnight, else 2008-01-08 12:00:00 (UTC)."""
+    if epoch.time() == datetime.time(0):
+        return epoch.strftime("%Y-%m-%d")
+    return epoch.strftime("%Y-%m-%d %H:%M:%S")
+
+
+def epoch_of(sc, config, orbit):
+    """The start epoch (UTC) of the scenario: epoch_utc of scenario.yaml, else the /time
+    attribute epoch_utc of the orbit file, else the default of lib/dynamics/scenario.cpp when a
+    scenario.yaml was read without the key; None when nothing says. A disagreement between the
+    scenario and the orbit file, or an unparsable value, is listed as a problem."""
+    own = config.get("epoch_utc") if config else None
+    epoch = parse_epoch(own) if own is not None else None
+    if own is not None and epoch is None:
+        sc["problems"].append(f"{sc['name']}/scenario.yaml: epoch_utc '{own}' is not an ISO 8601 time")
+    flown = parse_epoch(orbit["epoch_utc"]) if orbit and orbit.get("epoch_utc") else None
+    if orbit and orbit.get("epoch_utc") and flown is None:
+        sc["problems"].append(f"{sc['files']['orbit']}: /time epoch_utc '{orbit['epoch_utc']}' is not an ISO 8601 time")
+    if epoch is not None and flown is not None and abs((epoch - flown).total_seconds()) > 1e-3:
+        sc["problems"].append(f"{sc['name']}: epoch {epoch_text(epoch)} in scenario.yaml but {epoch_text(flown)} "
+                              "in orbit.h5")
+    if epoch is None and own is None:
+        epoch = flown if flown is not None else parse_epoch(DEFAULT_EPOCH_UTC) if config else None
+    return epoch
+
+
 def load_scenario(run_dir, name):
     d = os.path.join(run_dir, name)
     sc = {"name": name, "missing": [], "problems": [], "provenance": {}, "data": {}, "files": {}}
     config = read_yaml(os.path.join(d, "scenario.yaml"))
+    sc["config"] = config
     if not os.path.exists(os.path.join(d, "scenario.yaml")):
         sc["missing"].append(os.path.join(name, "scenario.yaml"))
     shape, cd = shape_and_cd(config)
@@ -305,6 +357,7 @@ def load_scenario(run_dir, name):
         elif abs(cd - orbit["sat"]["A"]["c_d"]) > 1e-12:
             sc["problems"].append(f"{name}: c_D {cd:g} in scenario.yaml but {orbit['sat']['A']['c_d']:g} in orbit.h5")
     sc["shape"], sc["c_d"] = shape, cd
+    sc["epoch"] = epoch_of(sc, config, orbit)
     if sc["span_s"] is None and orbit:
         sc["span_s"] = float(orbit["t_s"][-1] - orbit["t_s"][0])
     return sc
@@ -330,9 +383,31 @@ def degree_rms_at(gfr, n, key="rms_m"):
     return float(gfr[key][idx[0]]) if idx.size else None
 
 
+def signal_crossing(gfr):
+    """(degree, limit) of the true error against the time-variable signal proxy: the largest n
+    such that the error is below the proxy at every estimated degree min_degree..n, and what
+    ends the run of degrees: "error" (the error reaches the proxy at n + 1; degree None if it
+    does already at min_degree), "proxy" (the proxy is zero from n + 1 on: the model has no
+    time-variable terms there, so the real crossing is at n or above) or "max_degree" (the
+    error is below the proxy up to the highest estimated degree). (None, None) without a proxy."""
+    if gfr is None or gfr.get("signal_m") is None:
+        return None, None
+    signal = gfr["signal_m"]
+    error = dict(zip(gfr["degree"].tolist(), gfr["rms_m"].tolist()))
+    last = None
+    for n in range(gfr["min_degree"], gfr["max_degree"] + 1):
+        if n >= len(signal) or signal[n] <= 0:
+            return last, "proxy"
+        if n not in error or not error[n] < signal[n]:
+            return last, "error"
+        last = n
+    return last, "max_degree"
+
+
 def summary_row(sc, std):
     orbit, gfr = sc["data"].get("orbit"), sc["data"].get("gfr")
-    row = {"scenario": sc["name"], "shape": sc["shape"], "c_d": sc["c_d"]}
+    row = {"scenario": sc["name"], "label": sc["label"], "shape": sc["shape"], "c_d": sc["c_d"],
+           "epoch_utc": sc["epoch"].isoformat() if sc["epoch"] else None}
     for s in ("A", "B"):
         row[f"area_{s}_m2"] = orbit["sat"][s]["mean_area_m2"] if orbit else None
         row[f"decay_{s}_m"] = decay_m(orbit["sat"][s], sc["span_s"]) if orbit else None
@@ -346,6 +421,11 @@ def summary_row(sc, std):
     for n in TABLE_DEGREES:
         row[f"degree_rms_{n}_m"] = degree_rms_at(gfr, n)
         row[f"formal_rms_{n}_m"] = degree_rms_at(gfr, n, "formal_m")
+    crossing, limit = signal_crossing(gfr)
+    row["signal_proxy_year"] = gfr["signal_year"] if gfr else None
+    row["signal_crossing_degree"] = crossing
+    row["signal_crossing_limit"] = limit
+    row["signal_crossing_limited_by_proxy"] = (limit == "proxy") if limit else None
     walls = {st: sc["provenance"].get(st, {}).get("wall_time_s") for st in STAGES}
     for st in STAGES:
         row[f"wall_time_{st}_s"] = walls[st]
@@ -368,20 +448,29 @@ def label_of(sc):
 
 
 def set_labels(scenarios):
-    """Legend text of each scenario: shape and c_D, plus the scenario name where two share them."""
+    """Legend text of each scenario: shape and c_D; the epoch where two share those but differ in
+    epoch; the scenario name where two still share the text."""
     for sc in scenarios:
         shape = plot_lut.TITLES.get(sc["shape"], sc["shape"] or "unknown shape")
         sc["label"] = shape + (f", $c_D$ {cd_text(sc['c_d'])}" if sc["c_d"] is not None else "")
+    for sc in scenarios:
+        same = [o for o in scenarios if o["label"] == sc["label"]]
+        if len({o["epoch"] for o in same}) > 1:
+            sc["epoch_label"] = True
+    for sc in scenarios:
+        if sc.pop("epoch_label", False):
+            sc["label"] += ", epoch " + (epoch_text(sc["epoch"]) if sc["epoch"] else "unknown")
     for sc in scenarios:
         if sum(o["label"] == sc["label"] for o in scenarios) > 1:
             sc["label"] += f" [{sc['name']}]"
 
 
-def colours(scenarios):
+def colours(scenarios, ref):
+    """Colour per scenario, fixed across figures: the reference black, the others tab10 in order."""
     palette = plt.get_cmap("tab10")
     out, k = {}, 0
     for sc in scenarios:
-        if sc["shape"] == "standard" and "black" not in out.values():
+        if sc is ref:
             out[sc["name"]] = "black"
         else:
             out[sc["name"]] = palette(k % 10)
@@ -402,11 +491,20 @@ class Writer:
     def commit(self, name):
         os.replace(self.temp(name), os.path.join(self.out_dir, name))
 
-    def figure(self, fig, name, caption):
+    def figure(self, fig, name, caption, **extra):
+        """Saves and lists the figure; `extra` (e.g. scenarios drawn, title) goes into summary.json."""
         fig.savefig(self.temp(name), dpi=120)
         plt.close(fig)
         self.commit(name)
-        self.figures.append({"file": name, "caption": caption})
+        self.figures.append({"file": name, "caption": caption, **extra})
+
+    def remove_stale(self):
+        """Removes figures of an earlier report that this one did not draw (FIGURES, FIGURE_PATTERNS)."""
+        drawn = {f["file"] for f in self.figures}
+        old = set(FIGURES) | {os.path.basename(p) for pat in FIGURE_PATTERNS
+                              for p in glob.glob(os.path.join(self.out_dir, pat))}
+        for name in sorted(old - drawn):
+            self.remove(name)
 
     def text(self, name, content):
         with open(self.temp(name), "w", newline="") as f:
@@ -433,37 +531,75 @@ def with_data(scenarios, stage):
     return [sc for sc in scenarios if stage in sc["data"]]
 
 
-def srp_figures(w, scenarios, std):
-    srp_n_per_m2 = SOLAR_FLUX_W_M2 / SPEED_OF_LIGHT_M_S
+def srp_flux(sc):
+    """(W [W/m^2], where it came from) for the scenario: forces.srp.flux_w_m2 of its scenario.yaml,
+    else of the orbit file's config attribute (the scenario the orbit stage ran), else the
+    default of lib/dynamics/scenario.cpp."""
+    orbit = sc["data"].get("orbit")
+    sources = [(sc.get("config"), f"{sc['name']}/scenario.yaml")]
+    if orbit and orbit["config"] and yaml is not None:
+        try:
+            sources.append((yaml.safe_load(orbit["config"]), f"the config attribute of {sc['files']['orbit']}"))
+        except yaml.YAMLError:
+            pass
+    for config, where in sources:
+        if not isinstance(config, dict):
+            continue
+        srp = (config.get("forces") or {}).get("srp") if isinstance(config.get("forces"), dict) else None
+        if isinstance(srp, dict) and srp.get("flux_w_m2") is not None:
+            return float(srp["flux_w_m2"]), f"forces.srp.flux_w_m2 of {where}"
+        return DEFAULT_SOLAR_FLUX_W_M2, (f"the default of forces.srp.flux_w_m2 (lib/dynamics/scenario.cpp), "
+                                         f"which {where} does not set")
+    return DEFAULT_SOLAR_FLUX_W_M2, ("the default of forces.srp.flux_w_m2 (lib/dynamics/scenario.cpp): no "
+                                     f"scenario file of {sc['name']} could be read")
+
+
+def srp_figures(w, scenarios, ref):
+    """The reference scenario's SRP force map and each other shape's difference from it, at the
+    reference scenario's solar flux W."""
     tables = {}
     for sc in with_data(scenarios, "lut"):
         tables.setdefault(sc["data"]["lut"]["table"]["name"], sc["data"]["lut"]["table"])
-    ref = tables.get("standard")
-    if ref is None:
+    base = ref["data"]["lut"]["table"] if ref is not None and "lut" in ref["data"] else None
+    if base is None:
         for name in ("srp_standard.png", "srp_differences.png"):
-            w.skip(name, "no LUT of the standard shape")
+            w.skip(name, "no LUT of the reference scenario" + (f" {ref['name']}" if ref else ""))
         return
-    plot_lut.map_plot(ref, srp_n_per_m2 * np.linalg.norm(ref["srp"], axis=2), r"$|F_{SRP}|$ [N]",
-                      "SRP force magnitude, standard shape (W = 1368 W/m$^2$, 1 AU, full sunlight)",
+    flux, source = srp_flux(ref)
+    srp_n_per_m2 = flux / SPEED_OF_LIGHT_M_S
+    w_text = f"W = {flux:g} W/m$^2$"
+    w_html = f"W = {flux:g} W/m<sup>2</sup> ({html.escape(source)})"
+    shape = plot_lut.TITLES.get(base["name"], base["name"])
+    title = f"SRP force magnitude, {shape} ({w_text}, 1 AU, full sunlight)"
+    plot_lut.map_plot(base, srp_n_per_m2 * np.linalg.norm(base["srp"], axis=2), r"$|F_{SRP}|$ [N]", title,
                       w.temp("srp_standard.png"))
     w.commit("srp_standard.png")
-    w.figures.append({"file": "srp_standard.png", "caption": "SRP force magnitude of the standard shape over the "
-                      "Sun direction in the SRF (theta from +Z nadir, phi from +X), from the LUT times P = W/c."})
-    if len(tables) < 2:
-        w.skip("srp_differences.png", "no LUT of a modified shape")
+    w.figures.append({"file": "srp_standard.png", "title": title, "solar_flux_w_m2": flux, "solar_flux_source": source,
+                      "caption": f"SRP force magnitude of the reference scenario's shape ({html.escape(base['name'])}, "
+                      "scenario " + html.escape(ref["name"]) + ") over the Sun direction in the SRF (theta from +Z "
+                      f"nadir, phi from +X), from the LUT times P = W/c, {w_html}."})
+    mods = [t for name, t in tables.items() if name != base["name"]]
+    if not mods:
+        if any(sc["shape"] not in (None, base["name"]) for sc in scenarios):
+            w.skip("srp_differences.png", "no LUT of a shape other than the reference's")
+        else:
+            w.not_applicable("srp_differences.png", "the campaign has one shape only")
         return
-    plot_lut.differences(list(tables.values()), ref, w.temp("srp_differences.png"), scale=srp_n_per_m2,
-                         label=r"$\Delta |F_{SRP}|$ [N]", title="SRP force magnitude: modified shapes minus the "
-                         "standard shape (W = 1368 W/m$^2$)")
+    title = f"SRP force magnitude: other shapes minus {base['name']} ({w_text})"
+    plot_lut.differences([base] + mods, base, w.temp("srp_differences.png"), scale=srp_n_per_m2,
+                         label=r"$\Delta |F_{SRP}|$ [N]", title=title)
     w.commit("srp_differences.png")
-    w.figures.append({"file": "srp_differences.png", "caption": "SRP force magnitude of each modified shape minus "
-                      "that of the standard shape, from the LUTs (own colour scale per panel)."})
+    w.figures.append({"file": "srp_differences.png", "title": title, "solar_flux_w_m2": flux,
+                      "solar_flux_source": source,
+                      "caption": "SRP force magnitude of each other shape minus that of the reference scenario's shape "
+                      f"{html.escape(base['name'])}, from the LUTs (own colour scale per panel), all at the reference "
+                      f"scenario's {w_html}."})
 
 
 def altitude_figures(w, scenarios, std, col):
     if std is None or "orbit" not in std["data"]:
-        w.skip("altitude_standard.png", "no orbit file of a standard-shape scenario")
-        w.skip("altitude_differences.png", "no orbit file of a standard-shape scenario")
+        w.skip("altitude_standard.png", "no orbit file of the reference scenario")
+        w.skip("altitude_differences.png", "no orbit file of the reference scenario")
         return
     so = std["data"]["orbit"]["sat"]
     fig, ax = plt.subplots(figsize=(8, 4.5))
@@ -477,10 +613,13 @@ def altitude_figures(w, scenarios, std, col):
     ax.legend(fontsize=8)
     fig.tight_layout()
     w.figure(fig, "altitude_standard.png", "Maximum geodetic height per revolution (ascending node to ascending "
-             "node) of the standard-shape scenario " + html.escape(std["name"]) + ".")
+             "node) of the reference scenario " + html.escape(std["name"]) + ".")
     mods = [sc for sc in with_data(scenarios, "orbit") if sc is not std]
+    if len(scenarios) < 2:
+        w.not_applicable("altitude_differences.png", "the campaign has one scenario only")
+        return
     if not mods:
-        w.skip("altitude_differences.png", "no orbit file of a modified scenario")
+        w.skip("altitude_differences.png", "no orbit file of a scenario other than the reference")
         return
     fig, axs = plt.subplots(1, 2, figsize=(13, 4.8), sharey=True)
     for ax, s in zip(axs, ("A", "B")):
@@ -494,13 +633,13 @@ def altitude_figures(w, scenarios, std, col):
                     color=col[sc["name"]], label=label_of(sc) + tag)
         ax.axhline(0.0, color="0.5", lw=0.8)
         ax.set_xlabel("time since epoch [d]")
-        ax.set_title(f"satellite {s}: modified minus {std['name']}")
+        ax.set_title(f"satellite {s}: each scenario minus {std['name']}")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     axs[0].set_ylabel(r"$\Delta$ mean height per revolution [m]")
     fig.tight_layout()
     w.figure(fig, "altitude_differences.png", "Difference of the mean height per revolution of each scenario "
-             "against the standard-shape scenario over the standard's revolution windows; the "
+             "against the reference scenario " + html.escape(std["name"]) + " over its revolution windows; the "
              "legend gives the extra decay of the table (how: below the table).")
 
 
@@ -590,60 +729,153 @@ def asd_figures(w, scenarios, col):
              "scenario's generated series.")
 
 
+DEGREE_RMS_NOTE = ("Degree RMS of estimated minus reference coefficients in geoid height (solid), formal errors "
+                   "(dashed), reference signal (grey)")
+
+
 def degree_rms_figure(w, name, panels, title, caption):
-    """panels: (panel title, [scenario, ...], colours); one axis each."""
+    """panels: (panel title, [scenario, ...], colours); one axis each. Draws the scenarios with a
+    gfr file and the time-variable signal proxy where the files have one; False when no panel
+    has a scenario with a gfr file."""
+    panels = [(t, [sc for sc in runs if "gfr" in sc["data"]], c) for t, runs, c in panels]
     panels = [p for p in panels if p[1]]
     if not panels:
         return False
     fig, axs = plt.subplots(1, len(panels), figsize=(7.5 * len(panels), 5), squeeze=False)
+    years = []
     for ax, (ptitle, runs, col) in zip(axs[0], panels):
-        model = plot_gfr_degree_rms.draw_degree_rms(ax, [(label_of(sc), sc["gfr_path"], col[sc["name"]]) for sc in runs])
+        model = plot_gfr_degree_rms.draw_degree_rms(
+            ax, [(label_of(sc), sc["gfr_path"], col[sc["name"]]) for sc in runs], proxy=False)
+        years += [y for y in plot_gfr_degree_rms.draw_signal_proxy(ax, [sc["gfr_path"] for sc in runs])
+                  if y not in years]
         plot_gfr_degree_rms.style_degree_rms_axes(ax, f"{ptitle} ({model})")
     if len(panels) > 1:
         fig.suptitle(title)
     fig.tight_layout()
-    w.figure(fig, name, caption)
+    if years:
+        caption += (" Dash-dot: the time-variable signal proxy of the gfr file (/degree_rms/monthly_signal_geoid_"
+                    "height_m; the reference model's trend and seasonal terms, monthly means minus the year's "
+                    "mean, for the year of the orbit's epoch; below the ESM's HIS signal, see below the table).")
+    w.figure(fig, name, caption, scenarios=[sc["name"] for _, runs, _ in panels for sc in runs],
+             signal_proxy_years=years)
     return True
 
 
-def degree_rms_figures(w, scenarios, std, col):
-    runs = with_data(scenarios, "gfr")
-    ref = [std] if std is not None and std in runs else []
-    single = [sc for sc in runs if (sc["shape"] or "").startswith("single")]
-    double = [sc for sc in runs if (sc["shape"] or "").startswith("double")]
-    has_single = any((sc["shape"] or "").startswith("single") for sc in scenarios)
-    has_double = any((sc["shape"] or "").startswith("double") for sc in scenarios)
-    cd_values = {}
+def family_of(shape):
+    """The part of a shape name before its first underscore (single_top -> single); None without one."""
+    return shape.split("_", 1)[0] if shape and "_" in shape else None
+
+
+def shape_families(scenarios, ref):
+    """[(family, [shape, ...])] in campaign order for the shapes other than the reference's:
+    families by family_of with two or more shapes, then (None, [...]) for the shapes without an
+    underscore and those alone in their family ("other shapes"), when there are any."""
+    ref_shape = ref["shape"] if ref else None
+    shapes = []
     for sc in scenarios:
-        if (sc["shape"] or "").startswith("double"):
-            cd_values.setdefault(sc["shape"], set()).add(sc["c_d"])
-    note = "Degree RMS of estimated minus reference coefficients in geoid height (solid), formal errors (dashed), "\
-        "reference signal (grey)."
-    if not has_single:
-        w.not_applicable("degree_rms_single.png", "the campaign has no single-panel scenario")
-    elif not (single and degree_rms_figure(w, "degree_rms_single.png", [("standard vs single panels", ref + single, col)],
-                                           "Gravity field recovery: standard shape against single panels", note)):
-        w.skip("degree_rms_single.png", "no gfr file of a single-panel scenario")
-    at3 = [sc for sc in double if sc["c_d"] is not None and abs(sc["c_d"] - 3.0) < 1e-9] or double
-    if not has_double:
-        w.not_applicable("degree_rms_double.png", "the campaign has no double-panel scenario")
-    elif not (double and degree_rms_figure(w, "degree_rms_double.png", [("standard vs double panels", ref + at3, col)],
-                                           "Gravity field recovery: standard shape against double panels",
-                                           note + " Double-panel scenarios with c_D 3.0 where there are any.")):
-        w.skip("degree_rms_double.png", "no gfr file of a double-panel scenario")
-    by_shape = {}
-    for sc in double:
-        by_shape.setdefault(sc["shape"], []).append(sc)
-    study = [(plot_lut.TITLES.get(s, s) + ": $c_D$ study", sorted(v, key=lambda sc: sc["c_d"] or 0.0),
-              {sc["name"]: plt.get_cmap("viridis")(i / max(len(v) - 1, 1) * 0.85) for i, sc in
-               enumerate(sorted(v, key=lambda sc: sc["c_d"] or 0.0))})
-             for s, v in by_shape.items() if len({sc["c_d"] for sc in v}) > 1]
-    if not any(len(v) > 1 for v in cd_values.values()):
-        w.not_applicable("degree_rms_cd_study.png", "the campaign has no double-panel shape at two or more c_D values")
-    elif not degree_rms_figure(w, "degree_rms_cd_study.png", study, "Double-panel shapes: drag coefficient study",
-                               note + " One panel per double-panel shape with more than one c_D."):
-        w.skip("degree_rms_cd_study.png", "no double-panel shape with gfr files at two or more c_D")
-    stochastic_figure(w, runs, col)
+        if sc["shape"] is not None and sc["shape"] != ref_shape and sc["shape"] not in shapes:
+            shapes.append(sc["shape"])
+    families = {}
+    for shape in shapes:
+        families.setdefault(family_of(shape), []).append(shape)
+    out = [(f, v) for f, v in families.items() if f is not None and len(v) > 1]
+    grouped = {shape for _, v in out for shape in v}
+    other = [shape for shape in shapes if shape not in grouped]
+    return out + ([(None, other)] if other else [])
+
+
+def family_figure_name(family):
+    return OTHER_SHAPES_FIGURE if family is None else "degree_rms_" + re.sub(r"[^A-Za-z0-9.-]", "-", family) + ".png"
+
+
+def family_figures(w, scenarios, ref, col):
+    """One figure per shape family: the reference and the first scenario (campaign order) of each shape."""
+    families = shape_families(scenarios, ref)
+    if not families:
+        w.not_applicable("degree_rms_<family>.png", "the campaign has no shape other than the reference's")
+    for family, shapes in families:
+        name = family_figure_name(family)
+        firsts = [next(sc for sc in scenarios if sc["shape"] == shape) for shape in shapes]
+        what, each = (f"{family}_* shapes", f"{family}_* shape") if family else ("other shapes", "other shape")
+        lacking = [sc["name"] for sc in firsts if "gfr" not in sc["data"]]
+        if len(lacking) == len(firsts):
+            w.skip(name, f"no gfr file of the first scenario of any of the {what} ({', '.join(lacking)})")
+            continue
+        note = (f"{DEGREE_RMS_NOTE}: the reference scenario {html.escape(ref['name'])} (the campaign's first) and the "
+                f"first scenario of each {html.escape(each)} ({', '.join(html.escape(sc['name']) for sc in firsts)}).")
+        if lacking:
+            note += " Without a gfr file, not drawn: " + ", ".join(html.escape(n) for n in lacking) + "."
+        degree_rms_figure(w, name, [(f"{ref['name']} vs {what}", [ref] + firsts, col)],
+                          f"Gravity field recovery: {ref['name']} against the {what}", note)
+
+
+def study_panels(groups, key, title_of):
+    """Panels of a study: per group (title key, scenarios), its scenarios sorted by `key`, coloured
+    along viridis."""
+    panels = []
+    for k, runs in groups:
+        runs = sorted(runs, key=key)
+        cmap = {sc["name"]: plt.get_cmap("viridis")(i / max(len(runs) - 1, 1) * 0.85) for i, sc in enumerate(runs)}
+        panels.append((title_of(k, runs), runs, cmap))
+    return panels
+
+
+def cd_study_figure(w, scenarios):
+    """Per shape (and epoch, where a shape is run at several) with two or more c_D: curves by c_D."""
+    groups = {}
+    for sc in scenarios:
+        if sc["shape"] is not None:
+            groups.setdefault((sc["shape"], sc["epoch"]), []).append(sc)
+    epochs = {}
+    for shape, epoch in groups:
+        epochs.setdefault(shape, set()).add(epoch)
+    study = [(k, v) for k, v in groups.items() if len({sc["c_d"] for sc in v}) > 1]
+    name = "degree_rms_cd_study.png"
+    if not study:
+        w.not_applicable(name, "the campaign has no shape at two or more c_D values")
+        return
+
+    def title(k, runs):
+        shape, epoch = k
+        at = f", epoch {epoch_text(epoch)}" if len(epochs[shape]) > 1 and epoch else ""
+        return plot_lut.TITLES.get(shape, shape) + at + ": $c_D$ study"
+    panels = study_panels(study, lambda sc: sc["c_d"] or 0.0, title)
+    with_two = [p for p in panels if len({sc["c_d"] for sc in p[1] if "gfr" in sc["data"]}) > 1]
+    if not (with_two and degree_rms_figure(w, name, with_two, "Drag coefficient study",
+                                           DEGREE_RMS_NOTE + ". One panel per shape with more than one c_D.")):
+        w.skip(name, "no shape with gfr files at two or more c_D")
+
+
+def epoch_study_figure(w, scenarios):
+    """Per shape and c_D run at two or more epochs: curves by epoch."""
+    groups = {}
+    for sc in scenarios:
+        if sc["shape"] is not None:
+            groups.setdefault((sc["shape"], sc["c_d"]), []).append(sc)
+    study = [(k, v) for k, v in groups.items() if len({sc["epoch"] for sc in v if sc["epoch"] is not None}) > 1]
+    name = "degree_rms_epochs.png"
+    if not study:
+        w.not_applicable(name, "the campaign has no shape and c_D at two or more epochs")
+        return
+
+    def title(k, runs):
+        shape, cd = k
+        return plot_lut.TITLES.get(shape, shape) + (f", $c_D$ {cd_text(cd)}" if cd is not None else "") + ": epochs"
+    far = datetime.datetime.max
+    panels = study_panels(study, lambda sc: sc["epoch"] or far, title)
+    with_two = [p for p in panels if len({sc["epoch"] for sc in p[1] if "gfr" in sc["data"]}) > 1]
+    if not (with_two and degree_rms_figure(w, name, with_two, "Epoch study",
+                                           DEGREE_RMS_NOTE + ". One panel per shape and c_D run at more than one "
+                                           "epoch (scenario.yaml epoch_utc, else the orbit file's), curves by "
+                                           "epoch; the signal proxy is drawn for each calendar year.")):
+        w.skip(name, "no shape and c_D with gfr files at two or more epochs")
+
+
+def degree_rms_figures(w, scenarios, ref, col):
+    family_figures(w, scenarios, ref, col)
+    cd_study_figure(w, scenarios)
+    epoch_study_figure(w, scenarios)
+    stochastic_figure(w, with_data(scenarios, "gfr"), col)
 
 
 def stochastic_figure(w, runs, col):
@@ -682,9 +914,10 @@ def stochastic_figure(w, runs, col):
 
 # ---------------------------------------------------------------- tables and HTML
 
-CSV_COLUMNS = ["scenario", "shape", "c_d", "area_A_m2", "area_B_m2", "decay_A_m", "decay_B_m", "extra_decay_A_m",
+CSV_COLUMNS = ["scenario", "shape", "c_d", "epoch_utc", "area_A_m2", "area_B_m2", "decay_A_m", "decay_B_m", "extra_decay_A_m",
                "extra_decay_B_m", "stochastic_model", "sigma0_last_m_s2", "sigma0_m_s2"] \
     + [f"degree_rms_{n}_m" for n in TABLE_DEGREES] + [f"formal_rms_{n}_m" for n in TABLE_DEGREES] \
+    + ["signal_proxy_year", "signal_crossing_degree", "signal_crossing_limit", "signal_crossing_limited_by_proxy"] \
     + [f"wall_time_{st}_s" for st in STAGES] + ["wall_time_total_s"]
 
 
@@ -697,7 +930,7 @@ def csv_text(rows):
         for c in CSV_COLUMNS:
             v = r[c]
             cells.append("" if v is None else ";".join(repr(x) for x in v) if isinstance(v, list)
-                         else repr(v) if isinstance(v, float) else v)
+                         else str(v).lower() if isinstance(v, bool) else repr(v) if isinstance(v, float) else v)
         out.writerow(cells)
     return buf.getvalue()
 
@@ -707,14 +940,16 @@ def fmt(v, spec):
 
 
 HTML_COLUMNS = [("scenario", "scenario", "s"), ("shape", "shape", "s"), ("c_d", "c<sub>D</sub>", "cd"),
+                ("epoch_utc", "epoch (UTC)", "s"),
                 ("area_A_m2", "mean area A [m<sup>2</sup>]", ".4f"), ("area_B_m2", "mean area B [m<sup>2</sup>]", ".4f"),
                 ("decay_A_m", "decay A [m]", ".1f"), ("decay_B_m", "decay B [m]", ".1f"),
-                ("extra_decay_A_m", "extra decay A vs standard [m]", ".1f"),
-                ("extra_decay_B_m", "extra decay B vs standard [m]", ".1f"),
+                ("extra_decay_A_m", "extra decay A vs reference [m]", ".1f"),
+                ("extra_decay_B_m", "extra decay B vs reference [m]", ".1f"),
                 ("stochastic_model", "stochastic model", "s"),
                 ("sigma0_m_s2", "&sigma;<sub>0</sub> per iteration [m/s<sup>2</sup>] (last in bold)", None)] \
     + [(f"degree_rms_{n}_m", f"degree RMS n={n} [m]", ".3e") for n in TABLE_DEGREES] \
     + [(f"formal_rms_{n}_m", f"formal RMS n={n} [m]", ".3e") for n in TABLE_DEGREES] \
+    + [("signal_crossing_degree", "true error below the signal proxy up to degree", "crossing")] \
     + [(f"wall_time_{st}_s", f"wall {st} [s]", ".1f") for st in STAGES] + [("wall_time_total_s", "wall total [s]", ".1f")]
 
 
@@ -728,10 +963,24 @@ def html_cell(row, key, spec, std_name):
         return "reference"
     if spec == "cd":
         return cd_text(v) if v is not None else ""
+    if spec == "crossing":
+        return crossing_text(row)
     return html.escape(fmt(v, spec)) if spec != "s" else html.escape(v or "")
 
 
-def html_page(title, campaign, run_dir, rows, scenarios, std, w, generated):
+def crossing_text(row):
+    """The crossing degree with what limits it (signal_crossing)."""
+    n, limit = row["signal_crossing_degree"], row["signal_crossing_limit"]
+    year = f" ({row['signal_proxy_year']:.0f})" if row["signal_proxy_year"] is not None else ""
+    if limit is None:
+        return ""
+    if n is None:
+        return "none: error above the proxy from the lowest degree" + year
+    return {"error": f"{n}", "proxy": f"{n}, limited by the proxy (zero above)",
+            "max_degree": f"{n}, the highest estimated degree"}[limit] + year
+
+
+def html_page(title, campaign, run_name, rows, scenarios, std, w, generated):
     e = html.escape
     p = [f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{e(title)}</title><style>",
          "body{font-family:sans-serif;max-width:1400px;margin:auto;padding:1em}"
@@ -740,7 +989,9 @@ def html_page(title, campaign, run_dir, rows, scenarios, std, w, generated):
          "img{max-width:100%;border:1px solid #ccc}.warn{color:#a00}</style></head><body>",
          f"<h1>{e(title)}</h1>",
          f"<p>Campaign: <b>{e(campaign or 'unknown (no readable campaign.yaml)')}</b><br>Run directory: "
-         f"<code>{e(os.path.abspath(run_dir))}</code><br>Report generated: {e(generated)}</p>"]
+         f"<code>{e(run_name)}</code><br>Reference scenario: <b>{e(std['name'] if std else 'none')}</b> (the "
+         "campaign's first scenario in campaign.yaml; the differences, extra decays and degree-RMS comparisons are "
+         f"against it)<br>Report generated: {e(generated)}</p>"]
     missing = [m for sc in scenarios for m in sc["missing"]]
     problems = [m for sc in scenarios for m in sc["problems"]]
     if yaml is None:
@@ -768,7 +1019,15 @@ def html_page(title, campaign, run_dir, rows, scenarios, std, w, generated):
              "area projected along the relative wind over the run (the monthly mean for a one-month run). "
              f"<b>Decay</b>: {e(DECAY_METHOD)} <b>&sigma;<sub>0</sub></b>: /sigma0 of the gfr file, one value per "
              "iteration of the stochastic model. <b>Degree RMS</b>: /degree_rms/geoid_height_m at that degree "
-             "(blank above the estimated maximum degree). <b>Wall time</b>: the root attribute wall_time_s of "
+             "(blank above the estimated maximum degree). <b>True error below the signal proxy up to degree</b>: "
+             "the largest n such that the true error (/degree_rms/geoid_height_m) is below the time-variable signal "
+             "proxy (/degree_rms/monthly_signal_geoid_height_m: degree RMS of the reference model's monthly means "
+             "minus their mean over the year of the orbit's epoch; trend, annual and semi-annual terms only) at every "
+             "estimated degree from min_degree to n. The proxy stands in for the seed paper's mean monthly HIS "
+             "signal of the ESA Earth System Model, which it underestimates: no sub-seasonal or interannual "
+             "variability and nothing above the model's time-variable degree (50 for EIGEN-6S). Where the proxy "
+             "limits the value, the real crossing lies at or above it. Blank: the gfr file has no proxy. "
+             "<b>Wall time</b>: the root attribute wall_time_s of "
              "each stage's file (blank where absent); total = sum of the stages that have one. Also in "
              "<a href=\"summary.csv\">summary.csv</a> and <a href=\"summary.json\">summary.json</a>.</p>")
     p.append("<h2>Figures</h2>")
@@ -790,10 +1049,10 @@ def html_page(title, campaign, run_dir, rows, scenarios, std, w, generated):
     return "\n".join(p)
 
 
-def standard_of(scenarios):
-    cands = [sc for sc in scenarios if sc["shape"] == "standard"]
-    named = [sc for sc in cands if sc["name"] == "standard"]
-    return (named or cands or [None])[0]
+def reference_of(scenarios):
+    """The reference scenario: the campaign's first (campaign.yaml's order; without a readable
+    list, the first scenario folder in alphabetical order)."""
+    return scenarios[0] if scenarios else None
 
 
 def main(argv=None):
@@ -817,8 +1076,8 @@ def main(argv=None):
         if "gfr" in sc["data"]:
             sc["gfr_path"] = os.path.join(a.run_dir, sc["files"]["gfr"])
     set_labels(scenarios)
-    std = standard_of(scenarios)
-    col = colours(scenarios)
+    std = reference_of(scenarios)
+    col = colours(scenarios, std)
     w = Writer(a.output)
     srp_figures(w, scenarios, std)
     altitude_figures(w, scenarios, std, col)
@@ -826,10 +1085,14 @@ def main(argv=None):
     area_figure(w, scenarios)
     asd_figures(w, scenarios, col)
     degree_rms_figures(w, scenarios, std, col)
+    w.remove_stale()
     rows = [summary_row(sc, std) for sc in scenarios]
     generated = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
-    title = a.title or f"graceloop campaign report: {campaign or os.path.basename(os.path.abspath(a.run_dir))}"
-    summary = {"title": title, "campaign": campaign, "run_dir": os.path.abspath(a.run_dir), "generated_utc": generated,
+    # Only the run directory's base name: a report is committed and moved, the machine's path is not its business.
+    run_name = os.path.basename(os.path.abspath(a.run_dir))
+    title = a.title or f"graceloop campaign report: {campaign or run_name}"
+    summary = {"title": title, "campaign": campaign, "run_dir": run_name, "generated_utc": generated,
+               "reference_scenario": std["name"] if std else None,
                "standard_scenario": std["name"] if std else None, "decay_method": DECAY_METHOD,
                "scenarios": [dict(r, missing=sc["missing"], problems=sc["problems"], provenance=sc["provenance"])
                              for r, sc in zip(rows, scenarios)],
@@ -837,7 +1100,7 @@ def main(argv=None):
                "missing_files": [m for sc in scenarios for m in sc["missing"]]}
     w.text("summary.csv", csv_text(rows))
     w.text("summary.json", json.dumps(summary, indent=1) + "\n")
-    w.text("index.html", html_page(title, campaign, a.run_dir, rows, scenarios, std, w, generated))
+    w.text("index.html", html_page(title, campaign, run_name, rows, scenarios, std, w, generated))
     print(f"report: {len(w.figures)} figures, {len(rows)} scenarios -> {os.path.join(a.output, 'index.html')}"
           + (f" ({len(summary['missing_files'])} files missing)" if summary["missing_files"] else ""))
     # A stage file that is there but cannot be read (truncated, not complete, non-finite values)

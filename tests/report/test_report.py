@@ -37,7 +37,22 @@ SCENARIOS = {  # name: shape, c_D, area [m^2], decay rate of A [m/day], wall tim
     "double_top": ("double_top", 3.0, 1.47, 150.0, None),
     "double_top_cd4.5": ("double_top", 4.5, 1.47, 200.0, None),
     "single_bottom": ("single_bottom", 3.0, 1.32, 120.0, None),  # its gfr.h5 is truncated below
+    "double_bottom": ("double_bottom", 3.0, 1.47, 160.0, None),  # with double_top: the family "double"
 }
+# A second campaign with names that are not the paper's, the first scenario the reference:
+# families by the part before the first underscore (box_wide, box_tall: "box"; plate: other
+# shapes), box_wide at two epochs (the 2009 one only in the orbit file), W = 1361 W/m^2 in the
+# reference's scenario.yaml, and the time-variable signal proxy s_n = 1e-3/n m for n = 2..30
+# (zero above; max_degree 40) against true errors e_n = k n m, so that e_n < s_n <=> n^2 < 1e-3/k:
+SHAPES = {  # name: shape, c_D, area, decay rate, epoch in scenario.yaml, epoch of the orbit file, k or None
+    "box": ("box", 2.25, 1.2, 100.0, "2008-01-08T00:00:00", "2008-01-08T00:00:00.000", 1e-6),  # n^2 < 1000: to 31
+    "box_wide": ("box_wide", 2.25, 1.3, 110.0, "2008-01-08T00:00:00", "2008-01-08T00:00:00.000", 4e-6),  # to 15
+    "box_tall": ("box_tall", 2.25, 1.4, 120.0, None, None, None),  # a gfr file without the proxy
+    "plate": ("plate", 2.25, 1.5, 130.0, "2008-01-08T00:00:00", None, 1e-3),  # above the proxy at n = 2
+    "box_wide_2009": ("box_wide", 2.25, 1.3, 110.0, None, "2009-01-08T00:00:00.000", 2e-6),  # to 22
+}
+SIGNAL_DEGREE = 30  # the proxy's last nonzero degree
+SHAPES_FLUX_W_M2 = 1361.0
 FAILURES = []
 CHECKS = []
 
@@ -85,13 +100,15 @@ def revolutions():
     return start, start + 2700.0
 
 
-def write_orbit(path, cd, area, rate, wall):
+def write_orbit(path, cd, area, rate, wall, epoch=None):
     t = np.arange(0.0, SPAN_DAYS * DAY + 1.0, 60.0)
     start, t_max = revolutions()
     wiggle = 300.0 * np.sin(2 * np.pi * t_max / (0.7 * DAY))  # common to all scenarios (satellite B)
     with h5py.File(path, "w") as f:
         provenance(f, "orbit", wall)
         f["time/t_tt_s"] = t
+        if epoch is not None:
+            f["time"].attrs["epoch_utc"] = epoch
         for s in ("A", "B"):
             f[f"satellites/{s}/cross_section_area_m2"] = area + 0.05 * np.sin(2 * np.pi * t / 5400.0)
             f[f"satellites/{s}/c_d"] = np.array([cd])
@@ -129,10 +146,15 @@ def write_noise(path, level, wall):
             f[f"targets/satellites/{s}/accelerometer/a_srf_m_s2"] = np.full(50, level * np.sqrt(2 * dt))
 
 
-def write_gfr(path, factor, wall):
+def proxy_signal(deg):
+    return np.where((deg >= 2) & (deg <= SIGNAL_DEGREE), 1e-3 / np.maximum(deg, 1), 0.0)
+
+
+def write_gfr(path, factor, wall, k=None, year=None):
+    """Degree RMS 1e-3 factor / n^2 m; with k, true errors k n m and the signal proxy s_n of `year`."""
     lmax = 40
     deg = np.arange(lmax + 1)
-    rms = np.where(deg >= 2, 1e-3 * factor / np.maximum(deg, 1) ** 2, 0.0)
+    rms = np.where(deg >= 2, 1e-3 * factor / np.maximum(deg, 1) ** 2, 0.0) if k is None else np.where(deg >= 2, k * deg, 0.0)
     with h5py.File(path, "w") as f:
         provenance(f, "gfr", wall)
         f.attrs["min_degree"], f.attrs["max_degree"] = 2, lmax
@@ -142,29 +164,145 @@ def write_gfr(path, factor, wall):
         f["degree_rms/formal_geoid_height_m"] = 2 * rms
         f["degree_rms/reference_geoid_height_m"] = np.where(deg >= 2, 1.0 / np.maximum(deg, 1), 0.0)
         f["sigma0"] = np.array([3e-11, 2.5e-11, 2.4e-11]) * factor
+        f.attrs["reference_field"] = "/somewhere/gravity/eigen-6s.gfc"
+        if k is not None:
+            f["degree_rms/monthly_signal_geoid_height_m"] = proxy_signal(deg)
+            f["degree_rms/monthly_signal_geoid_height_m"].attrs["year"] = float(year)
+
+
+def write_scenario(run, i, name, shape, cd, area, rate, walls, noise=True, epoch=None, orbit_epoch=None, flux=None,
+                   k=None):
+    d = os.path.join(run, name)
+    os.makedirs(os.path.join(d, "lut"))
+    walls = walls or {}
+    with open(os.path.join(d, "scenario.yaml"), "w") as f:
+        f.write(f"name: {name}\n" + (f"epoch_utc: \"{epoch}\"\n" if epoch else "") + f"span_days: {SPAN_DAYS}\n"
+                f"output_step_s: 5\nsatellites:\n"
+                f"  A: {{shape: ../shapes/{shape}.yaml, c_d: {cd}}}\n  B: {{shape: ../shapes/{shape}.yaml, c_d: {cd}}}\n"
+                + (f"forces:\n  srp: {{enabled: true, flux_w_m2: {flux:g}, eclipse: cylindrical}}\n" if flux else ""))
+    write_lut(os.path.join(d, "lut", shape + ".h5"), shape, 1.0 + 0.1 * i, walls.get("lut"))
+    write_orbit(os.path.join(d, "orbit.h5"), cd, area, rate, walls.get("orbit"), orbit_epoch)
+    if noise:
+        write_noise(os.path.join(d, "noise.h5"), 1e-11 * (1 + i), walls.get("noise"))
+    year = (epoch or orbit_epoch or "2008")[:4]
+    write_gfr(os.path.join(d, "gfr.h5"), 1.0 + i, walls.get("gfr"), k, year)
+
+
+def write_campaign(run, name, scenarios):
+    with open(os.path.join(run, "campaign.yaml"), "w") as f:
+        f.write(f"name: {name}\nscenarios:\n" + "".join(f"  - configs/scenarios/{n}.yaml\n" for n in scenarios))
 
 
 def build(run):
-    with open(os.path.join(run, "campaign.yaml"), "w") as f:
-        f.write("name: synthetic\nscenarios:\n" + "".join(f"  - configs/scenarios/{n}.yaml\n" for n in SCENARIOS))
+    write_campaign(run, "synthetic", SCENARIOS)
     for i, (name, (shape, cd, area, rate, walls)) in enumerate(SCENARIOS.items()):
-        d = os.path.join(run, name)
-        os.makedirs(os.path.join(d, "lut"))
-        walls = walls or {}
-        with open(os.path.join(d, "scenario.yaml"), "w") as f:
-            f.write(f"name: {name}\nspan_days: {SPAN_DAYS}\noutput_step_s: 5\nsatellites:\n"
-                    f"  A: {{shape: ../shapes/{shape}.yaml, c_d: {cd}}}\n  B: {{shape: ../shapes/{shape}.yaml, c_d: {cd}}}\n")
-        write_lut(os.path.join(d, "lut", shape + ".h5"), shape, 1.0 + 0.1 * i, walls.get("lut"))
-        write_orbit(os.path.join(d, "orbit.h5"), cd, area, rate, walls.get("orbit"))
-        if name != "double_top_cd4.5":
-            write_noise(os.path.join(d, "noise.h5"), 1e-11 * (1 + i), walls.get("noise"))
-        write_gfr(os.path.join(d, "gfr.h5"), 1.0 + i, walls.get("gfr"))
+        write_scenario(run, i, name, shape, cd, area, rate, walls, noise=name != "double_top_cd4.5")
     # a gfr file cut short (as after a crash outside io::Writer): unreadable, must be reported
     gfr = os.path.join(run, "single_bottom", "gfr.h5")
     with open(gfr, "rb") as f:
         head = f.read(800)
     with open(gfr, "wb") as f:
         f.write(head)
+
+
+def build_shapes(run):
+    write_campaign(run, "shapes", SHAPES)
+    for i, (name, (shape, cd, area, rate, epoch, orbit_epoch, k)) in enumerate(SHAPES.items()):
+        write_scenario(run, i, name, shape, cd, area, rate, None, epoch=epoch, orbit_epoch=orbit_epoch, k=k,
+                       flux=SHAPES_FLUX_W_M2 if name == "box" else None)
+
+
+def check_no_machine_path(tmp, out, summary, base):
+    """summary.json and index.html name the run directory by its base name only."""
+    check(summary["run_dir"] == base, f"run_dir {summary['run_dir']!r}, expected the base name {base!r}")
+    for name in ("summary.json", "index.html", "summary.csv"):
+        with open(os.path.join(out, name)) as f:
+            check(tmp not in f.read(), f"{name} holds the machine path {tmp}")
+
+
+def check_shapes(tmp, report):
+    """The campaign with other names: grouping, epochs, W and the signal crossing (SHAPES)."""
+    run, out = os.path.join(tmp, "shapes"), os.path.join(tmp, "shapes-report")
+    os.makedirs(run)
+    build_shapes(run)
+    r = subprocess.run([sys.executable, report, run, "-o", out], capture_output=True, text=True)
+    print(r.stdout, r.stderr)
+    check(r.returncode == 0, f"shapes campaign: exit code {r.returncode}")
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    rows = {s["scenario"]: s for s in summary["scenarios"]}
+    by_file = {f["file"]: f for f in summary["figures"]}
+    check(summary["reference_scenario"] == "box", f"shapes: reference {summary['reference_scenario']}")
+    degree_rms = {k: v["scenarios"] for k, v in by_file.items() if k.startswith("degree_rms_")}
+    check(degree_rms == {"degree_rms_box.png": ["box", "box_wide", "box_tall"],
+                         "degree_rms_other_shapes.png": ["box", "plate"],
+                         "degree_rms_epochs.png": ["box_wide", "box_wide_2009"]}, f"shapes: degree-RMS figures {degree_rms}")
+    for name in degree_rms:
+        with open(os.path.join(out, name), "rb") as f:
+            check(f.read(8) == b"\x89PNG\r\n\x1a\n", f"shapes: {name} is not a PNG")
+    inapplicable = {f["file"] for f in summary["not_applicable_figures"]}
+    check("degree_rms_cd_study.png" in inapplicable, f"shapes: not applicable {sorted(inapplicable)}")
+    skipped = [f["file"] for f in summary["skipped_figures"]]
+    check(skipped == ["stochastic_model.png"], f"shapes: skipped {skipped} (only the stochastic model: no /stochastic)")
+    check(by_file["degree_rms_box.png"]["signal_proxy_years"] == [2008.0], "shapes: proxy year of degree_rms_box.png")
+    check(by_file["degree_rms_epochs.png"]["signal_proxy_years"] == [2008.0, 2009.0], "shapes: proxy years of epochs")
+    # the epoch: scenario.yaml, else the orbit file (box_wide_2009), else the default (box_tall)
+    for name, epoch in (("box", "2008-01-08T00:00:00"), ("box_wide_2009", "2009-01-08T00:00:00"),
+                        ("box_tall", "2008-01-08T00:00:00")):
+        check(rows[name]["epoch_utc"] == epoch, f"shapes: {name} epoch {rows[name]['epoch_utc']}, expected {epoch}")
+    check("epoch 2008-01-08" in rows["box_wide"]["label"] and "epoch 2009-01-08" in rows["box_wide_2009"]["label"],
+          f"shapes: labels without the epoch: {rows['box_wide']['label']!r}, {rows['box_wide_2009']['label']!r}")
+    check("epoch" not in rows["box"]["label"] and "epoch" not in rows["plate"]["label"],
+          f"shapes: epoch in a label that needs none: {rows['box']['label']!r}")
+    # crossing degrees (SHAPES): to 30 limited by the proxy, to 15 and 22 by the error, none for plate
+    for name, degree, limit in (("box", SIGNAL_DEGREE, "proxy"), ("box_wide", 15, "error"),
+                                ("box_wide_2009", 22, "error"), ("plate", None, "error"), ("box_tall", None, None)):
+        row = rows[name]
+        check(row["signal_crossing_degree"] == degree and row["signal_crossing_limit"] == limit
+              and row["signal_crossing_limited_by_proxy"] == (None if limit is None else limit == "proxy"),
+              f"shapes: {name} crossing {row['signal_crossing_degree']} ({row['signal_crossing_limit']}), "
+              f"expected {degree} ({limit})")
+    check(rows["box_wide_2009"]["signal_proxy_year"] == 2009.0, "shapes: proxy year of box_wide_2009")
+    # W from the reference's scenario.yaml
+    for name in ("srp_standard.png", "srp_differences.png"):
+        fig = by_file.get(name, {})
+        check(fig.get("solar_flux_w_m2") == SHAPES_FLUX_W_M2 and "W = 1361 W/m" in fig.get("title", "")
+              and "1361" in fig.get("caption", "") and "forces.srp.flux_w_m2 of box/scenario.yaml" in fig.get("caption", ""),
+              f"shapes: {name} without W = 1361 from box/scenario.yaml: {fig}")
+    with open(os.path.join(out, "index.html")) as f:
+        page = f.read()
+    for needle in ["Reference scenario: <b>box</b>", "30, limited by the proxy", "W = 1361 W/m<sup>2</sup>",
+                   '<img src="degree_rms_epochs.png"']:
+        check(needle in page, f"shapes: index.html lacks {needle!r}")
+    check_no_machine_path(tmp, out, summary, "shapes")
+    # the proxy line itself: dash-dot over degrees 2..30 with the values of the file, labelled with the year
+    sys.path.insert(0, os.path.dirname(os.path.abspath(report)))
+    import matplotlib.pyplot as plt
+    import plot_gfr_degree_rms
+    fig, ax = plt.subplots()
+    plot_gfr_degree_rms.draw_degree_rms(ax, [("box", os.path.join(run, "box", "gfr.h5"))])
+    lines = [ln for ln in ax.get_lines() if "time-variable signal proxy" in ln.get_label()]
+    deg = np.arange(2, SIGNAL_DEGREE + 1)
+    check(len(lines) == 1 and np.array_equal(lines[0].get_xdata(), deg)
+          and np.allclose(lines[0].get_ydata(), 1e-3 / deg, rtol=1e-12, atol=0) and lines[0].get_linestyle() == "-."
+          and "EIGEN-6S" in lines[0].get_label() and "2008" in lines[0].get_label(),
+          f"proxy line: {[(ln.get_label(), ln.get_xdata()) for ln in lines]}")
+    ax.cla()
+    plot_gfr_degree_rms.draw_degree_rms(ax, [("box_tall", os.path.join(run, "box_tall", "gfr.h5"))])
+    check(not [ln for ln in ax.get_lines() if "proxy" in ln.get_label()], "a proxy line for a file without one")
+    plt.close(fig)
+
+
+def check_functions(report):
+    """signal_crossing's cases not in the campaigns: error below the proxy up to max_degree."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(report)))
+    import report as rp
+    deg = np.arange(11)
+    gfr = {"degree": deg, "rms_m": 1e-6 * deg, "min_degree": 2, "max_degree": 10, "signal_m": 1e-3 / np.maximum(deg, 1)}
+    check(rp.signal_crossing(gfr) == (10, "max_degree"), f"crossing to max_degree: {rp.signal_crossing(gfr)}")
+    gfr["rms_m"] = np.where(deg == 7, 1.0, 1e-6 * deg)  # error above the proxy at 7 only: stops at 6
+    check(rp.signal_crossing(gfr) == (6, "error"), f"crossing stops at 6: {rp.signal_crossing(gfr)}")
+    check(rp.signal_crossing(dict(gfr, signal_m=None)) == (None, None), "no proxy: no crossing")
 
 
 def main():
@@ -226,8 +364,35 @@ def main():
             lines = f.read().splitlines()
         check(len(lines) == 1 + len(SCENARIOS) and lines[0].startswith("scenario,shape,c_d"), "summary.csv rows")
         check(not [n for n in os.listdir(out) if n.startswith(".partial-")], "temporary files left")
+        # the paper's names: families single and double, the reference (first scenario) and the first of each shape
+        by_file = {f["file"]: f for f in summary["figures"]}
+        check(by_file.get("degree_rms_single.png", {}).get("scenarios") == ["standard", "single_top"],
+              f"degree_rms_single.png draws {by_file.get('degree_rms_single.png', {}).get('scenarios')} "
+              "(single_bottom's gfr.h5 is unreadable)")
+        check(by_file.get("degree_rms_double.png", {}).get("scenarios") == ["standard", "double_top", "double_bottom"],
+              f"degree_rms_double.png draws {by_file.get('degree_rms_double.png', {}).get('scenarios')}")
+        check(by_file.get("degree_rms_cd_study.png", {}).get("scenarios") == ["double_top", "double_top_cd4.5"],
+              f"degree_rms_cd_study.png draws {by_file.get('degree_rms_cd_study.png', {}).get('scenarios')}")
+        check(summary["reference_scenario"] == "standard", f"reference {summary['reference_scenario']}")
+        inapplicable = {f["file"] for f in summary["not_applicable_figures"]}
+        check("degree_rms_epochs.png" in inapplicable, f"not applicable {sorted(inapplicable)}")
+        check(not any(f["file"] == "degree_rms_epochs.png" for f in summary["skipped_figures"]),
+              "one epoch only: the epoch study is not applicable, not incomplete")
+        # older gfr files without the signal proxy: no line, blank crossing
+        check(all(not f.get("signal_proxy_years") for f in summary["figures"]), "a proxy line without a proxy")
+        check(all(r["signal_crossing_degree"] is None and r["signal_crossing_limited_by_proxy"] is None
+                  for r in rows.values()), "a crossing degree without a proxy")
+        check("signal_crossing_degree" in lines[0].split(",") and "degree_rms_90_m" in lines[0].split(",")
+              and "formal_rms_60_m" in lines[0].split(","), "summary.csv columns")
+        # W: standard's scenario.yaml has no forces.srp.flux_w_m2: the default 1368, said so
+        srp = by_file.get("srp_standard.png", {})
+        check(srp.get("solar_flux_w_m2") == 1368.0 and "W = 1368 W/m" in srp.get("title", "")
+              and "default" in srp.get("caption", ""), f"srp_standard.png without W = 1368 (default): {srp}")
+        check_no_machine_path(tmp, out, summary, "run")
         r = subprocess.run([sys.executable, report, os.path.join(tmp, "nonexistent"), "-o", out], capture_output=True)
         check(r.returncode == 1, f"nonexistent run directory: exit code {r.returncode}")
+        check_shapes(tmp, report)
+    check_functions(report)
     print(f"report test: {len(FAILURES)} of {len(CHECKS)} checks failed")
     return 1 if FAILURES else 0
 
