@@ -7,7 +7,10 @@ RUN_DIR is what `graceloop run` writes: campaign.yaml and one folder per scenari
 scenario.yaml, lut/<shape>.h5, orbit.h5, noise.h5 and gfr.h5. Writes into OUT_DIR the PNG
 figures, summary.csv, summary.json and index.html (each to a temporary name, renamed when
 complete). Missing or unreadable stage files skip the figures and columns that need them; the
-HTML lists them. Figures, table and the decay computation: docs/report.md.
+HTML lists them. The reference of every comparison is the campaign's first scenario; the
+degree-RMS figures group the other shapes into families by the part of the shape name before
+the first underscore (degree_rms_<family>.png), with a c_D study and an epoch study where the
+campaign has them. Figures, table, the signal crossing and the decay computation: docs/report.md.
 
 Exit codes: 0 report written (possibly of a partial run), 1 bad input (RUN_DIR not a directory,
 no scenario in it), 2 bad command line. Debian python3 with matplotlib, h5py, numpy, scipy;

@@ -244,8 +244,8 @@ def check_shapes(tmp, report):
     check("degree_rms_cd_study.png" in inapplicable, f"shapes: not applicable {sorted(inapplicable)}")
     skipped = [f["file"] for f in summary["skipped_figures"]]
     check(skipped == ["stochastic_model.png"], f"shapes: skipped {skipped} (only the stochastic model: no /stochastic)")
-    check(by_file["degree_rms_box.png"]["signal_proxy_years"] == [2008.0], "shapes: proxy year of degree_rms_box.png")
-    check(by_file["degree_rms_epochs.png"]["signal_proxy_years"] == [2008.0, 2009.0], "shapes: proxy years of epochs")
+    check(by_file.get("degree_rms_box.png", {}).get("signal_proxy_years") == [2008.0], "shapes: proxy year of degree_rms_box.png")
+    check(by_file.get("degree_rms_epochs.png", {}).get("signal_proxy_years") == [2008.0, 2009.0], "shapes: proxy years of epochs")
     # the epoch: scenario.yaml, else the orbit file (box_wide_2009), else the default (box_tall)
     for name, epoch in (("box", "2008-01-08T00:00:00"), ("box_wide_2009", "2009-01-08T00:00:00"),
                         ("box_tall", "2008-01-08T00:00:00")):
