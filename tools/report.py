@@ -974,12 +974,12 @@ def html_cell(row, key, spec, std_name):
 def crossing_text(row):
     """The crossing degree with what limits it (signal_crossing)."""
     n, limit = row["signal_crossing_degree"], row["signal_crossing_limit"]
-    year = f" ({row['signal_proxy_year']:.0f})" if row["signal_proxy_year"] is not None else ""
+    year = f" (proxy of {row['signal_proxy_year']:.0f})" if row["signal_proxy_year"] is not None else ""
     if limit is None:
         return ""
     if n is None:
         return "none: error above the proxy from the lowest degree" + year
-    return {"error": f"{n}", "proxy": f"{n}, limited by the proxy (zero above)",
+    return {"error": f"{n}", "proxy": f"{n}, limited by the proxy (zero above {n})",
             "max_degree": f"{n}, the highest estimated degree"}[limit] + year
 
 

@@ -271,7 +271,7 @@ def check_shapes(tmp, report):
               f"shapes: {name} without W = 1361 from box/scenario.yaml: {fig}")
     with open(os.path.join(out, "index.html")) as f:
         page = f.read()
-    for needle in ["Reference scenario: <b>box</b>", "30, limited by the proxy", "W = 1361 W/m<sup>2</sup>",
+    for needle in ["Reference scenario: <b>box</b>", "30, limited by the proxy (zero above 30) (proxy of 2008)", "W = 1361 W/m<sup>2</sup>",
                    '<img src="degree_rms_epochs.png"']:
         check(needle in page, f"shapes: index.html lacks {needle!r}")
     check_no_machine_path(tmp, out, summary, "shapes")
