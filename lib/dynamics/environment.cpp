@@ -5,11 +5,13 @@
 
 #include <algorithm>
 
+#include "core/constants.hpp"
+
 namespace graceloop::dynamics {
 
 double sunlight_fraction(EclipseModel model, const Eigen::Vector3d& r, const Eigen::Vector3d& r_sun) {
   if (model == EclipseModel::none) return 1.0;
-  const double Re = earth_equatorial_radius_m;
+  const double Re = constants::earth_equatorial_radius_grs80_m;
   if (model == EclipseModel::cylindrical) {
     Eigen::Vector3d s = r_sun.normalized();
     double along = r.dot(s);
@@ -18,7 +20,7 @@ double sunlight_fraction(EclipseModel model, const Eigen::Vector3d& r, const Eig
   }
   // Conical (M&G eq. 3.85-3.87): apparent radii a (Sun), b (Earth), separation c.
   Eigen::Vector3d to_sun = r_sun - r;
-  double a = std::asin(std::min(1.0, sun_radius_m / to_sun.norm()));
+  double a = std::asin(std::min(1.0, constants::sun_radius_m / to_sun.norm()));
   double b = std::asin(std::min(1.0, Re / r.norm()));
   double c = std::acos(std::clamp(-r.dot(to_sun) / (r.norm() * to_sun.norm()), -1.0, 1.0));
   if (c >= a + b) return 1.0;

@@ -14,10 +14,8 @@ enum class EclipseModel { none, cylindrical, conical };
 /// Fraction of the solar disc visible from r (1 sunlit, 0 umbra).
 /// cylindrical: geometric cylinder of the Earth's equatorial radius (the paper's model);
 /// conical: umbra and penumbra with the apparent discs of Sun and Earth (Montenbruck & Gill
-/// 2000, sec. 3.4.2, eq. 3.85-3.87, spherical Earth of radius 6378.137 km).
+/// 2000, sec. 3.4.2, eq. 3.85-3.87, spherical Earth of radius constants::earth_equatorial_radius_grs80_m,
+/// Sun of radius constants::sun_radius_m).
 double sunlight_fraction(EclipseModel model, const Eigen::Vector3d& r_sat_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m);
-
-inline constexpr double earth_equatorial_radius_m = 6378137.0;  ///< GRS80 / WGS84 a [m]
-inline constexpr double sun_radius_m = 695700000.0;             ///< IAU 2015 Resolution B3 nominal solar radius [m]
 
 }  // namespace graceloop::dynamics

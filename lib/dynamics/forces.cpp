@@ -2,8 +2,11 @@
 #include "dynamics/forces.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <string>
 
 #include "attitude/pointing.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "ephemeris/sun_moon.hpp"
 
@@ -48,6 +51,9 @@ ForceModel::ForceModel(Epoch epoch, ForceSettings settings, EarthRotationModel r
       bodies_(std::move(bodies)),
       sun_moon_(epoch.tt_at(t_begin), epoch.tt_at(t_end)) {
   GRACELOOP_REQUIRE(!settings_.drag || density_, "drag needs a density model");
+  GRACELOOP_REQUIRE(gravity_.gm_m3_s2 > 0 && std::isfinite(gravity_.gm_m3_s2),
+                    "the gravity model '" + gravity_.name + "' has no positive GM (" + std::to_string(gravity_.gm_m3_s2) +
+                        " m^3/s^2); it is also the GM of the attitude reference and the gravity-gradient torque");
 }
 
 Eigen::Vector3d ForceModel::sun_gcrf_m(double t) const { return sun_moon_.sun_gcrf_m(epoch_.tt_at(t)); }
@@ -80,8 +86,8 @@ std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s,
       timing_.gravity_s += since(t0);
     }
     t0 = Clock::now();
-    if (settings_.sun) a += third_body(r, r_sun, ephemeris::gm_sun_m3_s2);
-    if (settings_.moon) a += third_body(r, r_moon, ephemeris::gm_moon_m3_s2);
+    if (settings_.sun) a += third_body(r, r_sun, constants::gm_sun_m3_s2);
+    if (settings_.moon) a += third_body(r, r_moon, constants::gm_moon_m3_s2);
     Eigen::Matrix3d R_srf = (error[k] * Eigen::Quaterniond(attitude::los_frame(r, s.r_gcrf_m[1 - k]))).toRotationMatrix();
     d.q_gcrf_to_srf = Eigen::Quaterniond(R_srf);
     timing_.other_s += since(t0);
@@ -111,8 +117,8 @@ std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s,
         Eigen::Vector3d to_sun = r_sun - r;
         double dist = to_sun.norm();
         double w = settings_.srp_flux_w_m2;
-        if (settings_.srp_scale_with_distance) w *= (ephemeris::au_m / dist) * (ephemeris::au_m / dist);
-        double p = d.sunlight_fraction * w / ephemeris::speed_of_light_m_s;
+        if (settings_.srp_scale_with_distance) w *= (constants::au_m / dist) * (constants::au_m / dist);
+        double p = d.sunlight_fraction * w / constants::speed_of_light_m_s;
         SurfaceCoefficients c = body.surface.srp(R_srf * (to_sun / dist));
         d.a_srp_srf_m_s2 = p * c.force_srf_m2 / body.mass_kg;
         d.torque_srp_srf_N_m = p * c.torque_srf_m3;

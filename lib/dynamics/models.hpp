@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "core/constants.hpp"
 #include "frames/earth_rotation.hpp"
 #include "frames/geodetic.hpp"
 #include "time/time.hpp"
@@ -37,7 +38,7 @@ struct EarthRotationModel {
   static EarthRotationModel iers(std::shared_ptr<const frames::EarthOrientation> eo, Epoch epoch);
   /// R = R3(theta0 + omega t): a uniformly rotating Earth about the GCRF z axis (for the
   /// Jacobi-integral test; Montenbruck & Gill 2000 sec. 3.2.1 rotating frame).
-  static EarthRotationModel uniform(double omega_rad_s = frames::earth_rotation_rate_rad_s, double theta0_rad = 0.0);
+  static EarthRotationModel uniform(double omega_rad_s = constants::earth_rotation_rate_rad_s, double theta0_rad = 0.0);
 };
 
 /// Gravitational potential and acceleration in ITRF.

@@ -7,6 +7,7 @@
 
 #include "atmosphere/nrlmsise00.hpp"
 #include "atmosphere/space_weather.hpp"
+#include "core/constants.hpp"
 #include "core/datadir.hpp"
 #include "core/error.hpp"
 #include "time/leap_seconds.hpp"
@@ -69,9 +70,9 @@ std::filesystem::path relative_to(const config::Node& n, const std::string& f) {
 
 /// Refuses an initial state that is not a satellite in a bound low orbit: the distance from
 /// the geocentre between 100 km above the equatorial radius and 100 000 km, and negative
-/// two-body energy v^2/2 - GM/r (GM of EGM2008); NaN and infinity fail too.
+/// two-body energy v^2/2 - GM/r (GM of EGM2008, radius of GRS80); NaN and infinity fail too.
 void check_initial_state(const config::Node& n, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& v_gcrf_m_s) {
-  constexpr double gm_m3_s2 = 3.986004415e14, radius_m = 6378137.0;
+  constexpr double gm_m3_s2 = constants::gm_earth_egm2008_m3_s2, radius_m = constants::earth_equatorial_radius_grs80_m;
   const double r = r_gcrf_m.norm(), v = v_gcrf_m_s.norm();
   if (!(r >= radius_m + 100e3 && r <= 1e8))
     n.fail("r_gcrf_m", "|r| = " + std::to_string(r) + " m, expected a distance between " + std::to_string(radius_m + 100e3) +
@@ -141,9 +142,9 @@ void read_forces(const config::Node& f, Scenario& sc) {
                                         config::one_of({"spherical_harmonics", "point_mass", "low_degree"}));
   sc.gravity.file = g.get<std::string>("file", "gravity/eigen-6s.gfc", "", "ICGEM .gfc file (relative to the data directory, or absolute)");
   sc.gravity.degree = g.get<int>("degree", 90, "1", "maximum degree and order", config::non_negative_int);
-  sc.gravity.gm_m3_s2 = g.get<double>("gm_m3_s2", 3.986004415e14, "m^3/s^2", "GM (point_mass, low_degree; EGM2008/EIGEN value)", config::positive);
-  sc.gravity.radius_m = g.get<double>("radius_m", 6378136.3, "m", "reference radius (low_degree)", config::positive);
-  sc.gravity.j2 = g.get<double>("j2", 1.0826359e-3, "1", "unnormalised J2 = -C20 (low_degree; EGM2008 value)");
+  sc.gravity.gm_m3_s2 = g.get<double>("gm_m3_s2", constants::gm_earth_egm2008_m3_s2, "m^3/s^2", "GM (point_mass, low_degree; EGM2008 and EIGEN-6S header value)", config::positive);
+  sc.gravity.radius_m = g.get<double>("radius_m", constants::radius_earth_egm2008_m, "m", "reference radius (low_degree; EGM2008 header value)", config::positive);
+  sc.gravity.j2 = g.get<double>("j2", constants::j2_earth_egm2008, "1", "unnormalised J2 = -C20 (low_degree; EGM2008 tide-free: -sqrt(5) C20bar)");
   sc.gravity.c22 = g.get<double>("c22", 0.0, "1", "unnormalised C22 (low_degree)");
   sc.gravity.s22 = g.get<double>("s22", 0.0, "1", "unnormalised S22 (low_degree)");
   sc.gravity.time_variable =
@@ -239,7 +240,7 @@ Scenario read_scenario(const config::Node& root) {
                                            "model iers only");
   sc.rotation.leap_second_file = rot.get<std::string>("leap_second_file", "eop/tai-utc.dat", "",
                                                       "USNO tai-utc.dat (data directory relative): TAI-UTC over the span must equal ERFA's");
-  sc.rotation.omega_rad_s = rot.get<double>("omega_rad_s", frames::earth_rotation_rate_rad_s, "rad/s", "rate of the uniform model");
+  sc.rotation.omega_rad_s = rot.get<double>("omega_rad_s", constants::earth_rotation_rate_rad_s, "rad/s", "rate of the uniform model");
   sc.rotation.theta0_rad = rot.get<double>("theta0_rad", 0.0, "rad", "angle of the uniform model at the epoch");
   rot.finish();
 

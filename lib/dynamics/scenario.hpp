@@ -17,6 +17,7 @@
 
 #include "attitude/controller.hpp"
 #include "core/config.hpp"
+#include "core/constants.hpp"
 #include "dynamics/forces.hpp"
 #include "dynamics/integrator.hpp"
 #include "time/time.hpp"
@@ -36,9 +37,9 @@ struct GravityConfig {
   std::string model = "spherical_harmonics";  ///< spherical_harmonics | point_mass | low_degree
   std::string file = "gravity/eigen-6s.gfc";  ///< ICGEM file (data directory relative or absolute)
   int degree = 90;                            ///< maximum degree and order
-  double gm_m3_s2 = 3.986004415e14;           ///< GM for point_mass / low_degree [m^3/s^2]
-  double radius_m = 6378136.3;                ///< reference radius [m]
-  double j2 = 1.0826359e-3;                   ///< unnormalised J2 (low_degree) [1]
+  double gm_m3_s2 = constants::gm_earth_egm2008_m3_s2;  ///< GM for point_mass / low_degree [m^3/s^2]
+  double radius_m = constants::radius_earth_egm2008_m;  ///< reference radius [m]
+  double j2 = constants::j2_earth_egm2008;             ///< unnormalised J2 (low_degree) [1]
   double c22 = 0, s22 = 0;                    ///< unnormalised C22, S22 (low_degree) [1]
   /// The file's time-variable terms: "interpolated" (nodes every time_variable_step_s from
   /// the epoch, linear in between) or "epoch" (evaluated at the epoch and held).
@@ -58,7 +59,7 @@ struct RotationConfig {
   std::string eop_file = "eop/finals2000A.all";
   bool subdaily_eop = true;                   ///< add the sub-daily ocean-tide and libration EOP terms
   std::string leap_second_file = "eop/tai-utc.dat";  ///< USNO tai-utc.dat, checked against ERFA over the span
-  double omega_rad_s = frames::earth_rotation_rate_rad_s;  ///< uniform model rate [rad/s]
+  double omega_rad_s = constants::earth_rotation_rate_rad_s;  ///< uniform model rate [rad/s]
   double theta0_rad = 0;                      ///< uniform model angle at the epoch [rad]
 };
 

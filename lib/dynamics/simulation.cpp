@@ -10,6 +10,7 @@
 
 #include "attitude/pointing.hpp"
 #include "attitude/rigid_body.hpp"
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "graceloop_version.hpp"
@@ -174,7 +175,7 @@ struct TickEnvironment {
 class Loop {
  public:
   Loop(const Scenario& sc, const ForceModel& f, const RunOptions& opt)
-      : sc_(sc), f_(f), opt_(opt), gm_(f.gravity().gm_m3_s2 > 0 ? f.gravity().gm_m3_s2 : 3.986004415e14),
+      : sc_(sc), f_(f), opt_(opt), gm_(f.gravity().gm_m3_s2),
         inertia_{attitude::Inertia(sc.satellites[0].body.inertia_kg_m2), attitude::Inertia(sc.satellites[1].body.inertia_kg_m2)} {
     period_ = sc.attitude.enabled ? sc.attitude.controller_period_s : sc.output_step_s;
     n_ticks_ = std::lround(sc.span_s / period_);
@@ -374,9 +375,9 @@ class Loop {
         double w = fs.srp_flux_w_m2;
         if (fs.srp_scale_with_distance) {
           double d = (e.r_sun_gcrf_m - s.r_gcrf_m[i]).norm();
-          w *= (ephemeris::au_m / d) * (ephemeris::au_m / d);
+          w *= (constants::au_m / d) * (constants::au_m / d);
         }
-        e.srp_pressure_N_m2[i] = nu * w / ephemeris::speed_of_light_m_s;
+        e.srp_pressure_N_m2[i] = nu * w / constants::speed_of_light_m_s;
       }
     }
     return e;

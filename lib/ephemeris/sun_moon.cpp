@@ -5,12 +5,14 @@
 #include <cmath>
 #include <string>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "core/lagrange.hpp"
 
 namespace graceloop::ephemeris {
 
 namespace {
+using constants::au_m;
 constexpr double au_per_day_to_m_s = au_m / 86400.0;
 }
 

@@ -1,4 +1,5 @@
-// Geocentric positions of the Sun and the Moon in GCRF, from ERFA, and their GM values.
+// Geocentric positions of the Sun and the Moon in GCRF, from ERFA (their GM values and the
+// astronomical unit are in core/constants.hpp).
 //
 // Sun: minus the heliocentric Earth of eraEpv00 (VSOP2000-based; ERFA states a maximum error of
 // the Earth's heliocentric position against DE405 of 4.6 km over 1900-2100, i.e. ~6 mas in the
@@ -14,11 +15,6 @@
 #include "time/time.hpp"
 
 namespace graceloop::ephemeris {
-
-inline constexpr double au_m = 149597870700.0;               ///< IAU 2012 Resolution B2 (m)
-inline constexpr double gm_sun_m3_s2 = 1.32712440041939400e20;  ///< DE430 (Folkner et al. 2014, Table 8), TDB-compatible
-inline constexpr double gm_moon_m3_s2 = 4.902800066e12;      ///< DE430 (Folkner et al. 2014, Table 8)
-inline constexpr double speed_of_light_m_s = 299792458.0;    ///< exact (SI)
 
 struct PositionVelocity {
   Eigen::Vector3d r_gcrf_m;    ///< geocentric position, GCRF (m)

@@ -2,7 +2,7 @@
 // CIO based (IERS Conventions 2010, ch. 5, eq. 5.1: r_GCRS = Q(t) R(t) W(t) r_ITRS), computed
 // with ERFA (eraXy06, eraS06, eraC2ixys, eraEra00, eraSp00, eraPom00, eraC2tcio) from the EOP,
 // and its time derivative: the Earth rotation rate (the rate of ERA, IERS Conventions 2010
-// eq. 5.15, 7.292115146706979e-5 rad/s scaled by 1 - LOD/86400) for the fast part, central
+// eq. 5.15, constants::earth_rotation_rate_rad_s scaled by 1 - LOD/86400) for the fast part, central
 // differences over +-60 s for the slow precession-nutation and polar-motion parts.
 //
 // EarthOrientation evaluates it exactly at any instant, or, for the orbit integrator, from a
@@ -41,9 +41,6 @@ struct EarthRotation {
     return R_itrf_gcrf.transpose() * v_itrf + dR_itrf_gcrf.transpose() * r_itrf;
   }
 };
-
-/// Nominal mean angular velocity of the Earth (rad/s) as ERA's rate: 2 pi * 1.00273781191135448 / 86400.
-inline constexpr double earth_rotation_rate_rad_s = 7.292115146706979e-5;
 
 /// The rotation from explicit inputs (no EOP lookup): what the SOFA cookbook examples check.
 EarthRotation earth_rotation(const time::TimeTT& tt, const time::TimeUT1& ut1, const EopValues& eop);

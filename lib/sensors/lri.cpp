@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sensors/constants.hpp"
+#include "core/constants.hpp"
 
 namespace graceloop::sensors {
 
@@ -12,7 +12,7 @@ namespace {
 
 std::array<double, 4> terms(const LriModel& m, double separation_m, double f) {
   GRACELOOP_REQUIRE(f > 0, "noise ASD needs a frequency > 0");
-  const double nu0 = speed_of_light_m_s / m.wavelength_m;
+  const double nu0 = constants::speed_of_light_m_s / m.wavelength_m;
   return {separation_m * m.frequency_noise.at(f) / nu0, m.readout.at(f),
           m.range_rate_m_s * m.clock.at(f) / (2.0 * std::numbers::pi * f),
           m.ttl_coupling_m_rad * m.pointing_jitter.at(f)};

@@ -4,7 +4,7 @@
 #include <numeric>
 
 #include "io/hdf5.hpp"
-#include "sensors/constants.hpp"
+#include "core/constants.hpp"
 
 namespace graceloop::sensors {
 
@@ -48,7 +48,7 @@ OrbitConditions read_orbit_file(const std::filesystem::path& file, const std::st
   return o;
 }
 
-double circular_speed_m_s(double height_m) { return std::sqrt(gm_earth_m3_s2 / (r_earth_m + height_m)); }
+double circular_speed_m_s(double height_m) { return std::sqrt(constants::gm_earth_iers2010_tcg_m3_s2 / (constants::earth_equatorial_radius_grs80_m + height_m)); }
 
 double drag_acceleration_m_s2(const OrbitConditions& o) {
   const double v = circular_speed_m_s(o.height_m);

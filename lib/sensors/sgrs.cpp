@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sensors/constants.hpp"
+#include "core/constants.hpp"
 
 namespace graceloop::sensors {
 
@@ -56,7 +56,7 @@ Component read_component(const config::Node& n) {
     Brownian b;
     b.pressure_pa = n.get<double>("pressure_pa", 1e-6, "Pa", "residual gas pressure", config::non_negative);
     b.temperature_k = n.get<double>("temperature_k", 293.0, "K", "housing temperature", config::positive);
-    b.molecule_mass_kg = n.get<double>("molecule_mass_kg", 18.015 * atomic_mass_kg, "kg",
+    b.molecule_mass_kg = n.get<double>("molecule_mass_kg", 18.015 * constants::atomic_mass_kg, "kg",
                                        "mass of a gas molecule (default water)", config::positive);
     b.proximity_factor = n.get<double>("proximity_factor", 1.0, "1", "PSD enhancement by the narrow gap",
                                        config::positive);
@@ -95,7 +95,7 @@ ActuationState actuation_state(const TestMass& tm, const OrbitConditions& o) {
   ActuationState s;
   s.drag_m_s2 = drag_acceleration_m_s2(o);
   // F = m a = 1/2 eps0 A_el V^2 / d^2 (Josselin et al. 1999, as in the seed paper).
-  s.voltage_v = std::sqrt(2.0 * tm.mass_kg() * s.drag_m_s2 * tm.gap_m * tm.gap_m / (epsilon0_f_m * tm.electrode_area_m2));
+  s.voltage_v = std::sqrt(2.0 * tm.mass_kg() * s.drag_m_s2 * tm.gap_m * tm.gap_m / (constants::epsilon0_f_m * tm.electrode_area_m2));
   // dF/dd = eps0 A_el V^2 / d^3 = 2 F / d, per unit test-mass mass.
   s.stiffness_s2 = 2.0 * s.drag_m_s2 / tm.gap_m;
   return s;
@@ -114,7 +114,7 @@ double component_asd(const Component& c, const TestMass& tm, const OrbitConditio
   const auto& b = std::get<Brownian>(c.model);
   const double s = tm.side_m;
   const double sf = b.pressure_pa * s * s * (1.0 + std::numbers::pi / 8.0) *
-                    std::sqrt(512.0 * b.molecule_mass_kg * boltzmann_j_k * b.temperature_k / std::numbers::pi) *
+                    std::sqrt(512.0 * b.molecule_mass_kg * constants::boltzmann_j_k * b.temperature_k / std::numbers::pi) *
                     b.proximity_factor;
   return std::sqrt(sf) / tm.mass_kg();
 }

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "attitude/rigid_body.hpp"
+#include "core/constants.hpp"
 #include "dynamics/environment.hpp"
 #include "dynamics/scenario.hpp"
 #include "dynamics/simulation.hpp"
@@ -315,7 +316,7 @@ namespace {
 /// Jacobi integral J = v^2/2 - U(R r) - omega . (r x v) for a field static in a frame rotating
 /// uniformly about z (Montenbruck & Gill 2000, sec. 3.2.1; conserved exactly).
 double jacobi(const Eigen::Vector3d& r, const Eigen::Vector3d& v, const Eigen::Vector3d& r_itrf, const GravityModel& g) {
-  double omega = frames::earth_rotation_rate_rad_s;
+  double omega = constants::earth_rotation_rate_rad_s;
   return 0.5 * v.squaredNorm() - g.evaluate(0.0, r_itrf).potential_m2_s2 - omega * r.cross(v).z();
 }
 
@@ -334,7 +335,7 @@ void check_jacobi(const Output& o, const GravityModel& g, const std::string& wha
 // Acceptance: static field in a uniformly rotating Earth (J2 plus the tesseral C22/S22, so
 // the field is not axisymmetric), no drag/SRP/third bodies: Jacobi integral conserved to 1e-9.
 TEST(Orbit, JacobiIntegralLowDegreeField) {
-  // EGM2008 unnormalised values of J2, C22, S22 (Pavlis et al. 2012).
+  // EGM96 unnormalised values of J2, C22, S22 (Lemoine et al. 1998; -sqrt(5) C20bar etc.).
   std::string forces = replace_all(kKeplerForces, "{model: point_mass}", "{model: low_degree, j2: 1.08262668e-3, c22: 1.57446e-6, s22: -9.03803e-7}");
   Output o = run(scenario_text("span_days: 1\noutput_step_s: 60\n", forces + "attitude: {enabled: false}\n"), "jacobi");
   check_jacobi(o, GravityModel::low_degree(kGM, 6378136.3, 1.08262668e-3, 1.57446e-6, -9.03803e-7), "J2+C22+S22");
@@ -640,8 +641,8 @@ TEST(Environment, BodyTablesMatchErfa) {
 // in both, far off-axis is sunlit, and the conical model's penumbra lies between 0 and 1 at
 // the cylinder's edge (there the Earth covers about half of the solar disc).
 TEST(Environment, EclipseModels) {
-  Eigen::Vector3d sun(ephemeris::au_m, 0, 0);
-  Eigen::Vector3d behind(-7e6, 0, 0), side(0, 7e6, 0), edge(-7e6, earth_equatorial_radius_m, 0);
+  Eigen::Vector3d sun(constants::au_m, 0, 0);
+  Eigen::Vector3d behind(-7e6, 0, 0), side(0, 7e6, 0), edge(-7e6, constants::earth_equatorial_radius_grs80_m, 0);
   EXPECT_EQ(sunlight_fraction(EclipseModel::cylindrical, behind, sun), 0.0);
   EXPECT_EQ(sunlight_fraction(EclipseModel::conical, behind, sun), 0.0);
   EXPECT_EQ(sunlight_fraction(EclipseModel::cylindrical, side, sun), 1.0);

@@ -8,10 +8,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/constants.hpp"
 #include "ephemeris/sun_moon.hpp"
 
 using namespace graceloop;
 using namespace graceloop::ephemeris;
+using constants::au_m;
+using constants::speed_of_light_m_s;
 
 namespace {
 constexpr double deg = M_PI / 180;
