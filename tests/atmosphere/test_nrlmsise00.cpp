@@ -285,7 +285,8 @@ TEST(Nrlmsise00, RejectsUnknownSwitchValues) {
   EXPECT_EQ(sw.with(4, 2).sw(4), 0.0);
   EXPECT_EQ(sw.with(4, 2).swc(4), 1.0);
   try {
-    sw.with(5, 7);
+    (void)sw.with(5, 7);
+    FAIL() << "switch 5 = 7 accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("switch 5"), std::string::npos) << e.what();
   }

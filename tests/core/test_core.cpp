@@ -18,13 +18,21 @@ TEST(Hash, Sha256OfKnownStrings) {
   EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 }
 
+// Guards the documented resolution order (core/datadir.hpp): --data-dir, GRACELOOP_DATA, the
+// config's data_dir, then ../shared/data beside the source tree (the source tree as CMake
+// passes it to this test, not the library's own copy of it), each naming where it came from.
 TEST(DataDir, ResolutionOrder) {
   ::setenv("GRACELOOP_DATA", "/from/env", 1);
   EXPECT_EQ(DataDir::resolve(std::string("/from/option")).root(), "/from/option");
+  EXPECT_EQ(DataDir::resolve(std::string("/from/option")).origin(), "--data-dir");
   EXPECT_EQ(DataDir::resolve(std::nullopt, std::string("/from/config")).root(), "/from/env");
+  EXPECT_EQ(DataDir::resolve(std::nullopt, std::string("/from/config")).origin(), "GRACELOOP_DATA");
   ::unsetenv("GRACELOOP_DATA");
   EXPECT_EQ(DataDir::resolve(std::nullopt, std::string("/from/config")).root(), "/from/config");
-  EXPECT_EQ(DataDir::resolve().root().filename(), "data");
+  EXPECT_EQ(DataDir::resolve(std::nullopt, std::string("/from/config")).origin(), "config data_dir");
+  const std::filesystem::path beside = std::filesystem::path(GRACELOOP_SOURCE_DIR).parent_path() / "shared" / "data";
+  EXPECT_EQ(DataDir::resolve().root().lexically_normal(), beside.lexically_normal());
+  EXPECT_EQ(DataDir::resolve(std::nullopt, std::string("")).root().lexically_normal(), beside.lexically_normal());
 }
 
 TEST(DataDir, MissingFileSaysWhereAndHow) {

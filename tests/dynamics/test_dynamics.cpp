@@ -1,8 +1,9 @@
 // Tests of the orbit stage: the whole simulation path (scenario text -> models -> orbit integrator ->
 // HDF5 file) against analytic references (Kepler orbit, Jacobi integral of a rotating static
 // field, J2 secular nodal rate, free rigid body), the attitude control under disturbance
-// torques, the checks of bad scenario files, resume = unbroken run, and the helpers (Sun and
-// Moon tables against ERFA, eclipse models against geometry).
+// torques, the checks of bad scenario files, resume = unbroken run, and the environment (the
+// force model's Sun at the scenario's TT against ERFA, eclipse models against geometry, a
+// gravity model without GM refused).
 #include <erfa.h>
 #include <gtest/gtest.h>
 
@@ -622,19 +623,39 @@ TEST(Orbit, ResumeEqualsUnbrokenRunWithTimeVariableGravity) {
   for (int k = 0; k < 2; ++k) EXPECT_EQ(resumed.r[k], unbroken.r[k]) << k;
 }
 
-// Guards the Sun/Moon table the force model uses (10-point Lagrange on 1 h nodes) against direct ERFA evaluation
-// (ephemeris::sun/moon) at off-node times over two days.
-TEST(Environment, BodyTablesMatchErfa) {
-  Epoch epoch(time::parse_utc("2008-01-08T00:00:00"));
-  ephemeris::SunMoonTable table(epoch.tt_at(0), epoch.tt_at(2 * 86400.0));
-  double ws = 0, wm = 0;
+// Guards the force model's time wiring of the Sun (the table itself is tested against ERFA in
+// tests/ephemeris): ForceModel::sun_gcrf_m(t), t in seconds since the scenario's UTC epoch,
+// must be ERFA's Sun at TT = 2008-01-08T00:00:00 UTC + 65.184 s + t (TT - UTC = 32.184 s + 33
+// leap seconds in 2008, IERS Bulletin C), built here without the library's time scales. The
+// Sun moves ~30 km/s in GCRF, so a time offset of 30 microseconds would exceed the 1 m bound.
+TEST(Environment, ForceModelSunAtScenarioTimeIsErfaSunAtTT) {
+  std::string forces = replace_all(kKeplerForces, "sun: {enabled: false}", "sun: {enabled: true}");
+  auto text = scenario_text("epoch_utc: 2008-01-08T00:00:00\nspan_days: 2\noutput_step_s: 60\n", forces);
+  Scenario sc = read_scenario(config::Node::from_string(text, "sun_time.yaml"));
+  ForceModel f = prepare_models(sc);
+  double worst = 0;
   for (double t = 123.4; t < 2 * 86400.0; t += 1777.7) {
-    ws = std::max(ws, (table.sun_gcrf_m(epoch.tt_at(t)) - ephemeris::sun(epoch.tt_at(t)).r_gcrf_m).norm());
-    wm = std::max(wm, (table.moon_gcrf_m(epoch.tt_at(t)) - ephemeris::moon(epoch.tt_at(t)).r_gcrf_m).norm());
+    time::TimeTT tt(2454473.5, (65.184 + t) / 86400.0);
+    worst = std::max(worst, (f.sun_gcrf_m(t) - ephemeris::sun(tt).r_gcrf_m).norm());
   }
-  EXPECT_LT(ws, 1e-2);
-  EXPECT_LT(wm, 1.0);
-  std::printf("table interpolation error: Sun %.3g m, Moon %.3g m\n", ws, wm);
+  EXPECT_LT(worst, 1.0);
+  std::printf("force model Sun vs ERFA Sun at TT: %.3g m\n", worst);
+}
+
+// Guards that a gravity model without a GM is refused when the force model is built: the orbit
+// loop takes the GM of the attitude reference and of the gravity-gradient torque from it, with
+// no fallback value.
+TEST(Environment, GravityModelWithoutGmIsRefused) {
+  Scenario sc = read_scenario(config::Node::from_string(scenario_text("span_days: 0.01\noutput_step_s: 9\n", kKeplerForces), "no_gm.yaml"));
+  const std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
+  GravityModel none;
+  none.name = "empty";
+  try {
+    (void)ForceModel(Epoch(sc.epoch_utc), sc.forces, EarthRotationModel::uniform(), none, std::nullopt, bodies, 0.0, 600.0);
+    FAIL() << "a gravity model with GM = 0 was accepted";
+  } catch (const PreconditionError& e) {
+    EXPECT_NE(std::string(e.what()).find("gravity model 'empty' has no positive GM"), std::string::npos) << e.what();
+  }
 }
 
 // Guards the shadow models against geometry: behind the Earth on the anti-Sun axis is umbra

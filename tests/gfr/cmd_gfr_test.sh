@@ -1,7 +1,8 @@
 #!/bin/sh
 # The `graceloop gfr` command end to end (CTest): writes the test pair orbit and white LRI
 # noise (bench_gfr --write-orbit), runs a d/o 12 recovery against EIGEN-6S from the data
-# directory on P ranks and checks that it succeeds and writes the output; then checks that a
+# directory on P ranks and checks that it succeeds, writes the output and that iteration 0's
+# sigma0 equals the white noise's sigma; then checks that a
 # noise file at another rate and a degree above the field's both fail with a clear message
 # before the heavy work. Exit 77 (skip) without the data file.
 # Usage: cmd_gfr_test.sh GRACELOOP BENCH_GFR DATA_DIR WORKDIR MPIEXEC...
@@ -23,6 +24,14 @@ printf '%s\n' "$out"
 [ $rc -eq 0 ] || { echo "FAIL: gfr exited $rc"; exit 1; }
 [ -f gfr.h5 ] || { echo "FAIL: no gfr.h5"; exit 1; }
 printf '%s\n' "$out" | grep -q "gfr iteration 1: sigma0" || { echo "FAIL: no iteration 1"; exit 1; }
+# Iteration 0 weights with P = I, so sigma0 = sqrt(v^T v / redundancy) estimates the white
+# noise's sigma = 1e-9 m/s^2 (the field is the reference, so the residuals are the noise minus
+# what the unknowns absorb, which the redundancy accounts for): within 3 % (17,280 samples:
+# the estimate's own scatter is 1/sqrt(2 n) = 0.5 %).
+s0=$(printf '%s\n' "$out" | sed -n 's/.*gfr iteration 0: sigma0 \([0-9.e+-]*\) m\/s^2.*/\1/p' | head -n 1)
+awk -v s="$s0" 'BEGIN { r = s / 1e-9; exit !(s != "" && r > 0.97 && r < 1.03) }' ||
+  { echo "FAIL: iteration 0 sigma0 '$s0' m/s^2, expected 1e-9 within 3 %"; exit 1; }
+echo "iteration 0 sigma0 $s0 m/s^2 (white noise sigma 1e-9)"
 # Noise on other epochs than the orbit.
 out=$("$@" "$graceloop" gfr gfr.yaml --orbit orbit.h5 --noise noise10.h5 -o bad.h5 2>&1); rc=$?
 printf '%s\n' "$out"

@@ -160,7 +160,6 @@ TEST(Inputs, FilesRoundTripAndMismatchedEpochsFail) {
   write_pair_orbit((dir / "orbit.h5").string(), o);
   back = read_pair_orbit((dir / "orbit.h5").string(), true);
   ASSERT_EQ(back.q_a_gcrf_to_srf.size(), o.size());
-  EXPECT_NEAR((turn * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitX()).norm(), 0.0, 1e-15);
   auto los = line_of_sight_noise(back, nb);
   Eigen::Vector3d e = (o.r_b_gcrf_m[5] - o.r_a_gcrf_m[5]).normalized();
   EXPECT_NEAR(los[5], 1e-10 - 1e-11 * e.y(), 1e-24);
@@ -176,9 +175,16 @@ TEST(Inputs, FilesRoundTripAndMismatchedEpochsFail) {
   } catch (const InputError& err) {
     EXPECT_NE(std::string(err.what()).find("span"), std::string::npos) << err.what();
   }
-  // A dataset missing from the orbit file names the file and dataset.
-  NoiseSeries only_time;
-  EXPECT_THROW(read_pair_orbit((dir / "noise.h5").string(), false), InputError);
+  // A dataset missing from the orbit file (here: a noise file, which has no time dataset but
+  // the attribute sampling_s, read as an orbit) names the file and the dataset.
+  try {
+    (void)read_pair_orbit((dir / "noise.h5").string(), false);
+    FAIL() << "a noise file was read as an orbit file";
+  } catch (const InputError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("noise.h5"), std::string::npos) << what;
+    EXPECT_NE(what.find("key '/time/t_tt_s': dataset missing"), std::string::npos) << what;
+  }
 }
 
 // Guards the recovery's reference time (docs/gfr.md "Reference field"): the orbit file's

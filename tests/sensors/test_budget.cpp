@@ -24,7 +24,7 @@ const Component& find(const SgrsBudget& b, const std::string& name) {
 OrbitConditions standard() { return {1e-12, 470e3, 1.16, 601.214, 2.25}; }
 
 // Guards the drag acceleration and the paper's 2 a dV/V. Reference: the seed paper's
-// equations evaluated by hand in Python (GM = 3.986004418e14, R = 6378137 m):
+// equations evaluated independently in Python (GM = 3.986004418e14, R = 6378137 m):
 // a = 1/2 rho GM/(R+h) c_D A / M = 1.2634171338361855e-07 m/s^2, 2 a 0.6e-6 = 1.5161005606e-13.
 TEST(SgrsBudget, ActuationMatchesPaperFormula) {
   const SgrsBudget b = load_sgrs(sgrs_yaml);
@@ -73,18 +73,26 @@ TEST(SgrsBudget, ReadoutThroughTestMassDynamics) {
   EXPECT_NEAR(component_asd(find(b, "optical_readout"), b.test_mass, standard(), f) / (x * (w * w + omega2)), 1.0, 1e-12);
 }
 
-// Guards the thermal shape (1e-10 m/s^2/sqrt(Hz) at 0.1 mHz, paper) and the RSS total.
-TEST(SgrsBudget, ThermalLevelAndRootSumSquare) {
+// Guards the thermal shape (1e-10 m/s^2/sqrt(Hz) at 0.1 mHz, paper) and the total of all seven
+// components of configs/instruments/sgrs.yaml. Reference: the documented formulas
+// (docs/sensors.md) with the YAML's parameters evaluated independently in Python (GM =
+// 3.986004418e14, R = 6378137 m, k_B and m_u of SI/CODATA 2018): at 1 mHz (thermal 1e-12
+// dominates; actuation 1.516e-13, cross-coupling 1e-14) the root sum of squares is
+// 1.0114805010248268e-12 m/s^2/sqrt(Hz); at 0.1 Hz (readout 3.951e-13 and actuation dominate)
+// 4.233316719000225e-13 m/s^2/sqrt(Hz).
+TEST(SgrsBudget, ThermalLevelAndTotalAgainstIndependentValues) {
   const SgrsBudget b = load_sgrs(sgrs_yaml);
   EXPECT_NEAR(component_asd(find(b, "thermal"), b.test_mass, standard(), 1e-4), 1e-10, 1e-22);
+  EXPECT_NEAR(total_asd(b, standard(), 1e-3) / 1.0114805010248268e-12, 1.0, 1e-12);
+  EXPECT_NEAR(total_asd(b, standard(), 1e-1) / 4.233316719000225e-13, 1.0, 1e-12);
+  const BudgetCurves c = evaluate(b, standard(), {1e-3, 1e-1});
+  ASSERT_EQ(c.total.size(), 2u);
+  EXPECT_NEAR(c.total[0] / 1.0114805010248268e-12, 1.0, 1e-12);
+  EXPECT_NEAR(c.total[1] / 4.233316719000225e-13, 1.0, 1e-12);
   const std::vector<double> f = log_axis(1e-5, 1.0, 50);
-  const BudgetCurves c = evaluate(b, standard(), f);
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    double s = 0;
-    for (const auto& comp : c.components) s += comp[i] * comp[i];
-    EXPECT_NEAR(c.total[i] / std::sqrt(s), 1.0, 1e-14);
-  }
+  ASSERT_EQ(f.size(), 50u);
   EXPECT_NEAR(f.front(), 1e-5, 1e-20);
+  EXPECT_NEAR(f[1] / f[0], std::pow(1e5, 1.0 / 49), 1e-14);
   EXPECT_NEAR(f.back(), 1.0, 1e-14);
 }
 
