@@ -17,4 +17,4 @@ scenarios:
 stages: [lut, orbit, noise, gfr, report]
 overrides:
   gfr: {max_degree: 40}
-gfr_ranks: group   # each scenario on one rank, two at a time: no MPI waiting on a shared machine
+gfr_ranks: group   # each scenario on one rank, two at a time: no rank waits for another
