@@ -14,9 +14,11 @@ std::string to_string(FunctionalModel m) {
 
 GradientBasis gravity_basis(double gm_m3_s2, double radius_m, int nmax) {
   auto kernel = std::make_shared<const gravity::BasisGradient>(gm_m3_s2, radius_m, nmax);
-  return {nmax, [kernel](const Eigen::Vector3d& r, const Eigen::Vector3d& e, std::span<double> dc, std::span<double> ds) {
+  return {nmax,
+          [kernel](const Eigen::Vector3d& r, const Eigen::Vector3d& e, std::span<double> dc, std::span<double> ds) {
             kernel->projected(r, e, dc, ds);
-          }};
+          },
+          [gm_m3_s2, radius_m](int degree) { return gravity_basis(gm_m3_s2, radius_m, degree); }};
 }
 
 namespace {

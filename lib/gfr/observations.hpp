@@ -43,6 +43,9 @@ using ProjectedGradient = std::function<void(const Eigen::Vector3d& r_itrf_m, co
 struct GradientBasis {
   int max_degree = 0;
   ProjectedGradient projected;
+  /// The same basis to a lower degree (cheaper per point: the cost grows as degree^2);
+  /// empty when the basis cannot make one (then the full one serves).
+  std::function<GradientBasis(int degree)> truncated;
 };
 
 /// The program's basis: gravity::BasisGradient of degree nmax for GM and R (shared, thread-safe).

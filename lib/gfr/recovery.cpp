@@ -300,19 +300,22 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
   GRACELOOP_REQUIRE(model_params.max_degree() == params.max_degree() ||
                         (obs.model_degree == model_params.max_degree() && obs.l_model_m_s2.size() == obs.l_m_s2.size()),
                     "observations synthesised without the reduction to model_degree");
-  DesignRows design(basis, params, orbit), model_design(basis, model_params, orbit);  // buffers reused
+  const bool lower = model_params.max_degree() < params.max_degree();
+  const GradientBasis model_basis = lower && basis.truncated ? basis.truncated(model_params.max_degree()) : basis;
+  DesignRows design(basis, params, orbit), model_design(model_basis, model_params, orbit);  // buffers reused
   std::optional<parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>> factor;
   for (int it = 0; it < iterations; ++it) {
     const bool last = it + 1 == iterations;
     const Parameters& p = last ? params : model_params;
     DesignRows& rows = last ? design : model_design;
+    const GradientBasis& b = last ? basis : model_basis;
     const std::vector<double>& l = last || p.max_degree() == params.max_degree() ? obs.l_m_s2 : obs.l_model_m_s2;
     IterationSummary sum;
     sum.filter_order = weighting.filter().order();
     sum.max_degree = p.max_degree();
     sum.redundancy = static_cast<long>(orbit.size()) - p.size() - static_cast<long>(arcs.size()) * weighting.arc_parameters();
     const long redundancy = sum.redundancy;
-    AssemblyResult assembled = assemble(grid, basis, p, orbit, l, arcs, weighting, s.block_size, s.batch_size);
+    AssemblyResult assembled = assemble(grid, b, p, orbit, l, arcs, weighting, s.block_size, s.batch_size);
     sum.assembly = assembled.timing;
     if (last && s.write_normals) out.normals = assembled.normals;
     auto t0 = Clock::now();
