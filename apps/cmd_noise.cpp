@@ -262,17 +262,36 @@ int run_series(const SeriesOptions& o, const parallel::Comm& world) {
   return 0;
 }
 
+/// One noise sample per epoch of the orbit file, as the orbit file states its epochs
+/// (/time/t_tt_s: count and uniform step): (sampling_s, duration_s = count * step).
+std::pair<double, double> sampling_of_orbit(const std::filesystem::path& orbit) {
+  const io::Reader r(orbit);
+  const std::vector<hsize_t> dims = r.dims("/time/t_tt_s");
+  if (dims.size() != 1 || dims[0] < 2) throw InputError({orbit.string(), 0, "/time/t_tt_s"}, "expected at least two epochs");
+  const std::vector<double> t = r.read_slab("/time/t_tt_s", {0}, {2});
+  const double step = t[1] - t[0];
+  if (!(step > 0)) throw InputError({orbit.string(), 0, "/time/t_tt_s"}, "epochs not increasing");
+  return {step, static_cast<double>(dims[0]) * step};
+}
+
 /// The noise stage: the scenario's `noise` section; name, sampling, span and the orbit file
-/// come from the scenario and its orbit stage unless the section sets them.
+/// come from the scenario's orbit file (its own epochs) unless the section sets them; before
+/// the orbit exists (checking a plan), from the scenario's keys.
 config::Node noise_section(const campaign::StageContext& c, const std::filesystem::path& orbit) {
   YAML::Node derived;
   derived["scenario"] = c.scenario.name;
-  // One sample per orbit epoch, both ends of the span included.
-  const double step_s = c.config.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
-  derived["sampling_s"] = step_s;
-  if (c.config.has("span_days"))
-    derived["duration_s"] = c.config.get<double>("span_days", 30.0, "d", "simulated span", config::positive) * 86400.0 + step_s;
-  if (std::filesystem::exists(orbit)) derived["orbit"] = std::filesystem::absolute(orbit).string();
+  if (std::filesystem::exists(orbit)) {
+    const auto [step_s, duration_s] = sampling_of_orbit(orbit);
+    derived["sampling_s"] = step_s;
+    derived["duration_s"] = duration_s;
+    derived["orbit"] = std::filesystem::absolute(orbit).string();
+  } else {
+    // One sample per orbit epoch, both ends of the span included.
+    const double step_s = c.config.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
+    derived["sampling_s"] = step_s;
+    if (c.config.has("span_days"))
+      derived["duration_s"] = c.config.get<double>("span_days", 30.0, "d", "simulated span", config::positive) * 86400.0 + step_s;
+  }
   return app::section_with(c, "noise", derived);
 }
 

@@ -771,8 +771,9 @@ def family_of(shape):
 
 def shape_families(scenarios, ref):
     """[(family, [shape, ...])] in campaign order for the shapes other than the reference's:
-    families by family_of with two or more shapes, then (None, [...]) for the shapes without an
-    underscore and those alone in their family ("other shapes"), when there are any."""
+    families by family_of (one figure even for a family of one shape, so that a campaign of
+    standard, single_top and double_top draws the single and the double figure), then
+    (None, [...]) for the shapes without an underscore ("other shapes"), when there are any."""
     ref_shape = ref["shape"] if ref else None
     shapes = []
     for sc in scenarios:
@@ -781,7 +782,7 @@ def shape_families(scenarios, ref):
     families = {}
     for shape in shapes:
         families.setdefault(family_of(shape), []).append(shape)
-    out = [(f, v) for f, v in families.items() if f is not None and len(v) > 1]
+    out = [(f, v) for f, v in families.items() if f is not None]
     grouped = {shape for _, v in out for shape in v}
     other = [shape for shape in shapes if shape not in grouped]
     return out + ([(None, other)] if other else [])
