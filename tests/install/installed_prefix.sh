@@ -48,7 +48,8 @@ for r in rows:
     sigma = r.get("sigma0_last_m_s2")
     assert sigma and 1e-13 < float(sigma) < 1e-7, r
 PY
-written=$(find "$src" -newer "$marker" -not -path "$src/build*" -not -path "$src/.git/*" -print | head -5)
+# (Python byte-code caches of other tests running at the same time are not this run's doing.)
+written=$(find "$src" -newer "$marker" -not -path "$src/build*" -not -path "$src/.git/*" -not -path "*/__pycache__*" -print | head -5)
 [ -z "$written" ] || fail "the run wrote into the source tree: $written"
 # (The work directory may lie in a build tree inside the source tree: look for its content.)
 if grep -r -a -l -E "$src/(configs|tools|jobs|lib|apps|docs|tests)/" run run.log > "$work/mentions" 2>/dev/null; then
