@@ -17,9 +17,12 @@ target_link_libraries(graceloop PRIVATE ${domain_libs} CLI11::CLI11)
 install(TARGETS graceloop)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/report.py ${PROJECT_SOURCE_DIR}/tools/plot_lut.py
                  ${PROJECT_SOURCE_DIR}/tools/plot_gfr_degree_rms.py ${PROJECT_SOURCE_DIR}/tools/plot_noise_asd.py
+                 ${PROJECT_SOURCE_DIR}/tools/graceloop_layout.py
                  ${PROJECT_SOURCE_DIR}/tools/compare-runs ${PROJECT_SOURCE_DIR}/tools/slim-gfr
                  ${PROJECT_SOURCE_DIR}/tools/fetch-data
         DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop/tools)
+# The declared file layout the Python tools read (`graceloop layout --json`, io/layout.hpp).
+install(FILES ${PROJECT_SOURCE_DIR}/tools/layout.json DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs ${PROJECT_SOURCE_DIR}/jobs DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -17,6 +17,7 @@
 #include "core/config.hpp"
 #include "io/guard.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "sensors/lri.hpp"
 #include "sensors/noise.hpp"
 #include "sensors/settings.hpp"
@@ -142,6 +143,7 @@ struct SeriesOptions {
 /// A series: its dataset, its ASD, and the random streams of its columns.
 struct SeriesPlan {
   std::string dataset, units, description;
+  std::string target;  // its target ASD's dataset
   std::function<double(double)> asd;  // target one-sided ASD [units/sqrt(Hz)]
   std::shared_ptr<const ShapingFilter> filter;
   std::vector<StreamKey> keys;  // one per column
@@ -154,7 +156,7 @@ void write_series(io::Writer& w, const SeriesPlan& p, long n, const parallel::Co
   std::vector<hsize_t> dims = {static_cast<hsize_t>(n)};
   if (cols > 1) dims.push_back(static_cast<hsize_t>(cols));
   w.create(p.dataset, dims, p.units, p.description);
-  w.attribute(p.dataset, "sampling_s", p.filter->sampling_s);
+  w.attribute(p.dataset, layout::noise::sampling_s.name, p.filter->sampling_s);
   const long B = p.filter->taps;
   const long blocks = (n + B - 1) / B;
   const long per = (blocks + world.size() - 1) / world.size();
@@ -206,12 +208,13 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
   const NoiseSettings& s = job.settings;
   const double separation = s.separation_m > 0 ? s.separation_m : job.lri.separation_m;
   const long n = s.samples();
+  namespace N = layout::noise;
   std::vector<SeriesPlan> plans;
   for (const std::string& sat : s.satellites) {
     const OrbitConditions oc = s.orbit ? read_orbit_file(*s.orbit, sat, job.sgrs.orbit.c_d) : job.sgrs.orbit;
     auto asd = [&sgrs = job.sgrs, oc](double f) { return total_asd(sgrs, oc, f); };
-    SeriesPlan p{"/satellites/" + sat + "/accelerometer/a_srf_m_s2", "m/s^2",
-                 "SGRS acceleration noise, SRF axes x,y,z (same budget on each axis)", asd,
+    SeriesPlan p{layout::at(N::accelerometer, sat), N::accelerometer.units, N::accelerometer.description,
+                 layout::at(N::target_accelerometer, sat), asd,
                  std::make_shared<const ShapingFilter>(design_filter(asd, s.sampling_s, s.f_floor_hz)), {}};
     for (const char* axis : {"x", "y", "z"}) p.keys.push_back({s.seed, s.scenario, sat, "sgrs", axis});
     plans.push_back(std::move(p));
@@ -220,7 +223,7 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
                    s.scenario, sat, oc.area_m2, oc.c_d, oc.density_kg_m3, total_asd(job.sgrs, oc, 1e-3));
   }
   auto lri_asd = [&lri = job.lri, separation](double f) { return lri_acceleration_asd(lri, separation, f); };
-  plans.push_back({"/lri/range_acceleration_m_s2", "m/s^2", "LRI range-acceleration noise", lri_asd,
+  plans.push_back({layout::path(N::lri), N::lri.units, N::lri.description, layout::path(N::target_lri), lri_asd,
                    std::make_shared<const ShapingFilter>(design_filter(lri_asd, s.sampling_s, s.f_floor_hz)),
                    {StreamKey{s.seed, s.scenario, "pair", "lri", "range"}}});
 
@@ -232,24 +235,25 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
   });
   io::Writer w(output, io::make_provenance("noise-series", job.resolved), world);
   const std::vector<double> f_axis = log_axis(1e-5, 0.5 / s.sampling_s, 300);
-  w.write("/targets/frequency_hz", f_axis, "Hz", "frequency axis of the target ASDs");
-  w.attribute("/targets", "f_floor_hz", s.f_floor_hz);
+  w.write(layout::path(N::target_frequency_hz), f_axis, N::target_frequency_hz.units, N::target_frequency_hz.description);
+  w.attribute(N::f_floor_hz.object, N::f_floor_hz.name, s.f_floor_hz);
   for (const SeriesPlan& p : plans) {
     write_series(w, p, n, world);
     std::vector<double> target(f_axis.size());
     for (std::size_t i = 0; i < f_axis.size(); ++i) target[i] = p.asd(f_axis[i]);
-    w.write("/targets" + p.dataset, target, p.units + "/sqrt(Hz)", "target one-sided ASD of " + p.dataset);
+    w.write(p.target, target, p.units + "/sqrt(Hz)", "target one-sided ASD of " + p.dataset);
     spdlog::debug("wrote {}", p.dataset);
   }
-  w.attribute("/", "sampling_s", s.sampling_s);
-  w.attribute("/", "samples", static_cast<double>(n));
-  w.attribute("/", "scenario", s.scenario);
+  w.attribute(N::sampling_s.object, N::sampling_s.name, s.sampling_s);
+  w.attribute(N::samples.object, N::samples.name, static_cast<double>(n));
+  w.attribute(N::scenario.object, N::scenario.name, s.scenario);
   if (s.orbit) {  // the orbit the series belongs to: gfr refuses it with another orbit
     const io::Reader orbit(*s.orbit);
-    if (orbit.has_attribute("/", "config_sha256")) w.attribute("/", "orbit_config_sha256", orbit.attribute("/", "config_sha256"));
-    if (orbit.has_attribute("/time", "epoch_utc")) w.attribute("/", "orbit_epoch_utc", orbit.attribute("/time", "epoch_utc"));
+    if (orbit.has_attribute("/", "config_sha256")) w.attribute(N::orbit_config_sha256.object, N::orbit_config_sha256.name, orbit.attribute("/", "config_sha256"));
+    const layout::Attribute& epoch = layout::orbit::epoch_utc;
+    if (orbit.has_attribute(epoch.object, epoch.name)) w.attribute(N::orbit_epoch_utc.object, N::orbit_epoch_utc.name, orbit.attribute(epoch.object, epoch.name));
   }
-  w.attribute("/", "wall_time_s", app::seconds_since(t0));
+  w.attribute(N::wall_time_s.object, N::wall_time_s.name, app::seconds_since(t0));
   w.commit();
   if (world.rank() == 0)
     spdlog::info("noise: wrote {}: {} samples at {} s for {} satellites + LRI ({} ranks)", output.string(), n,
@@ -266,11 +270,12 @@ int run_series(const SeriesOptions& o, const parallel::Comm& world) {
 /// (/time/t_tt_s: count and uniform step): (sampling_s, duration_s = count * step).
 std::pair<double, double> sampling_of_orbit(const std::filesystem::path& orbit) {
   const io::Reader r(orbit);
-  const std::vector<hsize_t> dims = r.dims("/time/t_tt_s");
-  if (dims.size() != 1 || dims[0] < 2) throw InputError({orbit.string(), 0, "/time/t_tt_s"}, "expected at least two epochs");
-  const std::vector<double> t = r.read_slab("/time/t_tt_s", {0}, {2});
+  const std::string time = layout::path(layout::orbit::t_tt_s);
+  const std::vector<hsize_t> dims = r.dims(time);
+  if (dims.size() != 1 || dims[0] < 2) throw InputError({orbit.string(), 0, time}, "expected at least two epochs");
+  const std::vector<double> t = r.read_slab(time, {0}, {2});
   const double step = t[1] - t[0];
-  if (!(step > 0)) throw InputError({orbit.string(), 0, "/time/t_tt_s"}, "epochs not increasing");
+  if (!(step > 0)) throw InputError({orbit.string(), 0, time}, "epochs not increasing");
   return {step, static_cast<double>(dims[0]) * step};
 }
 

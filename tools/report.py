@@ -39,6 +39,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import scipy.signal  # noqa: E402
 
+import graceloop_layout as layout  # noqa: E402
 import plot_gfr_degree_rms  # noqa: E402
 import plot_lut  # noqa: E402
 import plot_noise_asd  # noqa: E402
@@ -144,28 +145,29 @@ def load_lut(path):
 
 def load_orbit(path):
     with h5py.File(path, "r") as f:
-        out = {"t_s": finite(f, "/time/t_tt_s"), "sat": {}}
+        def orbit(key, s=None):
+            return layout.path("orbit", key, s)
+        out = {"t_s": finite(f, orbit("t_tt_s")), "sat": {}}
         for s in ("A", "B"):
-            d = f"/diagnostics/{s}"
-            area = finite(f, f"/satellites/{s}/cross_section_area_m2")
-            if f"/satellites/{s}/r_gcrf_m" in f:
-                finite(f, f"/satellites/{s}/r_gcrf_m")
-            mean = f[d + "/mean_cross_section_area_m2"]
-            out["sat"][s] = {"max_height_m": f[d + "/max_height_m"][:], "max_height_t_s": f[d + "/max_height_t_s"][:],
+            area = finite(f, orbit("cross_section_area_m2", s))
+            if orbit("r_gcrf_m", s) in f:
+                finite(f, orbit("r_gcrf_m", s))
+            mean = f[orbit("mean_cross_section_area_m2", s)]
+            out["sat"][s] = {"max_height_m": f[orbit("max_height_m", s)][:], "max_height_t_s": f[orbit("max_height_t_s", s)][:],
                              **mean_height_per_revolution(f, s, out["t_s"]),
                              "area_m2": area, "mean_area_m2": scalar(mean) if mean.size else float(area.mean()),
-                             "c_d": scalar(f[f"/satellites/{s}/c_d"]) if f"/satellites/{s}/c_d" in f else None}
-        out["distance"] = {k: f["/diagnostics/distance_" + k][:] for k in ("revolution_start_t_s", "min_m", "max_m")}
+                             "c_d": scalar(f[orbit("c_d", s)]) if orbit("c_d", s) in f else None}
+        out["distance"] = {k: f[orbit("distance_" + k)][:] for k in ("revolution_start_t_s", "min_m", "max_m")}
         out["config"] = text(f.attrs.get("config", ""))
-        out["epoch_utc"] = text(f["/time"].attrs["epoch_utc"]) if "epoch_utc" in f["/time"].attrs else None
+        epoch = layout.attribute("orbit", "epoch_utc")
+        out["epoch_utc"] = text(f[epoch[0]].attrs[epoch[1]]) if epoch[1] in f[epoch[0]].attrs else None
     return out
 
 
 def mean_height_per_revolution(f, s, t_s):
-    """{"mean_height_m", "mean_height_t_s"} per revolution from /satellites/s/height_m and the
-    revolution bounds of /diagnostics/s, or {} when the file lacks them."""
-    d = f"/diagnostics/{s}"
-    names = (f"/satellites/{s}/height_m", d + "/revolution_start_t_s", d + "/revolution_end_t_s")
+    """{"mean_height_m", "mean_height_t_s"} per revolution from the orbit's height_m of
+    satellite s and its revolution bounds, or {} when the file lacks them."""
+    names = tuple(layout.path("orbit", k, s) for k in ("height_m", "revolution_start_t_s", "revolution_end_t_s"))
     if not all(n in f for n in names):
         return {}
     h, start, end = (f[n][:] for n in names)
@@ -225,13 +227,15 @@ def welch_asd(x, dt_s):
 
 def load_noise(path):
     with h5py.File(path, "r") as f:
-        lri = f["/lri/range_acceleration_m_s2"]
-        dt = float(lri.attrs["sampling_s"]) if "sampling_s" in lri.attrs else float(f.attrs["sampling_s"])
-        out = {"frequency_hz": f["/targets/frequency_hz"][:], "sat": {},
-               "lri_target": f["/targets/lri/range_acceleration_m_s2"][:], "lri_welch": welch_asd(lri[:], dt)}
+        lri = f[layout.path("noise", "lri")]
+        sampling = layout.attribute("noise", "sampling_s")[1]
+        dt = float(lri.attrs[sampling]) if sampling in lri.attrs else float(f.attrs[sampling])
+        out = {"frequency_hz": f[layout.path("noise", "target_frequency_hz")][:], "sat": {},
+               "lri_target": f[layout.path("noise", "target_lri")][:], "lri_welch": welch_asd(lri[:], dt)}
         for s in ("A", "B"):
-            key = f"/satellites/{s}/accelerometer/a_srf_m_s2"
-            out["sat"][s] = {"target": f["/targets" + key][:], "welch_x": welch_asd(f[key][:, 0], dt)}
+            series = layout.path("noise", "accelerometer", s)
+            out["sat"][s] = {"target": f[layout.path("noise", "target_accelerometer", s)][:],
+                             "welch_x": welch_asd(f[series][:, 0], dt)}
     return out
 
 

@@ -7,40 +7,15 @@
 
 #include "core/error.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 
 namespace graceloop::dynamics {
 
-const std::vector<Column>& satellite_columns() {
-  static const std::vector<Column> columns{
-      {"r_gcrf_m", 3, "m", "position, GCRF"},
-      {"v_gcrf_m_s", 3, "m/s", "velocity, GCRF"},
-      {"r_itrf_m", 3, "m", "position, ITRF"},
-      {"v_itrf_m_s", 3, "m/s", "velocity, ITRF (relative to the rotating Earth)"},
-      {"q_gcrf_to_srf", 4, "1", "attitude quaternion (w, x, y, z), rotation matrix R_srf_gcrf"},
-      {"omega_srf_rad_s", 3, "rad/s", "angular velocity w.r.t. GCRF, SRF axes"},
-      {"a_drag_srf_m_s2", 3, "m/s^2", "drag acceleration, SRF"},
-      {"a_srp_srf_m_s2", 3, "m/s^2", "solar radiation pressure acceleration, SRF"},
-      {"torque_control_srf_N_m", 3, "N m", "control (wheel) torque on the body, SRF (held from this time for one controller period)"},
-      {"torque_drag_srf_N_m", 3, "N m", "drag torque about the centre of mass, SRF"},
-      {"torque_srp_srf_N_m", 3, "N m", "SRP torque about the centre of mass, SRF"},
-      {"torque_gravity_gradient_srf_N_m", 3, "N m", "gravity-gradient torque (point-mass Earth), SRF"},
-      {"wheel_momentum_srf_N_m_s", 3, "N m s", "accumulated wheel angular momentum, SRF"},
-      {"wheel_unloadings", 1, "1", "number of wheel momentum dumps so far (attitude.unload_threshold_N_m_s)"},
-      {"pointing_error_srf_rad", 3, "rad", "rotation from the LoS reference to the body attitude (rotation vector, SRF)"},
-      {"density_kg_m3", 1, "kg/m^3", "air density (0 when drag is off)"},
-      {"latitude_rad", 1, "rad", "geodetic latitude, GRS80"},
-      {"longitude_rad", 1, "rad", "geodetic longitude (east), GRS80"},
-      {"height_m", 1, "m", "geodetic height, GRS80"},
-      {"cross_section_area_m2", 1, "m^2", "projected area along the relative wind"},
-      {"sunlight_fraction", 1, "1", "fraction of the solar disc visible (1 sunlit, 0 umbra)"},
-      {"eclipse", 1, "1", "eclipse flag: 1 when in (partial) shadow, else 0"},
-  };
-  return columns;
-}
+const std::vector<const layout::Dataset*>& satellite_columns() { return layout::orbit::row_columns(); }
 
 int satellite_width() {
   int w = 0;
-  for (const auto& c : satellite_columns()) w += c.width;
+  for (const auto* c : satellite_columns()) w += c->width;
   return w;
 }
 
@@ -160,13 +135,13 @@ struct Revolutions {
   }
 };
 
-int column_offset(const std::string& name) {
+int column_offset(const layout::Dataset& column) {
   int off = 0;
-  for (const auto& c : satellite_columns()) {
-    if (c.name == name) return off;
-    off += c.width;
+  for (const auto* c : satellite_columns()) {
+    if (c == &column) return off;
+    off += c->width;
   }
-  GRACELOOP_REQUIRE(false, "no column " + name);
+  GRACELOOP_REQUIRE(false, std::string("no row column ") + column.path);
   return -1;
 }
 
@@ -177,25 +152,27 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
   const int W = row_width(), S = satellite_width();
   const hsize_t N = static_cast<hsize_t>(rows);
   io::Writer w(output, provenance);
-  w.attribute("/", "scenario", info.scenario_name);
+  namespace L = layout::orbit;
+  auto attr = [&w](const layout::Attribute& a, const auto& value) { w.attribute(a.object, a.name, value); };
+  auto whole = [&w](const layout::Dataset& d, const std::string& sat, const std::vector<double>& v) {
+    w.write(sat.empty() ? layout::path(d) : layout::at(d, sat), v, d.units, d.description);
+  };
+  attr(L::scenario, info.scenario_name);
   // How the gravity field followed time (the recovery's reference follows it, docs/gfr.md).
-  w.attribute("/", "gravity_time_variable", info.gravity_time_variable);
-  w.attribute("/", "gravity_time_variable_step_s", info.gravity_time_variable_step_s);
-  w.group("/time");
-  w.attribute("/time", "epoch_utc", info.epoch_utc_iso);
-  w.attribute("/time", "epoch_mjd_tt", info.epoch_mjd_tt);
-  w.attribute("/time", "epoch_mjd_utc", info.epoch_mjd_utc);
-  w.attribute("/time", "scale", "TT");
-  w.create("/time/t_tt_s", {N}, "s", "TT seconds since the epoch (the integrator's time variable)");
-  w.create("/time/mjd_tt", {N}, "d", "Modified Julian Date, TT");
-  w.create("/time/mjd_utc", {N}, "d", "Modified Julian Date, UTC (TAI-UTC constant over the run, see attribute)");
-  w.attribute("/time", "tai_minus_utc_s", info.tai_minus_utc_s);
+  attr(L::gravity_time_variable, info.gravity_time_variable);
+  attr(L::gravity_time_variable_step_s, info.gravity_time_variable_step_s);
+  w.group(L::epoch_utc.object);
+  attr(L::epoch_utc, info.epoch_utc_iso);
+  attr(L::epoch_mjd_tt, info.epoch_mjd_tt);
+  attr(L::epoch_mjd_utc, info.epoch_mjd_utc);
+  attr(L::time_scale, std::string("TT"));
+  for (const layout::Dataset* d : {&L::t_tt_s, &L::mjd_tt, &L::mjd_utc}) w.create(layout::path(*d), {N}, d->units, d->description);
+  attr(L::tai_minus_utc_s, info.tai_minus_utc_s);
   const std::array<std::string, 2> names{"A", "B"};
   for (int k = 0; k < 2; ++k) {
-    std::string g = "/satellites/" + names[k];
-    for (const auto& c : satellite_columns()) {
-      std::vector<hsize_t> dims = c.width == 1 ? std::vector<hsize_t>{N} : std::vector<hsize_t>{N, hsize_t(c.width)};
-      w.create(g + "/" + c.name, dims, c.units, c.description);
+    for (const auto* c : satellite_columns()) {
+      std::vector<hsize_t> dims = c->width == 1 ? std::vector<hsize_t>{N} : std::vector<hsize_t>{N, hsize_t(c->width)};
+      w.create(layout::at(*c, names[k]), dims, c->units, c->description);
     }
   }
 
@@ -205,9 +182,9 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
   std::vector<double> buf, col;
   std::array<Revolutions, 2> rev;
   std::array<double, 2> area_sum{0, 0}, wheel_max{0, 0}, error_max{0, 0};
-  const int o_r = column_offset("r_gcrf_m"), o_v = column_offset("v_gcrf_m_s"), o_h = column_offset("height_m");
-  const int o_a = column_offset("cross_section_area_m2"), o_w = column_offset("wheel_momentum_srf_N_m_s");
-  const int o_e = column_offset("pointing_error_srf_rad"), o_u = column_offset("wheel_unloadings");
+  const int o_r = column_offset(L::r_gcrf_m), o_v = column_offset(L::v_gcrf_m_s), o_h = column_offset(L::height_m);
+  const int o_a = column_offset(L::cross_section_area_m2), o_w = column_offset(L::wheel_momentum_srf_N_m_s);
+  const int o_e = column_offset(L::pointing_error_srf_rad), o_u = column_offset(L::wheel_unloadings);
   std::array<double, 2> unloadings{0, 0};
   for (long start = 0; start < rows; start += chunk) {
     long n = std::min(chunk, rows - start);
@@ -216,21 +193,22 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
     GRACELOOP_REQUIRE(in.good(), "row log " + rows_path.string() + " is short");
     col.resize(n);
     for (long i = 0; i < n; ++i) col[i] = buf[i * W];
-    w.write_slab("/time/t_tt_s", {hsize_t(start)}, {hsize_t(n)}, col.data());
+    w.write_slab(layout::path(L::t_tt_s), {hsize_t(start)}, {hsize_t(n)}, col.data());
     for (long i = 0; i < n; ++i) col[i] = info.epoch_mjd_tt + buf[i * W] / 86400.0;
-    w.write_slab("/time/mjd_tt", {hsize_t(start)}, {hsize_t(n)}, col.data());
+    w.write_slab(layout::path(L::mjd_tt), {hsize_t(start)}, {hsize_t(n)}, col.data());
     for (long i = 0; i < n; ++i) col[i] = info.epoch_mjd_utc + buf[i * W] / 86400.0;
-    w.write_slab("/time/mjd_utc", {hsize_t(start)}, {hsize_t(n)}, col.data());
+    w.write_slab(layout::path(L::mjd_utc), {hsize_t(start)}, {hsize_t(n)}, col.data());
     for (int k = 0; k < 2; ++k) {
       int off = 1 + k * S;
-      for (const auto& c : satellite_columns()) {
-        col.resize(static_cast<std::size_t>(n) * c.width);
+      for (const auto* c : satellite_columns()) {
+        const int width = c->width;
+        col.resize(static_cast<std::size_t>(n) * width);
         for (long i = 0; i < n; ++i)
-          for (int j = 0; j < c.width; ++j) col[i * c.width + j] = buf[i * W + off + j];
-        std::vector<hsize_t> o = c.width == 1 ? std::vector<hsize_t>{hsize_t(start)} : std::vector<hsize_t>{hsize_t(start), 0};
-        std::vector<hsize_t> cnt = c.width == 1 ? std::vector<hsize_t>{hsize_t(n)} : std::vector<hsize_t>{hsize_t(n), hsize_t(c.width)};
-        w.write_slab("/satellites/" + names[k] + "/" + c.name, o, cnt, col.data());
-        off += c.width;
+          for (int j = 0; j < width; ++j) col[i * width + j] = buf[i * W + off + j];
+        std::vector<hsize_t> o = width == 1 ? std::vector<hsize_t>{hsize_t(start)} : std::vector<hsize_t>{hsize_t(start), 0};
+        std::vector<hsize_t> cnt = width == 1 ? std::vector<hsize_t>{hsize_t(n)} : std::vector<hsize_t>{hsize_t(n), hsize_t(width)};
+        w.write_slab(layout::at(*c, names[k]), o, cnt, col.data());
+        off += width;
       }
     }
     for (long i = 0; i < n; ++i) {
@@ -249,23 +227,23 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
   }
 
   for (int k = 0; k < 2; ++k) {
-    std::string g = "/satellites/" + names[k];
+    const std::string& sat = names[k];
     const SatelliteBody& b = info.bodies[k];
-    w.write(g + "/mass_kg", std::vector<double>{b.mass_kg}, "kg", "satellite mass");
-    w.write(g + "/c_d", std::vector<double>{b.c_d}, "1", "drag coefficient");
+    whole(L::mass_kg, sat, {b.mass_kg});
+    whole(L::c_d, sat, {b.c_d});
     Eigen::Matrix3d I = b.inertia_kg_m2;
-    w.write(g + "/inertia_kg_m2", std::vector<double>(I.data(), I.data() + 9), {3, 3}, "kg m^2", "inertia tensor about the centre of mass, SRF");
-    w.attribute(g, "surface", info.surface_sources[k]);
-    std::string d = "/diagnostics/" + names[k];
-    w.write(d + "/revolution_start_t_s", rev[k].start_t_s, "s", "ascending node starting each complete revolution (TT s since epoch)");
-    w.write(d + "/revolution_end_t_s", rev[k].end_t_s, "s", "next ascending node");
-    w.write(d + "/max_height_m", rev[k].max_height_m, "m", "maximum geodetic height per revolution (node to node)");
-    w.write(d + "/max_height_t_s", rev[k].max_height_t_s, "s", "time of the maximum height");
+    w.write(layout::at(L::inertia_kg_m2, sat), std::vector<double>(I.data(), I.data() + 9), {3, 3}, L::inertia_kg_m2.units,
+            L::inertia_kg_m2.description);
+    w.attribute(layout::at(L::surface.object, sat), L::surface.name, info.surface_sources[k]);
+    whole(L::revolution_start_t_s, sat, rev[k].start_t_s);
+    whole(L::revolution_end_t_s, sat, rev[k].end_t_s);
+    whole(L::max_height_m, sat, rev[k].max_height_m);
+    whole(L::max_height_t_s, sat, rev[k].max_height_t_s);
     double mean_area = rows > 0 ? area_sum[k] / rows : 0.0;
-    w.write(d + "/mean_cross_section_area_m2", std::vector<double>{mean_area}, "m^2", "mean cross-sectional area over the run (monthly mean for a month)");
-    w.write(d + "/max_wheel_momentum_N_m_s", std::vector<double>{wheel_max[k]}, "N m s", "largest |accumulated wheel momentum|");
-    w.write(d + "/wheel_unloadings", std::vector<double>{unloadings[k]}, "1", "wheel momentum dumps over the run");
-    w.write(d + "/max_pointing_error_rad", std::vector<double>{error_max[k]}, "rad", "largest |pointing error| at the output times");
+    whole(L::mean_cross_section_area_m2, sat, {mean_area});
+    whole(L::max_wheel_momentum_N_m_s, sat, {wheel_max[k]});
+    whole(L::total_wheel_unloadings, sat, {unloadings[k]});
+    whole(L::max_pointing_error_rad, sat, {error_max[k]});
   }
   OrbitSummary summary;
   summary.min_distance_m = 1e300;
@@ -285,15 +263,15 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
     summary.min_distance_m = std::min(summary.min_distance_m, rev[0].min_distance_m[i]);
     summary.max_distance_m = std::max(summary.max_distance_m, rev[0].max_distance_m[i]);
   }
-  w.write("/diagnostics/distance_revolution_start_t_s", rev[0].start_t_s, "s", "revolutions of satellite A (node to node)");
-  w.write("/diagnostics/distance_min_m", rev[0].min_distance_m, "m", "minimum inter-satellite distance per revolution of A");
-  w.write("/diagnostics/distance_max_m", rev[0].max_distance_m, "m", "maximum inter-satellite distance per revolution of A");
-  w.group("/integrator");
-  w.attribute("/integrator", "steps", double(info.stats.steps));
-  w.attribute("/integrator", "rhs_evaluations", double(info.stats.rhs_evaluations));
-  w.attribute("/integrator", "error_test_failures", double(info.stats.error_test_failures));
-  w.attribute("/integrator", "wall_time_s", info.wall_s);
-  w.attribute("/", "wall_time_s", info.wall_s);
+  whole(L::distance_revolution_start_t_s, "", rev[0].start_t_s);
+  whole(L::distance_min_m, "", rev[0].min_distance_m);
+  whole(L::distance_max_m, "", rev[0].max_distance_m);
+  w.group(L::steps.object);
+  attr(L::steps, double(info.stats.steps));
+  attr(L::rhs_evaluations, double(info.stats.rhs_evaluations));
+  attr(L::error_test_failures, double(info.stats.error_test_failures));
+  attr(L::integrator_wall_time_s, info.wall_s);
+  attr(L::wall_time_s, info.wall_s);
   w.commit();
   return summary;
 }

@@ -1,7 +1,8 @@
 // The orbit stage's output: one fixed-width row of doubles per output time (time plus both
 // satellites' samples) appended to a binary row log while the run goes (so a month needs no
 // memory and a resumed run truncates the log to its checkpoint), then converted into the
-// HDF5 orbit file with the per-revolution diagnostics. Dataset names: docs/orbit.md.
+// HDF5 orbit file with the per-revolution diagnostics. Dataset names: io/layout.hpp
+// (layout::orbit), docs/layout.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +16,7 @@
 
 #include "dynamics/forces.hpp"
 #include "dynamics/integrator.hpp"
+#include "io/layout.hpp"
 #include "io/provenance.hpp"
 
 namespace graceloop::dynamics {
@@ -32,15 +34,8 @@ struct SatelliteSample {
   double density_kg_m3, latitude_rad, longitude_rad, height_m, cross_section_area_m2, sunlight_fraction;
 };
 
-/// A dataset column group of a satellite: name, width, units, description.
-struct Column {
-  std::string name;
-  int width;
-  std::string units;
-  std::string description;
-};
-/// Per-satellite columns in row order.
-const std::vector<Column>& satellite_columns();
+/// Per-satellite columns in row order (their datasets, widths and units: io/layout.hpp).
+const std::vector<const layout::Dataset*>& satellite_columns();
 /// Doubles per satellite sample and per row (1 time value + 2 samples).
 int satellite_width();
 int row_width();

@@ -1,9 +1,11 @@
 #include "gfr/orbit.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 
 namespace graceloop::gfr {
 
@@ -23,7 +25,8 @@ std::vector<Eigen::Vector3d> read_vectors(const io::Reader& r, const std::string
   return v;
 }
 
-constexpr const char* kTime = "/time/t_tt_s";
+namespace L = layout::orbit;
+const std::string kTime = layout::path(L::t_tt_s);
 
 std::vector<double> read_time(const io::Reader& r) {
   if (!r.has(kTime)) throw InputError({r.path().string(), 0, kTime}, "dataset missing (epochs in s since the scenario epoch)");
@@ -62,41 +65,48 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   PairOrbit o;
   o.source = path;
   if (r.has_attribute("/", "config_sha256")) o.config_sha256 = r.attribute("/", "config_sha256");
-  if (r.has_attribute("/time", "epoch_utc")) o.epoch_utc = r.attribute("/time", "epoch_utc");
+  if (r.has_attribute(L::epoch_utc.object, L::epoch_utc.name)) o.epoch_utc = r.attribute(L::epoch_utc.object, L::epoch_utc.name);
   o.t_s = read_time(r);
   std::size_t n = o.t_s.size();
-  o.r_a_itrf_m = read_vectors(r, "/satellites/A/r_itrf_m", n, "m");
-  o.r_b_itrf_m = read_vectors(r, "/satellites/B/r_itrf_m", n, "m");
-  if (inertial || r.has("/satellites/A/r_gcrf_m")) {
-    o.r_a_gcrf_m = read_vectors(r, "/satellites/A/r_gcrf_m", n, "m");
-    o.r_b_gcrf_m = read_vectors(r, "/satellites/B/r_gcrf_m", n, "m");
+  auto vectors = [&r, n](const layout::Dataset& d, const char* sat) { return read_vectors(r, layout::at(d, sat), n, d.units); };
+  o.r_a_itrf_m = vectors(L::r_itrf_m, "A");
+  o.r_b_itrf_m = vectors(L::r_itrf_m, "B");
+  if (inertial || r.has(layout::at(L::r_gcrf_m, "A"))) {
+    o.r_a_gcrf_m = vectors(L::r_gcrf_m, "A");
+    o.r_b_gcrf_m = vectors(L::r_gcrf_m, "B");
   }
   if (inertial) {
-    o.v_a_gcrf_m_s = read_vectors(r, "/satellites/A/v_gcrf_m_s", n, "m/s");
-    o.v_b_gcrf_m_s = read_vectors(r, "/satellites/B/v_gcrf_m_s", n, "m/s");
+    o.v_a_gcrf_m_s = vectors(L::v_gcrf_m_s, "A");
+    o.v_b_gcrf_m_s = vectors(L::v_gcrf_m_s, "B");
   }
-  if (r.has("/satellites/A/q_gcrf_to_srf")) o.q_a_gcrf_to_srf = read_quaternions(r, "/satellites/A/q_gcrf_to_srf", n);
-  if (r.has("/satellites/B/q_gcrf_to_srf")) o.q_b_gcrf_to_srf = read_quaternions(r, "/satellites/B/q_gcrf_to_srf", n);
-  if (r.has_attribute("/time", "epoch_mjd_tt")) o.epoch_mjd_tt = r.attribute_number("/time", "epoch_mjd_tt");
-  if (r.has_attribute("/", "gravity_time_variable")) o.gravity_time_variable = r.attribute("/", "gravity_time_variable");
+  const std::string q_a = layout::at(L::q_gcrf_to_srf, "A"), q_b = layout::at(L::q_gcrf_to_srf, "B");
+  if (r.has(q_a)) o.q_a_gcrf_to_srf = read_quaternions(r, q_a, n);
+  if (r.has(q_b)) o.q_b_gcrf_to_srf = read_quaternions(r, q_b, n);
+  if (r.has_attribute(L::epoch_mjd_tt.object, L::epoch_mjd_tt.name))
+    o.epoch_mjd_tt = r.attribute_number(L::epoch_mjd_tt.object, L::epoch_mjd_tt.name);
+  if (r.has_attribute(L::gravity_time_variable.object, L::gravity_time_variable.name))
+    o.gravity_time_variable = r.attribute(L::gravity_time_variable.object, L::gravity_time_variable.name);
   return o;
 }
 
 namespace {
 
 /// The summed target PSDs of the series present in the file (empty without /targets).
-NoisePsd read_target_psd(const io::Reader& r, const std::string& path, std::initializer_list<const char*> series) {
+/// `series`: (series path, path of its target ASD).
+NoisePsd read_target_psd(const io::Reader& r, const std::string& path,
+                         const std::vector<std::pair<std::string, std::string>>& series) {
+  namespace N = layout::noise;
+  const std::string frequency = layout::path(N::target_frequency_hz);
   NoisePsd psd;
-  if (!r.has("/targets/frequency_hz")) return psd;
-  psd.frequency_hz = r.read("/targets/frequency_hz").values;
+  if (!r.has(frequency)) return psd;
+  psd.frequency_hz = r.read(frequency).values;
   psd.psd.assign(psd.frequency_hz.size(), 0.0);
-  for (const char* name : series) {
+  for (const auto& [name, target] : series) {
     if (!r.has(name)) continue;
-    const std::string target = std::string("/targets") + name;
-    if (!r.has(target)) throw InputError({path, 0, target}, "missing: the file has /targets but no target of " + std::string(name));
+    if (!r.has(target)) throw InputError({path, 0, target}, "missing: the file has /targets but no target of " + name);
     const std::vector<double> asd = r.read(target).values;
     if (asd.size() != psd.frequency_hz.size())
-      throw InputError({path, 0, target}, std::to_string(asd.size()) + " values, expected one per /targets/frequency_hz (" +
+      throw InputError({path, 0, target}, std::to_string(asd.size()) + " values, expected one per " + frequency + " (" +
                                               std::to_string(psd.frequency_hz.size()) + ")");
     for (std::size_t i = 0; i < asd.size(); ++i) psd.psd[i] += asd[i] * asd[i];
   }
@@ -104,7 +114,8 @@ NoisePsd read_target_psd(const io::Reader& r, const std::string& path, std::init
     if (!(psd.psd[i] > 0) || !(psd.frequency_hz[i] > 0) || (i > 0 && !(psd.frequency_hz[i] > psd.frequency_hz[i - 1])))
       throw InputError({path, 0, "/targets"}, "target spectrum at index " + std::to_string(i) +
                                                   ": expected increasing frequencies > 0 and ASDs > 0");
-  psd.floor_hz = r.has_attribute("/targets", "f_floor_hz") ? r.attribute_number("/targets", "f_floor_hz") : psd.frequency_hz.front();
+  psd.floor_hz = r.has_attribute(N::f_floor_hz.object, N::f_floor_hz.name) ? r.attribute_number(N::f_floor_hz.object, N::f_floor_hz.name)
+                                                                           : psd.frequency_hz.front();
   return psd;
 }
 
@@ -115,59 +126,61 @@ NoiseSeries read_noise(const std::string& path) {
   r.require_complete();
   NoiseSeries s;
   s.source = path;
-  if (r.has_attribute("/", "orbit_config_sha256")) s.orbit_config_sha256 = r.attribute("/", "orbit_config_sha256");
-  if (r.has_attribute("/", "orbit_epoch_utc")) s.orbit_epoch_utc = r.attribute("/", "orbit_epoch_utc");
-  if (!r.has_attribute("/", "sampling_s")) throw InputError({path, 0, "sampling_s"}, "root attribute missing (sampling interval in s)");
-  const double dt = r.attribute_number("/", "sampling_s");
-  const char* lri = "/lri/range_acceleration_m_s2";
-  const char* acc_a = "/satellites/A/accelerometer/a_srf_m_s2";
-  const char* acc_b = "/satellites/B/accelerometer/a_srf_m_s2";
+  namespace N = layout::noise;
+  for (const auto& [a, value] : {std::pair{&N::orbit_config_sha256, &s.orbit_config_sha256}, std::pair{&N::orbit_epoch_utc, &s.orbit_epoch_utc}})
+    if (r.has_attribute(a->object, a->name)) *value = r.attribute(a->object, a->name);
+  if (!r.has_attribute(N::sampling_s.object, N::sampling_s.name))
+    throw InputError({path, 0, N::sampling_s.name}, "root attribute missing (sampling interval in s)");
+  const double dt = r.attribute_number(N::sampling_s.object, N::sampling_s.name);
+  const std::string lri = layout::path(N::lri), acc_a = layout::at(N::accelerometer, "A"), acc_b = layout::at(N::accelerometer, "B");
   std::size_t n = 0;
-  for (const char* name : {lri, acc_a, acc_b})
+  for (const std::string& name : {lri, acc_a, acc_b})
     if (r.has(name)) n = r.dims(name).at(0);
   if (n == 0)
-    throw InputError({path}, std::string("no noise dataset: expected at least one of ") + lri + ", " + acc_a + ", " + acc_b);
+    throw InputError({path}, "no noise dataset: expected at least one of " + lri + ", " + acc_a + ", " + acc_b);
   for (std::size_t i = 0; i < n; ++i) s.t_s.push_back(static_cast<double>(i) * dt);
   if (r.has(lri)) {
     io::Dataset d = r.read(lri);
-    if (d.values.size() != n || d.units != "m/s^2")
-      throw InputError({path, 0, lri}, "expected " + std::to_string(n) + " values in m/s^2, got " +
+    if (d.values.size() != n || d.units != N::lri.units)
+      throw InputError({path, 0, lri}, "expected " + std::to_string(n) + " values in " + N::lri.units + ", got " +
                                            std::to_string(d.values.size()) + " in '" + d.units + "'");
     s.lri_m_s2 = d.values;
   }
-  if (r.has(acc_a)) s.acc_a_srf_m_s2 = read_vectors(r, acc_a, n, "m/s^2");
-  if (r.has(acc_b)) s.acc_b_srf_m_s2 = read_vectors(r, acc_b, n, "m/s^2");
-  s.target_psd = read_target_psd(r, path, {lri, acc_a, acc_b});
+  if (r.has(acc_a)) s.acc_a_srf_m_s2 = read_vectors(r, acc_a, n, N::accelerometer.units);
+  if (r.has(acc_b)) s.acc_b_srf_m_s2 = read_vectors(r, acc_b, n, N::accelerometer.units);
+  s.target_psd = read_target_psd(r, path, {{lri, layout::path(N::target_lri)}, {acc_a, layout::at(N::target_accelerometer, "A")},
+                                           {acc_b, layout::at(N::target_accelerometer, "B")}});
   return s;
 }
 
 void write_pair_orbit(const std::string& path, const PairOrbit& o) {
   io::Writer w(path, io::make_provenance("orbit", "source: write_pair_orbit\n"));
-  w.write(kTime, o.t_s, "s", "epochs since the scenario epoch");
-  if (o.epoch_mjd_tt) w.attribute("/time", "epoch_mjd_tt", *o.epoch_mjd_tt);
-  if (!o.gravity_time_variable.empty()) w.attribute("/", "gravity_time_variable", o.gravity_time_variable);
-  write_vectors(w, "/satellites/A/r_itrf_m", o.r_a_itrf_m, "m");
-  write_vectors(w, "/satellites/B/r_itrf_m", o.r_b_itrf_m, "m");
-  write_vectors(w, "/satellites/A/r_gcrf_m", o.r_a_gcrf_m, "m");
-  write_vectors(w, "/satellites/B/r_gcrf_m", o.r_b_gcrf_m, "m");
-  write_vectors(w, "/satellites/A/v_gcrf_m_s", o.v_a_gcrf_m_s, "m/s");
-  write_vectors(w, "/satellites/B/v_gcrf_m_s", o.v_b_gcrf_m_s, "m/s");
-  for (const auto& [name, q] : {std::pair{"/satellites/A/q_gcrf_to_srf", &o.q_a_gcrf_to_srf},
-                                std::pair{"/satellites/B/q_gcrf_to_srf", &o.q_b_gcrf_to_srf}}) {
+  w.write(kTime, o.t_s, L::t_tt_s.units, "epochs since the scenario epoch");
+  if (o.epoch_mjd_tt) w.attribute(L::epoch_mjd_tt.object, L::epoch_mjd_tt.name, *o.epoch_mjd_tt);
+  if (!o.gravity_time_variable.empty())
+    w.attribute(L::gravity_time_variable.object, L::gravity_time_variable.name, o.gravity_time_variable);
+  for (const auto& [d, a, b] : {std::tuple{&L::r_itrf_m, &o.r_a_itrf_m, &o.r_b_itrf_m},
+                                std::tuple{&L::r_gcrf_m, &o.r_a_gcrf_m, &o.r_b_gcrf_m},
+                                std::tuple{&L::v_gcrf_m_s, &o.v_a_gcrf_m_s, &o.v_b_gcrf_m_s}}) {
+    write_vectors(w, layout::at(*d, "A"), *a, d->units);
+    write_vectors(w, layout::at(*d, "B"), *b, d->units);
+  }
+  for (const auto& [sat, q] : {std::pair{"A", &o.q_a_gcrf_to_srf}, std::pair{"B", &o.q_b_gcrf_to_srf}}) {
     if (q->empty()) continue;
     std::vector<double> flat;
     for (const auto& x : *q) flat.insert(flat.end(), {x.w(), x.x(), x.y(), x.z()});
-    w.write(name, flat, std::vector<hsize_t>{q->size(), 4}, "1");
+    w.write(layout::at(L::q_gcrf_to_srf, sat), flat, std::vector<hsize_t>{q->size(), 4}, L::q_gcrf_to_srf.units);
   }
   w.commit();
 }
 
 void write_noise(const std::string& path, const NoiseSeries& s) {
   io::Writer w(path, io::make_provenance("noise", "source: write_noise\n"));
-  w.attribute("/", "sampling_s", uniform_sampling_s(s.t_s, path));
-  if (!s.lri_m_s2.empty()) w.write("/lri/range_acceleration_m_s2", s.lri_m_s2, "m/s^2");
-  write_vectors(w, "/satellites/A/accelerometer/a_srf_m_s2", s.acc_a_srf_m_s2, "m/s^2");
-  write_vectors(w, "/satellites/B/accelerometer/a_srf_m_s2", s.acc_b_srf_m_s2, "m/s^2");
+  namespace N = layout::noise;
+  w.attribute(N::sampling_s.object, N::sampling_s.name, uniform_sampling_s(s.t_s, path));
+  if (!s.lri_m_s2.empty()) w.write(layout::path(N::lri), s.lri_m_s2, N::lri.units);
+  write_vectors(w, layout::at(N::accelerometer, "A"), s.acc_a_srf_m_s2, N::accelerometer.units);
+  write_vectors(w, layout::at(N::accelerometer, "B"), s.acc_b_srf_m_s2, N::accelerometer.units);
   w.commit();
 }
 

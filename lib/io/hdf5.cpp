@@ -1,5 +1,6 @@
 #include "io/hdf5.hpp"
 
+
 #include <mpi.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "io/layout.hpp"
 
 namespace graceloop::io {
 
@@ -112,6 +114,12 @@ void Writer::open(const Provenance& p) {
   attribute("/", "created_utc", p.created_utc);
   attribute("/", "stage", p.stage);
   attribute("/", "complete", "no");
+  // Which declared layout (io/layout.hpp) the file follows; an integer attribute.
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(checked(H5Acreate2(file_.get(), layout::version_attribute, H5T_NATIVE_INT, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      "H5Acreate2", tmp_));
+  const int version = layout::version;
+  checked_status(H5Awrite(attr.get(), H5T_NATIVE_INT, &version), "H5Awrite", tmp_);
 }
 
 namespace {

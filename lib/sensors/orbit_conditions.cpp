@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "core/constants.hpp"
 
 namespace graceloop::sensors {
@@ -38,13 +39,14 @@ double mean_of(const io::Reader& r, const std::string& name) {
 OrbitConditions read_orbit_file(const std::filesystem::path& file, const std::string& satellite,
                                 double c_d_fallback) {
   const io::Reader r(file);
-  const std::string g = "/satellites/" + satellite + "/";
+  namespace L = layout::orbit;
   OrbitConditions o;
-  o.area_m2 = mean_of(r, g + "cross_section_area_m2");
-  o.density_kg_m3 = mean_of(r, g + "density_kg_m3");
-  o.height_m = mean_of(r, g + "height_m");
-  o.mass_kg = mean_of(r, g + "mass_kg");
-  o.c_d = r.has(g + "c_d") ? mean_of(r, g + "c_d") : c_d_fallback;  // the orbit stage writes /satellites/X/c_d
+  o.area_m2 = mean_of(r, layout::at(L::cross_section_area_m2, satellite));
+  o.density_kg_m3 = mean_of(r, layout::at(L::density_kg_m3, satellite));
+  o.height_m = mean_of(r, layout::at(L::height_m, satellite));
+  o.mass_kg = mean_of(r, layout::at(L::mass_kg, satellite));
+  const std::string c_d = layout::at(L::c_d, satellite);  // the orbit stage writes it; older files may lack it
+  o.c_d = r.has(c_d) ? mean_of(r, c_d) : c_d_fallback;
   return o;
 }
 

@@ -18,6 +18,7 @@
 #include "ephemeris/sun_moon.hpp"
 #include "frames/subdaily_eop.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "testing/testing.hpp"
 #include "collocation.hpp"
 
@@ -79,17 +80,18 @@ Output run(const std::string& text, const std::string& name, const RunOptions* o
   EXPECT_TRUE(s.completed);
   io::Reader rd(opt.output);
   Output o;
-  o.t = rd.read("/time/t_tt_s").values;
+  namespace L = layout::orbit;
+  o.t = rd.read(layout::path(L::t_tt_s)).values;
   const char* names[2] = {"A", "B"};
   for (int k = 0; k < 2; ++k) {
-    std::string g = std::string("/satellites/") + names[k] + "/";
-    o.r[k] = rd.read(g + "r_gcrf_m").values;
-    o.v[k] = rd.read(g + "v_gcrf_m_s").values;
-    o.q[k] = rd.read(g + "q_gcrf_to_srf").values;
-    o.w[k] = rd.read(g + "omega_srf_rad_s").values;
-    o.h[k] = rd.read(g + "wheel_momentum_srf_N_m_s").values;
-    o.err[k] = rd.read(g + "pointing_error_srf_rad").values;
-    o.r_itrf[k] = rd.read(g + "r_itrf_m").values;
+    auto series = [&rd, sat = names[k]](const layout::Dataset& d) { return rd.read(layout::at(d, sat)).values; };
+    o.r[k] = series(L::r_gcrf_m);
+    o.v[k] = series(L::v_gcrf_m_s);
+    o.q[k] = series(L::q_gcrf_to_srf);
+    o.w[k] = series(L::omega_srf_rad_s);
+    o.h[k] = series(L::wheel_momentum_srf_N_m_s);
+    o.err[k] = series(L::pointing_error_srf_rad);
+    o.r_itrf[k] = series(L::r_itrf_m);
   }
   return o;
 }
@@ -134,6 +136,43 @@ TEST(Orbit, KeplerOneDayWithinTenMicrometres) {
 // Guards the alternative method (integrator.method: cvode): CVODE at rtol 1e-14, atol 1e-8 m,
 // 1e-11 m/s stays within 1 mm of the Kepler orbit (measured 0.13 mm; its error does not fall
 // with the tolerance below this, docs/orbit.md).
+// Guards the declared layout (io/layout.hpp) against the orbit writer: a file written by the
+// orbit stage holds every declared dataset with the declared units and column count, all
+// series have one row per output epoch, and the root says which layout it follows. Reference:
+// the declaration (tools/layout.json and docs/layout.md are generated from it).
+TEST(Orbit, FileFollowsTheDeclaredLayout) {
+  RunOptions opt;
+  opt.output = test::temp_dir("layout") / "orbit.h5";
+  run(scenario_text("span_days: 0.1\noutput_step_s: 10\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n"),
+      "layout", &opt);
+  io::Reader rd(opt.output);
+  EXPECT_EQ(rd.attribute_number("/", layout::version_attribute), layout::version);
+  const auto epochs = rd.dims(layout::path(layout::orbit::t_tt_s)).at(0);
+  EXPECT_EQ(epochs, 0.1 * 86400 / 10 + 1);
+  const auto& kind = layout::kinds().front();
+  ASSERT_EQ(kind.name, "orbit");
+  int checked = 0;
+  for (const layout::Dataset* d : kind.datasets) {
+    for (const char* sat : {"A", "B"}) {
+      const std::string name = std::string_view(d->path).find("{sat}") == std::string_view::npos ? layout::path(*d) : layout::at(*d, sat);
+      ASSERT_TRUE(rd.has(name)) << name;
+      EXPECT_EQ(rd.read(name).units, d->units) << name;
+      ++checked;
+    }
+  }
+  for (const layout::Dataset* c : layout::orbit::row_columns()) {
+    const auto dims = rd.dims(layout::at(*c, "A"));
+    EXPECT_EQ(dims.at(0), epochs) << c->path;
+    EXPECT_EQ(dims.size() == 1 ? 1 : static_cast<int>(dims.at(1)), c->width) << c->path;
+  }
+  for (const layout::Attribute* a : kind.attributes)
+    EXPECT_TRUE(rd.has_attribute(std::string_view(a->object).find("{sat}") == std::string_view::npos ? std::string(a->object)
+                                                                                                     : layout::at(a->object, "B"),
+                                 a->name))
+        << a->object << " " << a->name;
+  EXPECT_GT(checked, 60);
+}
+
 TEST(Orbit, KeplerOneDayCvodeWithinOneMillimetre) {
   Output o = run(scenario_text("span_days: 1\noutput_step_s: 5\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n" +
                                    "integrator: {method: cvode}\n"), "kepler_cvode");

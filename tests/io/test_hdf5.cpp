@@ -1,7 +1,10 @@
 // HDF5 output: units on every dataset, provenance on every file, temporary name until commit.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "testing/testing.hpp"
 
 using namespace graceloop;
@@ -30,6 +33,7 @@ TEST(Hdf5, RoundTripWithUnitsAndProvenance) {
   EXPECT_EQ(r.read_int("/orbit/n")[1], 8);
   EXPECT_EQ(r.read_strings("/names")[1], "S2_1");
   EXPECT_EQ(r.attribute("/orbit", "scale"), "TT");
+  EXPECT_EQ(r.attribute_number("/", layout::version_attribute), layout::version) << "every file says its layout";
   auto p = r.provenance();
   EXPECT_EQ(p.config_hash, prov.config_hash);
   EXPECT_EQ(p.stage, "test");
@@ -69,4 +73,24 @@ TEST(Hdf5, ReaderErrorsNameTheFile) {
   io::Reader r(path);
   EXPECT_FALSE(r.has("/no/such"));
   EXPECT_THROW(r.read("/no/such"), InputError);
+}
+
+// Guards the layout declarations (io/layout.hpp): {sat} is filled, a per-satellite path is
+// refused without a satellite, and every key is unique within its kind (the keys name the
+// datasets for the Python tools: tools/layout.json). Reference: the declared paths.
+TEST(Layout, PathsAndKeys) {
+  EXPECT_EQ(layout::at(layout::orbit::height_m, "B"), "/satellites/B/height_m");
+  EXPECT_EQ(layout::path(layout::orbit::t_tt_s), "/time/t_tt_s");
+  EXPECT_THROW(layout::path(layout::orbit::height_m), PreconditionError);
+  EXPECT_THROW(layout::at(layout::orbit::t_tt_s, "A"), PreconditionError);
+  for (const auto& kind : layout::kinds()) {
+    std::set<std::string> keys, paths;
+    for (const auto* d : kind.datasets) {
+      EXPECT_TRUE(keys.insert(d->key).second) << kind.name << ": dataset key " << d->key << " twice";
+      EXPECT_TRUE(paths.insert(d->path).second) << kind.name << ": " << d->path << " twice";
+      EXPECT_EQ(d->path[0], '/') << d->path;
+    }
+    keys.clear();
+    for (const auto* a : kind.attributes) EXPECT_TRUE(keys.insert(a->key).second) << kind.name << ": attribute key " << a->key << " twice";
+  }
 }

@@ -29,6 +29,19 @@ import tempfile
 import h5py
 import numpy as np
 
+# The dataset names come from the declared layout next to the report (tools/layout.json, the
+# output of `graceloop layout --json`), so that a renamed dataset cannot pass this test silently.
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else __file__)))
+import graceloop_layout as layout  # noqa: E402
+
+
+def O(key, s=None):  # noqa: E743
+    return layout.path("orbit", key, s)
+
+
+def NZ(key, s=None):
+    return layout.path("noise", key, s)
+
 DAY = 86400.0
 SPAN_DAYS = 2
 SCENARIOS = {  # name: shape, c_D, area [m^2], decay rate of A [m/day], wall times or None
@@ -106,28 +119,28 @@ def write_orbit(path, cd, area, rate, wall, epoch=None):
     wiggle = 300.0 * np.sin(2 * np.pi * t_max / (0.7 * DAY))  # common to all scenarios (satellite B)
     with h5py.File(path, "w") as f:
         provenance(f, "orbit", wall)
-        f["time/t_tt_s"] = t
+        f[O("t_tt_s")] = t
         if epoch is not None:
-            f["time"].attrs["epoch_utc"] = epoch
+            obj, name = layout.attribute("orbit", "epoch_utc")
+            f[obj].attrs[name] = epoch
         for s in ("A", "B"):
-            f[f"satellites/{s}/cross_section_area_m2"] = area + 0.05 * np.sin(2 * np.pi * t / 5400.0)
-            f[f"satellites/{s}/c_d"] = np.array([cd])
-            d = f"diagnostics/{s}"
-            f[d + "/revolution_start_t_s"] = start
-            f[d + "/revolution_end_t_s"] = start + 5400.0
-            f[d + "/max_height_t_s"] = t_max
+            f[O("cross_section_area_m2", s)] = area + 0.05 * np.sin(2 * np.pi * t / 5400.0)
+            f[O("c_d", s)] = np.array([cd])
+            f[O("revolution_start_t_s", s)] = start
+            f[O("revolution_end_t_s", s)] = start + 5400.0
+            f[O("max_height_t_s", s)] = t_max
             h = 500e3 - rate * t_max / DAY + (wiggle if s == "B" else 0.0)
             # The per-revolution maximum of a modified shape jumps by 40 m (two nearly equal maxima
             # in a revolution): the decay is measured on the mean height, which must not see it.
-            f[d + "/max_height_m"] = h + (40.0 * (t_max > DAY) if rate != 100.0 else 0.0)
+            f[O("max_height_m", s)] = h + (40.0 * (t_max > DAY) if rate != 100.0 else 0.0)
             # Height along the orbit: the linear decay, B's common wiggle, and a 5 km oscillation
             # once per revolution that averages to zero over each revolution (60 s samples).
             wig_t = 300.0 * np.sin(2 * np.pi * t / (0.7 * DAY)) if s == "B" else 0.0
-            f[f"satellites/{s}/height_m"] = 500e3 - rate * t / DAY + wig_t + 5e3 * np.sin(2 * np.pi * t / 5400.0)
-            f[d + "/mean_cross_section_area_m2"] = np.array([area])
-        f["diagnostics/distance_revolution_start_t_s"] = start
-        f["diagnostics/distance_min_m"] = 220e3 + start / DAY * 100.0
-        f["diagnostics/distance_max_m"] = 240e3 + start / DAY * 100.0
+            f[O("height_m", s)] = 500e3 - rate * t / DAY + wig_t + 5e3 * np.sin(2 * np.pi * t / 5400.0)
+            f[O("mean_cross_section_area_m2", s)] = np.array([area])
+        f[O("distance_revolution_start_t_s")] = start
+        f[O("distance_min_m")] = 220e3 + start / DAY * 100.0
+        f[O("distance_max_m")] = 240e3 + start / DAY * 100.0
 
 
 def write_noise(path, level, wall):
@@ -136,14 +149,15 @@ def write_noise(path, level, wall):
     freq = np.logspace(-5, -1, 50)
     with h5py.File(path, "w") as f:
         provenance(f, "noise", wall)
-        f.attrs["sampling_s"] = dt
-        f["targets/frequency_hz"] = freq
-        lri = f.create_dataset("lri/range_acceleration_m_s2", data=1e-12 * rng.standard_normal(n))
-        lri.attrs["sampling_s"] = dt
-        f["targets/lri/range_acceleration_m_s2"] = np.full(50, 1e-12 * np.sqrt(2 * dt))
+        sampling = layout.attribute("noise", "sampling_s")[1]
+        f.attrs[sampling] = dt
+        f[NZ("target_frequency_hz")] = freq
+        lri = f.create_dataset(NZ("lri"), data=1e-12 * rng.standard_normal(n))
+        lri.attrs[sampling] = dt
+        f[NZ("target_lri")] = np.full(50, 1e-12 * np.sqrt(2 * dt))
         for s in ("A", "B"):
-            f[f"satellites/{s}/accelerometer/a_srf_m_s2"] = level * rng.standard_normal((n, 3))
-            f[f"targets/satellites/{s}/accelerometer/a_srf_m_s2"] = np.full(50, level * np.sqrt(2 * dt))
+            f[NZ("accelerometer", s)] = level * rng.standard_normal((n, 3))
+            f[NZ("target_accelerometer", s)] = np.full(50, level * np.sqrt(2 * dt))
 
 
 def proxy_signal(deg):

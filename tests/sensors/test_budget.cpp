@@ -7,6 +7,7 @@
 
 #include "core/config.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "sensors/sgrs.hpp"
 #include "testing/testing.hpp"
 
@@ -118,10 +119,11 @@ TEST(OrbitConditions, ReadsMeansFromOrbitFile) {
   const auto dir = test::temp_dir("orbit_conditions");
   const auto path = dir / "orbit.h5";
   io::Writer w(path, io::make_provenance("orbit", "test: 1\n"));
-  w.write("/satellites/A/cross_section_area_m2", std::vector<double>{1.0, 1.2, 1.4, 1.6}, "m^2");
-  w.write("/satellites/A/density_kg_m3", std::vector<double>{1e-12, 3e-12, 2e-12, 2e-12}, "kg/m^3");
-  w.write("/satellites/A/height_m", std::vector<double>{480e3, 470e3, 460e3, 470e3}, "m");
-  w.write("/satellites/A/mass_kg", std::vector<double>{609.014}, "kg");
+  namespace L = layout::orbit;
+  w.write(layout::at(L::cross_section_area_m2, "A"), std::vector<double>{1.0, 1.2, 1.4, 1.6}, "m^2");
+  w.write(layout::at(L::density_kg_m3, "A"), std::vector<double>{1e-12, 3e-12, 2e-12, 2e-12}, "kg/m^3");
+  w.write(layout::at(L::height_m, "A"), std::vector<double>{480e3, 470e3, 460e3, 470e3}, "m");
+  w.write(layout::at(L::mass_kg, "A"), std::vector<double>{609.014}, "kg");
   w.commit();
   const OrbitConditions o = read_orbit_file(path, "A", 3.0);
   EXPECT_NEAR(o.area_m2, 1.3, 1e-14);
@@ -133,7 +135,7 @@ TEST(OrbitConditions, ReadsMeansFromOrbitFile) {
     read_orbit_file(path, "B", 3.0);
     FAIL() << "satellite B is not in the file";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/satellites/B/cross_section_area_m2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(layout::at(L::cross_section_area_m2, "B")), std::string::npos) << e.what();
   }
 }
 

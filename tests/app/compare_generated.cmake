@@ -1,0 +1,10 @@
+# Fails when the committed file DOC differs from what `EXE ARGS` prints (ARGS: a ;-list).
+execute_process(COMMAND ${EXE} ${ARGS} OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "graceloop ${ARGS} failed (${rc})")
+endif()
+file(READ ${DOC} committed)
+if(NOT generated STREQUAL committed)
+  string(REPLACE ";" " " shown "${ARGS}")
+  message(FATAL_ERROR "${DOC} is stale: regenerate it with `graceloop ${shown} > ${DOC}`")
+endif()
