@@ -20,6 +20,7 @@
 #include "gravity/icgem.hpp"
 #include "gravity/signal.hpp"
 #include "io/guard.hpp"
+#include "io/layout.hpp"
 #include "parallel/blacs.hpp"
 #include "parallel/gram.hpp"
 #include "stages.hpp"
@@ -106,20 +107,20 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
       spdlog::info("gfr: assembly {:.1f} GFLOP/s over the job (design {:.1f} s, whitening {:.1f} s, update {:.1f} s)",
                    parallel::gram_flops(params.size(), static_cast<double>(in.orbit.size())) / it.assembly.total_s * 1e-9,
                    it.assembly.design_s, it.assembly.whiten_s, it.assembly.update_s);
+  namespace G = layout::gfr;
   io::Writer out(output, io::make_provenance("gfr", job.resolved), world);
   gfr::write_recovery(out, world, settings, params, reference, in.orbit, obs, result);
   if (!in.monthly_signal_m.empty()) {
-    out.write("/degree_rms/monthly_signal_geoid_height_m", in.monthly_signal_m, "m",
-              "time-variable signal reference: degree RMS of the reference model's monthly means minus their mean over "
-              "the calendar year of the orbit's epoch, RMS over the 12 months (trend and periodic terms only; a proxy "
-              "of the seed paper's mean monthly HIS signal; zero above the model's time-variable degree)");
-    out.attribute("/degree_rms/monthly_signal_geoid_height_m", "year", static_cast<double>(in.signal_year));
+    const layout::Dataset& signal = G::monthly_signal_geoid_height_m;
+    out.write(layout::path(signal), in.monthly_signal_m, signal.units, signal.description);
+    out.attribute(G::signal_year.object, G::signal_year.name, static_cast<double>(in.signal_year));
   }
-  out.attribute("/", "reference_field", in.reference_path);
-  out.attribute("/", "reference_time", in.reference_time);
-  out.attribute("/", "orbit_file", orbit_file.string());
-  out.attribute("/", "noise_file", noise_file.empty() ? std::string("none (noise-free)") : noise_file.string());
-  out.attribute("/", "wall_time_s", app::seconds_since(t0));
+  auto attr = [&out](const layout::Attribute& a, const auto& value) { out.attribute(a.object, a.name, value); };
+  attr(G::reference_field, in.reference_path);
+  attr(G::reference_time, in.reference_time);
+  attr(G::orbit_file, orbit_file.string());
+  attr(G::noise_file, noise_file.empty() ? std::string("none (noise-free)") : noise_file.string());
+  attr(G::wall_time_s, app::seconds_since(t0));
   out.commit();
   if (world.rank() == 0) spdlog::info("gfr: wrote {} in {:.1f} s", output.string(), app::seconds_since(t0));
   return "";

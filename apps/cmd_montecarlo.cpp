@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "gfr/settings.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "sensors/settings.hpp"
 #include "stages.hpp"
 
@@ -63,14 +64,17 @@ struct ModelStatistics {
 /// Adds one recovery file to the statistics.
 void add_recovery(ModelStatistics& st, const fs::path& file) {
   io::Reader r(file.string());
-  const std::vector<double> dr = r.read("/degree_rms/geoid_height_m").values;
-  const std::vector<double> fr = r.read("/degree_rms/formal_geoid_height_m").values;
+  namespace G = layout::gfr;
+  auto values = [&r](const layout::Dataset& d) { return r.read(layout::path(d)).values; };
+  auto integers = [&r](const layout::Dataset& d) { return r.read_int(layout::path(d)); };
+  const std::vector<double> dr = values(G::geoid_height_m);
+  const std::vector<double> fr = values(G::formal_geoid_height_m);
   if (st.true_sq.empty()) st.true_sq.assign(dr.size(), 0.0), st.formal_sq.assign(dr.size(), 0.0);
   for (std::size_t n = 0; n < dr.size(); ++n) st.true_sq[n] += dr[n] * dr[n], st.formal_sq[n] += fr[n] * fr[n];
-  const std::vector<double> x = r.read("/solution/x").values, fx = r.read("/solution/formal_x").values;
-  const std::vector<long> deg = r.read_int("/parameters/degree"), ord = r.read_int("/parameters/order"),
-                          sine = r.read_int("/parameters/is_sine");
-  const io::Dataset c = r.read("/reference/C"), s = r.read("/reference/S");
+  const std::vector<double> x = values(G::solution_x), fx = values(G::formal_x);
+  const std::vector<long> deg = integers(G::parameter_degree), ord = integers(G::parameter_order),
+                          sine = integers(G::parameter_is_sine);
+  const io::Dataset c = r.read(layout::path(G::reference_C)), s = r.read(layout::path(G::reference_S));
   const std::size_t l1 = static_cast<std::size_t>(std::llround(std::sqrt(static_cast<double>(c.values.size()))));
   for (std::size_t i = 0; i < x.size(); ++i) {
     const std::size_t at = static_cast<std::size_t>(deg[i]) * l1 + static_cast<std::size_t>(ord[i]);
@@ -78,7 +82,7 @@ void add_recovery(ModelStatistics& st, const fs::path& file) {
     st.ratio_sq += (e / fx[i]) * (e / fx[i]);
     ++st.ratio_count;
   }
-  st.sigma0.push_back(r.read("/sigma0").values.back());
+  st.sigma0.push_back(values(G::sigma0).back());
 }
 
 void write_summary(const fs::path& out, const MonteCarloSettings& s, const std::vector<ModelStatistics>& stats,

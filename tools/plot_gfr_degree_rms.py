@@ -21,12 +21,16 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import graceloop_layout as layout  # noqa: E402
+
 
 def text_attr(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-SIGNAL_DATASET = "/degree_rms/monthly_signal_geoid_height_m"
+MIN_DEGREE = layout.attribute("gfr", "min_degree")[1]
+SIGNAL_DATASET = layout.path("gfr", "monthly_signal_geoid_height_m")
 PROXY_COLOURS = ("black", "0.4", "0.65")  # one per calendar year drawn, in order
 
 
@@ -40,7 +44,7 @@ def signal_proxy(f):
     d = f[SIGNAL_DATASET]
     values = d[:]
     deg = list(range(len(values)))
-    keep = [n for n in deg if n >= int(f.attrs["min_degree"]) and values[n] > 0]
+    keep = [n for n in deg if n >= int(f.attrs[MIN_DEGREE]) and values[n] > 0]
     ref = text_attr(f.attrs.get("reference_field", ""))
     model = os.path.splitext(os.path.basename(ref))[0].upper() or "reference model"
     year = float(d.attrs["year"]) if "year" in d.attrs else None
@@ -79,15 +83,15 @@ def draw_degree_rms(ax, runs, signal=True, proxy=True):
         label, path = run[0], run[1]
         colour = run[2] if len(run) > 2 else None
         with h5py.File(path, "r") as f:
-            deg = f["/degree_rms/degree"][:]
-            keep = deg >= int(f.attrs["min_degree"])
-            err = f["/degree_rms/geoid_height_m"][:]
+            deg = f[layout.path("gfr", "degree")][:]
+            keep = deg >= int(f.attrs[MIN_DEGREE])
+            err = f[layout.path("gfr", "geoid_height_m")][:]
             line, = ax.semilogy(deg[keep], err[keep], "-", color=colour, label=f"{label}: true error")
-            if "/degree_rms/formal_geoid_height_m" in f:
-                formal = f["/degree_rms/formal_geoid_height_m"][:]
+            if layout.path("gfr", "formal_geoid_height_m") in f:
+                formal = f[layout.path("gfr", "formal_geoid_height_m")][:]
                 ax.semilogy(deg[keep], formal[keep], "--", color=line.get_color(), label=f"{label}: formal")
             if signal and i == 0:
-                sig = f["/degree_rms/reference_geoid_height_m"][:]
+                sig = f[layout.path("gfr", "reference_geoid_height_m")][:]
                 ax.semilogy(deg[keep], sig[keep], "-", color="0.6", label="reference signal")
             model = text_attr(f.attrs.get("functional_model", ""))
     if proxy:

@@ -253,16 +253,24 @@ SIGNAL = plot_gfr_degree_rms.SIGNAL_DATASET  # time-variable signal proxy, one v
 
 def load_gfr(path):
     with h5py.File(path, "r") as f:
-        return {"degree": f["/degree_rms/degree"][:].astype(int), "rms_m": finite(f, "/degree_rms/geoid_height_m"),
-                "min_degree": int(f.attrs["min_degree"]), "max_degree": int(f.attrs["max_degree"]),
-                "sigma0": [float(v) for v in np.atleast_1d(finite(f, "/sigma0"))],
-                "formal_m": f["/degree_rms/formal_geoid_height_m"][:] if "/degree_rms/formal_geoid_height_m" in f else None,
-                "model": text(f.attrs.get("functional_model", "")),
-                "stochastic_model": text(f.attrs.get("stochastic_model", "paper")),
+        def gfr(key):
+            return layout.path("gfr", key)
+
+        def root(key):
+            return layout.attribute("gfr", key)[1]
+        year = layout.attribute("gfr", "signal_year")[1]
+        formal = gfr("formal_geoid_height_m")
+        stochastic = {"frequency_hz": "stochastic_frequency_hz", "model_asd": "model_asd", "residual_asd": "residual_asd",
+                      "target_asd": "target_asd"}
+        return {"degree": f[gfr("degree")][:].astype(int), "rms_m": finite(f, gfr("geoid_height_m")),
+                "min_degree": int(f.attrs[root("min_degree")]), "max_degree": int(f.attrs[root("max_degree")]),
+                "sigma0": [float(v) for v in np.atleast_1d(finite(f, gfr("sigma0")))],
+                "formal_m": f[formal][:] if formal in f else None,
+                "model": text(f.attrs.get(root("functional_model"), "")),
+                "stochastic_model": text(f.attrs.get(root("stochastic_model"), "paper")),
                 "signal_m": finite(f, SIGNAL) if SIGNAL in f else None,
-                "signal_year": float(f[SIGNAL].attrs["year"]) if SIGNAL in f and "year" in f[SIGNAL].attrs else None,
-                "stochastic": {k: f["/stochastic/" + k][:] for k in ("frequency_hz", "model_asd", "residual_asd",
-                                                                      "target_asd") if "/stochastic/" + k in f}}
+                "signal_year": float(f[SIGNAL].attrs[year]) if SIGNAL in f and year in f[SIGNAL].attrs else None,
+                "stochastic": {k: f[gfr(key)][:] for k, key in stochastic.items() if gfr(key) in f}}
 
 
 LOADERS = {"lut": load_lut, "orbit": load_orbit, "noise": load_noise, "gfr": load_gfr}

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "io/layout.hpp"
 #include "parallel/gram.hpp"
 #include "parallel/scalapack.hpp"
 #include "sensors/noise.hpp"
@@ -15,6 +16,8 @@ extern "C" void dgemv_(const char* trans, const int* m, const int* n, const doub
                        const int* incy);
 
 namespace graceloop::gfr {
+
+namespace G = layout::gfr;
 
 namespace {
 
@@ -272,7 +275,7 @@ void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degre
                                           " s is not a multiple (>= 2) of the sampling " + std::to_string(s.sampling_s) + " s");
   long unknowns = parameter_count(s.min_degree, s.max_degree);
   if (static_cast<long>(orbit.size()) <= unknowns)
-    throw InputError({orbit.source, 0, "/time/t_s"},
+    throw InputError({orbit.source, 0, layout::path(layout::orbit::t_tt_s)},
                      std::to_string(orbit.size()) + " observations for " + std::to_string(unknowns) +
                          " unknowns (degrees " + std::to_string(s.min_degree) + ".." + std::to_string(s.max_degree) +
                          "): more observations than unknowns are needed");
@@ -407,20 +410,27 @@ std::pair<std::vector<double>, std::vector<double>> as_triangles(const Parameter
   return {c, s};
 }
 
-void write_triangles(io::Writer& out, const std::string& group, const Parameters& params, const std::vector<double>& x,
-                     const std::string& what) {
+/// A declared dataset of the gfr file, written whole (1-D, or with `dims`).
+void put(io::Writer& out, const layout::Dataset& d, const std::vector<double>& values, const std::vector<hsize_t>& dims = {}) {
+  if (dims.empty()) out.write(layout::path(d), values, d.units, d.description);
+  else out.write(layout::path(d), values, dims, d.units, d.description);
+}
+
+/// x as the C and S triangles [n][m] of the declared datasets c_set and s_set.
+void write_triangles(io::Writer& out, const layout::Dataset& c_set, const layout::Dataset& s_set, const Parameters& params,
+                     const std::vector<double>& x) {
   auto [c, s] = as_triangles(params, x);
   hsize_t l1 = static_cast<hsize_t>(params.max_degree()) + 1;
-  out.write(group + "/C", c, std::vector<hsize_t>{l1, l1}, "1", what + ": C_nm at [n][m], fully normalised; zero where not estimated");
-  out.write(group + "/S", s, std::vector<hsize_t>{l1, l1}, "1", what + ": S_nm at [n][m], fully normalised; zero where not estimated");
+  put(out, c_set, c, {l1, l1});
+  put(out, s_set, s, {l1, l1});
 }
 
 /// Every owned block of N as a row-major slab; the same number of collective calls on every rank.
 void write_normal_matrix(io::Writer& out, const parallel::Comm& comm, const NormalEquations& ne) {
   const auto& l = ne.n.layout();
   hsize_t n = static_cast<hsize_t>(l.rows);
-  out.create("/normals/N", {n, n}, "(m/s^2)^-2",
-             "A^T P A of the last iteration; upper triangle valid, lower triangle zero (symmetric)");
+  const std::string name = layout::path(G::normals_N);
+  out.create(name, {n, n}, G::normals_N.units, G::normals_N.description);
   std::vector<std::pair<int, int>> blocks;  // local (row, col) starts of owned blocks
   for (int lc = 0; lc < l.local_cols; lc += l.nb)
     for (int lr = 0; lr < l.local_rows; lr += l.nb) blocks.emplace_back(lr, lc);
@@ -436,15 +446,15 @@ void write_normal_matrix(io::Writer& out, const parallel::Comm& comm, const Norm
         for (int j = 0; j < nc; ++j)
           buf[static_cast<std::size_t>(i) * static_cast<std::size_t>(nc) + static_cast<std::size_t>(j)] =
               gr + i <= gc + j ? loc(lr + i, lc + j) : 0.0;
-      out.write_slab("/normals/N", {static_cast<hsize_t>(gr), static_cast<hsize_t>(gc)},
+      out.write_slab(name, {static_cast<hsize_t>(gr), static_cast<hsize_t>(gc)},
                      {static_cast<hsize_t>(nr), static_cast<hsize_t>(nc)}, buf.data());
     } else {
-      out.write_slab("/normals/N", {0, 0}, {0, 0}, nullptr);
+      out.write_slab(name, {0, 0}, {0, 0}, nullptr);
     }
   }
   Eigen::VectorXd w = ne.w.gather(comm).col(0);
-  out.write("/normals/w", std::vector<double>(w.data(), w.data() + w.size()), "(m/s^2)^-1", "A^T P l of the last iteration");
-  out.write("/normals/lPl", std::vector<double>{ne.lpl}, "1", "l^T P l of the last iteration");
+  put(out, G::normals_w, std::vector<double>(w.data(), w.data() + w.size()));
+  put(out, G::normals_lPl, {ne.lpl});
 }
 
 /// ASDs of a list of PSDs as one [rows][f] dataset.
@@ -458,29 +468,24 @@ std::vector<double> asd_rows(const std::vector<const std::vector<double>*>& rows
 /// The stochastic model of every iteration next to the residuals' spectrum and the target.
 void write_stochastic(io::Writer& out, const Recovery& r) {
   const hsize_t nf = r.spectrum_hz.size(), ni = r.iterations.size();
-  out.write("/stochastic/frequency_hz", r.spectrum_hz, "Hz", "frequency axis of the stochastic model's spectra");
+  put(out, G::stochastic_frequency_hz, r.spectrum_hz);
   std::vector<const std::vector<double>*> model, resid;
   for (const auto& it : r.iterations) {
     model.push_back(&it.model_psd);
     resid.push_back(&it.residual_psd);
   }
-  out.write("/stochastic/model_asd", asd_rows(model), std::vector<hsize_t>{ni, nf}, "m/s^2/sqrt(Hz)",
-            "noise ASD the weighting of each iteration assumes: sigma0 times the filter's AR model [iteration][f]");
-  out.write("/stochastic/residual_asd", asd_rows(resid), std::vector<hsize_t>{ni, nf}, "m/s^2/sqrt(Hz)",
-            "Welch ASD of each iteration's post-fit residuals, one Hann segment per arc, averaged in log bins [iteration][f]");
-  if (!r.target_psd.empty())
-    out.write("/stochastic/target_asd", asd_rows({&r.target_psd}), "m/s^2/sqrt(Hz)",
-              "a-priori line-of-sight noise ASD: LRI plus both accelerometers, from the noise file's targets");
+  put(out, G::model_asd, asd_rows(model), {ni, nf});
+  put(out, G::residual_asd, asd_rows(resid), {ni, nf});
+  if (!r.target_psd.empty()) put(out, G::target_asd, asd_rows({&r.target_psd}));
   std::vector<double> redundancy;
   for (const auto& it : r.iterations) redundancy.push_back(static_cast<double>(it.redundancy));
-  out.write("/iterations/redundancy", redundancy, "1", "observations minus unknowns minus arc parameters (sigma0's degrees of freedom)");
+  put(out, G::redundancy, redundancy);
   std::vector<double> degree;
   for (const auto& it : r.iterations) degree.push_back(static_cast<double>(it.max_degree));
-  out.write("/iterations/max_degree", degree, "1", "highest degree of each iteration's solution (model_degree before the last)");
+  put(out, G::iteration_max_degree, degree);
   if (r.arc_parameter_count > 0) {
     const hsize_t k = static_cast<hsize_t>(r.arc_parameter_count);
-    out.write("/arc_parameters/values", r.arc_parameters, std::vector<hsize_t>{r.arc_parameters.size() / k, k}, "m/s^2",
-              "per-arc Legendre polynomial coefficients in time (P_0 bias, P_1 drift over the arc) of the last iteration [arc][j]");
+    put(out, G::arc_parameters, r.arc_parameters, {r.arc_parameters.size() / k, k});
   }
 }
 
@@ -493,7 +498,7 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   std::vector<double> diff(ref.size());
   for (std::size_t i = 0; i < ref.size(); ++i) diff[i] = r.x[i] - ref[i];
 
-  out.write_strings("/parameters/names", params.names(), "unknowns in the order of /solution/x and /normals");
+  out.write_strings(layout::path(G::parameter_names), params.names(), G::parameter_names.description);
   std::vector<long> deg, ord, sine;
   for (const auto& p : params.list()) {
     deg.push_back(p.n);
@@ -501,64 +506,55 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
     sine.push_back(p.sine ? 1 : 0);
   }
   hsize_t np = static_cast<hsize_t>(params.size());
-  out.write_int("/parameters/degree", deg, {np}, "1");
-  out.write_int("/parameters/order", ord, {np}, "1");
-  out.write_int("/parameters/is_sine", sine, {np}, "1", "1 for S_nm, 0 for C_nm");
+  for (const auto& [d, v] : {std::pair{&G::parameter_degree, &deg}, std::pair{&G::parameter_order, &ord},
+                             std::pair{&G::parameter_is_sine, &sine}})
+    out.write_int(layout::path(*d), *v, {np}, d->units, d->description);
 
-  out.write("/solution/x", r.x, "1", "estimated coefficients in /parameters order");
-  write_triangles(out, "/solution", params, r.x, "estimated coefficients");
-  write_triangles(out, "/reference", params, ref, "reference field truncated to the recovery degree");
-  write_triangles(out, "/difference", params, diff, "estimated minus reference");
+  put(out, G::solution_x, r.x);
+  write_triangles(out, G::solution_C, G::solution_S, params, r.x);
+  write_triangles(out, G::reference_C, G::reference_S, params, ref);
+  write_triangles(out, G::difference_C, G::difference_S, params, diff);
   if (!r.formal.empty()) {
-    out.write("/solution/formal_x", r.formal, "1", "formal errors sigma0 sqrt(diag N^-1) in /parameters order");
-    auto [fc, fs] = as_triangles(params, r.formal);
-    hsize_t l1 = static_cast<hsize_t>(params.max_degree()) + 1;
-    out.write("/solution/formal_C", fc, std::vector<hsize_t>{l1, l1}, "1", "formal errors of C_nm at [n][m]");
-    out.write("/solution/formal_S", fs, std::vector<hsize_t>{l1, l1}, "1", "formal errors of S_nm at [n][m]");
+    put(out, G::formal_x, r.formal);
+    write_triangles(out, G::formal_C, G::formal_S, params, r.formal);
   }
   std::vector<double> degrees;
   for (int n = 0; n <= params.max_degree(); ++n) degrees.push_back(n);
-  out.write("/degree_rms/degree", degrees, "1", "index of the degree-RMS datasets");
-  out.write("/degree_rms/geoid_height_m", degree_rms_geoid_m(params, diff, reference.radius_m), "m",
-            "degree RMS of estimated minus reference, times the reference radius (index = degree)");
-  if (!r.formal.empty())
-    out.write("/degree_rms/formal_geoid_height_m", degree_rms_geoid_m(params, r.formal, reference.radius_m), "m",
-              "degree RMS of the formal errors, times the reference radius (index = degree)");
-  out.write("/degree_rms/reference_geoid_height_m", degree_rms_geoid_m(params, ref, reference.radius_m), "m",
-            "degree RMS of the reference field (signal), times the reference radius");
+  put(out, G::degree, degrees);
+  put(out, G::geoid_height_m, degree_rms_geoid_m(params, diff, reference.radius_m));
+  if (!r.formal.empty()) put(out, G::formal_geoid_height_m, degree_rms_geoid_m(params, r.formal, reference.radius_m));
+  put(out, G::reference_geoid_height_m, degree_rms_geoid_m(params, ref, reference.radius_m));
 
   std::vector<double> sigma0, order;
   for (const auto& it : r.iterations) {
     sigma0.push_back(it.sigma0_m_s2);
     order.push_back(it.filter_order);
   }
-  out.write("/sigma0", sigma0, "m/s^2", "a-posteriori sigma0 per iteration (iteration 0: P = I)");
-  out.write("/iterations/filter_order", order, "1", "order of the decorrelation filter per iteration (0: P = I)");
+  put(out, G::sigma0, sigma0);
+  put(out, G::filter_order, order);
   write_stochastic(out, r);
   if (settings.refinement_steps > 0) {
     std::vector<double> dx;
     for (const auto& it : r.iterations) dx.insert(dx.end(), it.refinement_dx.begin(), it.refinement_dx.end());
-    out.write("/iterations/refinement_dx", dx,
-              std::vector<hsize_t>{r.iterations.size(), static_cast<hsize_t>(settings.refinement_steps)}, "1",
-              "|dx| of each refinement step [iteration][step] (corrected semi-normal equations)");
+    put(out, G::refinement_dx, dx, {r.iterations.size(), static_cast<hsize_t>(settings.refinement_steps)});
   }
-  out.write("/time/t_s", orbit.t_s, "s", "epochs of the observations");
-  out.write("/observations/reduced_m_s2", obs.l_m_s2, "m/s^2", "reduced range-acceleration observations l");
-  out.write("/observations/noise_m_s2", obs.noise_m_s2, "m/s^2", "noise added to the observations");
-  out.write("/observations/centrifugal_m_s2", obs.centrifugal_m_s2, "m/s^2",
-            "centrifugal term rdot_AB . edot_AB (zero for gradient_only)");
-  out.write("/residuals/range_acceleration_m_s2", r.residuals_m_s2, "m/s^2", "post-fit residuals of the last iteration");
+  put(out, G::t_tt_s, orbit.t_s);
+  put(out, G::reduced_m_s2, obs.l_m_s2);
+  put(out, G::noise_m_s2, obs.noise_m_s2);
+  put(out, G::centrifugal_m_s2, obs.centrifugal_m_s2);
+  put(out, G::residuals_m_s2, r.residuals_m_s2);
   if (r.normals) write_normal_matrix(out, comm, *r.normals);
 
-  out.attribute("/", "functional_model", to_string(settings.model));
-  out.attribute("/", "min_degree", static_cast<double>(params.min_degree()));
-  out.attribute("/", "max_degree", static_cast<double>(params.max_degree()));
-  out.attribute("/", "gm_m3_s2", reference.gm_m3_s2);
-  out.attribute("/", "radius_m", reference.radius_m);
-  out.attribute("/", "ranks", static_cast<double>(comm.size()));
-  out.attribute("/", "refinement_steps", static_cast<double>(settings.refinement_steps));
-  out.attribute("/", "stochastic_model", to_string(settings.stochastic));
-  out.attribute("/", "arc_polynomial_degree", static_cast<double>(settings.arc_polynomial_degree));
+  auto attr = [&out](const layout::Attribute& a, const auto& value) { out.attribute(a.object, a.name, value); };
+  attr(G::functional_model, to_string(settings.model));
+  attr(G::min_degree, static_cast<double>(params.min_degree()));
+  attr(G::max_degree, static_cast<double>(params.max_degree()));
+  attr(G::gm_m3_s2, reference.gm_m3_s2);
+  attr(G::radius_m, reference.radius_m);
+  attr(G::ranks, static_cast<double>(comm.size()));
+  attr(G::refinement_steps, static_cast<double>(settings.refinement_steps));
+  attr(G::stochastic_model, to_string(settings.stochastic));
+  attr(G::arc_polynomial_degree, static_cast<double>(settings.arc_polynomial_degree));
 }
 
 }  // namespace graceloop::gfr

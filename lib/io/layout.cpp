@@ -80,9 +80,30 @@ const std::vector<FileKind>& kinds() {
                  {&noise::accelerometer, &noise::lri, &noise::target_frequency_hz, &noise::target_accelerometer, &noise::target_lri},
                  {&noise::sampling_s, &noise::samples, &noise::scenario, &noise::orbit_config_sha256,
                   &noise::orbit_epoch_utc, &noise::f_floor_hz, &noise::wall_time_s}});
+    k.push_back({"gfr", "graceloop gfr", "the recovered gravity field, its errors per degree, the iterations' stochastic models, "
+                 "observations, residuals and normal equations",
+                 {&gfr::parameter_names, &gfr::parameter_degree, &gfr::parameter_order, &gfr::parameter_is_sine,
+                  &gfr::solution_x, &gfr::solution_C, &gfr::solution_S, &gfr::reference_C, &gfr::reference_S,
+                  &gfr::difference_C, &gfr::difference_S, &gfr::formal_x, &gfr::formal_C, &gfr::formal_S, &gfr::degree,
+                  &gfr::geoid_height_m, &gfr::formal_geoid_height_m, &gfr::reference_geoid_height_m,
+                  &gfr::monthly_signal_geoid_height_m, &gfr::sigma0, &gfr::filter_order, &gfr::redundancy,
+                  &gfr::iteration_max_degree, &gfr::refinement_dx, &gfr::stochastic_frequency_hz, &gfr::model_asd,
+                  &gfr::residual_asd, &gfr::target_asd, &gfr::arc_parameters, &gfr::t_tt_s, &gfr::reduced_m_s2,
+                  &gfr::noise_m_s2, &gfr::centrifugal_m_s2, &gfr::residuals_m_s2, &gfr::normals_N, &gfr::normals_w,
+                  &gfr::normals_lPl},
+                 {&gfr::functional_model, &gfr::min_degree, &gfr::max_degree, &gfr::gm_m3_s2, &gfr::radius_m, &gfr::ranks,
+                  &gfr::refinement_steps, &gfr::stochastic_model, &gfr::arc_polynomial_degree, &gfr::signal_year,
+                  &gfr::reference_field, &gfr::reference_time, &gfr::orbit_file, &gfr::noise_file, &gfr::wall_time_s}});
     return k;
   }();
   return all;
+}
+
+const FileKind& kind(std::string_view name) {
+  for (const FileKind& k : kinds())
+    if (k.name == name) return k;
+  GRACELOOP_REQUIRE(false, "layout: no file kind " + std::string(name));
+  return kinds().front();
 }
 
 std::string json() {

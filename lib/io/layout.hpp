@@ -57,6 +57,8 @@ struct FileKind {
 
 /// All file kinds, in pipeline order.
 const std::vector<FileKind>& kinds();
+/// The kind called `name`; PreconditionError when there is none.
+const FileKind& kind(std::string_view name);
 
 /// The declarations as JSON: {"layout_version": N, "kinds": {NAME: {"datasets": {KEY:
 /// {path, units, shape, description, width}}, "attributes": {KEY: {object, name, units,
@@ -146,5 +148,67 @@ inline constexpr Attribute orbit_epoch_utc{"orbit_epoch_utc", "/", "orbit_epoch_
 inline constexpr Attribute f_floor_hz{"f_floor_hz", "/targets", "f_floor_hz", "Hz", "below this frequency the shaping filter is flat"};
 inline constexpr Attribute wall_time_s{"wall_time_s", "/", "wall_time_s", "s", "wall time of the stage"};
 }  // namespace noise
+
+/// The gravity field recovery file (`graceloop gfr`, gfr/recovery.cpp write_recovery, apps/cmd_gfr.cpp).
+/// P unknowns, maximum degree L, I iterations, F frequencies, N epochs.
+namespace gfr {
+inline constexpr Dataset parameter_names{"parameter_names", "/parameters/names", "", "P (strings)", "unknowns in the order of /solution/x and /normals"};
+inline constexpr Dataset parameter_degree{"parameter_degree", "/parameters/degree", "1", "P (integers)", "degree n of each unknown"};
+inline constexpr Dataset parameter_order{"parameter_order", "/parameters/order", "1", "P (integers)", "order m of each unknown"};
+inline constexpr Dataset parameter_is_sine{"parameter_is_sine", "/parameters/is_sine", "1", "P (integers)", "1 for S_nm, 0 for C_nm"};
+inline constexpr Dataset solution_x{"solution_x", "/solution/x", "1", "P", "estimated coefficients in /parameters order"};
+inline constexpr Dataset solution_C{"solution_C", "/solution/C", "1", "(L+1) x (L+1)", "estimated coefficients: C_nm at [n][m], fully normalised; zero where not estimated"};
+inline constexpr Dataset solution_S{"solution_S", "/solution/S", "1", "(L+1) x (L+1)", "estimated coefficients: S_nm at [n][m], fully normalised; zero where not estimated"};
+inline constexpr Dataset reference_C{"reference_C", "/reference/C", "1", "(L+1) x (L+1)", "reference field truncated to the recovery degree: C_nm at [n][m], fully normalised; zero where not estimated"};
+inline constexpr Dataset reference_S{"reference_S", "/reference/S", "1", "(L+1) x (L+1)", "reference field truncated to the recovery degree: S_nm at [n][m], fully normalised; zero where not estimated"};
+inline constexpr Dataset difference_C{"difference_C", "/difference/C", "1", "(L+1) x (L+1)", "estimated minus reference: C_nm at [n][m], fully normalised; zero where not estimated"};
+inline constexpr Dataset difference_S{"difference_S", "/difference/S", "1", "(L+1) x (L+1)", "estimated minus reference: S_nm at [n][m], fully normalised; zero where not estimated"};
+inline constexpr Dataset formal_x{"formal_x", "/solution/formal_x", "1", "P", "formal errors sigma0 sqrt(diag N^-1) in /parameters order (with formal errors)"};
+inline constexpr Dataset formal_C{"formal_C", "/solution/formal_C", "1", "(L+1) x (L+1)", "formal errors of C_nm at [n][m]"};
+inline constexpr Dataset formal_S{"formal_S", "/solution/formal_S", "1", "(L+1) x (L+1)", "formal errors of S_nm at [n][m]"};
+inline constexpr Dataset degree{"degree", "/degree_rms/degree", "1", "L+1", "index of the degree-RMS datasets"};
+inline constexpr Dataset geoid_height_m{"geoid_height_m", "/degree_rms/geoid_height_m", "m", "L+1", "degree RMS of estimated minus reference, times the reference radius (index = degree)"};
+inline constexpr Dataset formal_geoid_height_m{"formal_geoid_height_m", "/degree_rms/formal_geoid_height_m", "m", "L+1", "degree RMS of the formal errors, times the reference radius (index = degree)"};
+inline constexpr Dataset reference_geoid_height_m{"reference_geoid_height_m", "/degree_rms/reference_geoid_height_m", "m", "L+1", "degree RMS of the reference field (signal), times the reference radius"};
+inline constexpr Dataset monthly_signal_geoid_height_m{"monthly_signal_geoid_height_m", "/degree_rms/monthly_signal_geoid_height_m", "m", "L+1",
+    "time-variable signal reference: degree RMS of the reference model's monthly means minus their mean over the calendar year of the orbit's epoch, "
+    "RMS over the 12 months (trend and periodic terms only; a proxy of the seed paper's mean monthly HIS signal; zero above the model's "
+    "time-variable degree); only with a time-variable reference"};
+inline constexpr Dataset sigma0{"sigma0", "/sigma0", "m/s^2", "I", "a-posteriori sigma0 per iteration (iteration 0: P = I)"};
+inline constexpr Dataset filter_order{"filter_order", "/iterations/filter_order", "1", "I", "order of the decorrelation filter per iteration (0: P = I)"};
+inline constexpr Dataset redundancy{"redundancy", "/iterations/redundancy", "1", "I", "observations minus unknowns minus arc parameters (sigma0's degrees of freedom)"};
+inline constexpr Dataset iteration_max_degree{"iteration_max_degree", "/iterations/max_degree", "1", "I", "highest degree of each iteration's solution (model_degree before the last)"};
+inline constexpr Dataset refinement_dx{"refinement_dx", "/iterations/refinement_dx", "1", "I x refinement_steps", "|dx| of each refinement step [iteration][step] (corrected semi-normal equations); only with refinement_steps > 0"};
+inline constexpr Dataset stochastic_frequency_hz{"stochastic_frequency_hz", "/stochastic/frequency_hz", "Hz", "F", "frequency axis of the stochastic model's spectra"};
+inline constexpr Dataset model_asd{"model_asd", "/stochastic/model_asd", "m/s^2/sqrt(Hz)", "I x F", "noise ASD the weighting of each iteration assumes: sigma0 times the filter's AR model [iteration][f]"};
+inline constexpr Dataset residual_asd{"residual_asd", "/stochastic/residual_asd", "m/s^2/sqrt(Hz)", "I x F", "Welch ASD of each iteration's post-fit residuals, one Hann segment per arc, averaged in log bins [iteration][f]"};
+inline constexpr Dataset target_asd{"target_asd", "/stochastic/target_asd", "m/s^2/sqrt(Hz)", "F", "a-priori line-of-sight noise ASD: LRI plus both accelerometers, from the noise file's targets (with a noise file that has them)"};
+inline constexpr Dataset arc_parameters{"arc_parameters", "/arc_parameters/values", "m/s^2", "arcs x (arc_polynomial_degree + 1)", "per-arc Legendre polynomial coefficients in time (P_0 bias, P_1 drift over the arc) of the last iteration [arc][j]; only with arc parameters"};
+/// The observations' epochs: the orbit's time axis, under the orbit's name.
+inline constexpr Dataset t_tt_s{"t_tt_s", orbit::t_tt_s.path, orbit::t_tt_s.units, "N", "epochs of the observations (the orbit file's TT seconds since the epoch)"};
+inline constexpr Dataset reduced_m_s2{"reduced_m_s2", "/observations/reduced_m_s2", "m/s^2", "N", "reduced range-acceleration observations l"};
+inline constexpr Dataset noise_m_s2{"noise_m_s2", "/observations/noise_m_s2", "m/s^2", "N", "noise added to the observations"};
+inline constexpr Dataset centrifugal_m_s2{"centrifugal_m_s2", "/observations/centrifugal_m_s2", "m/s^2", "N", "centrifugal term rdot_AB . edot_AB (zero for gradient_only)"};
+inline constexpr Dataset residuals_m_s2{"residuals_m_s2", "/residuals/range_acceleration_m_s2", "m/s^2", "N", "post-fit residuals of the last iteration"};
+inline constexpr Dataset normals_N{"normals_N", "/normals/N", "(m/s^2)^-2", "P x P", "A^T P A of the last iteration; upper triangle valid, lower triangle zero (symmetric)"};
+inline constexpr Dataset normals_w{"normals_w", "/normals/w", "(m/s^2)^-1", "P", "A^T P l of the last iteration"};
+inline constexpr Dataset normals_lPl{"normals_lPl", "/normals/lPl", "1", "1", "l^T P l of the last iteration"};
+
+inline constexpr Attribute functional_model{"functional_model", "/", "functional_model", "", "functional model of the observations"};
+inline constexpr Attribute min_degree{"min_degree", "/", "min_degree", "1", "lowest estimated degree"};
+inline constexpr Attribute max_degree{"max_degree", "/", "max_degree", "1", "highest estimated degree L"};
+inline constexpr Attribute gm_m3_s2{"gm_m3_s2", "/", "gm_m3_s2", "m^3/s^2", "GM of the reference field"};
+inline constexpr Attribute radius_m{"radius_m", "/", "radius_m", "m", "reference radius of the field"};
+inline constexpr Attribute ranks{"ranks", "/", "ranks", "1", "MPI ranks of the recovery"};
+inline constexpr Attribute refinement_steps{"refinement_steps", "/", "refinement_steps", "1", "refinement steps per iteration"};
+inline constexpr Attribute stochastic_model{"stochastic_model", "/", "stochastic_model", "", "stochastic model of the weighting"};
+inline constexpr Attribute arc_polynomial_degree{"arc_polynomial_degree", "/", "arc_polynomial_degree", "1", "degree of the per-arc polynomials (-1: none)"};
+inline constexpr Attribute signal_year{"signal_year", "/degree_rms/monthly_signal_geoid_height_m", "year", "1", "calendar year of the time-variable signal proxy"};
+inline constexpr Attribute reference_field{"reference_field", "/", "reference_field", "", "the reference gravity field file"};
+inline constexpr Attribute reference_time{"reference_time", "/", "reference_time", "", "how the reference field follows time"};
+inline constexpr Attribute orbit_file{"orbit_file", "/", "orbit_file", "", "the orbit file"};
+inline constexpr Attribute noise_file{"noise_file", "/", "noise_file", "", "the noise file, or none (noise-free)"};
+inline constexpr Attribute wall_time_s{"wall_time_s", "/", "wall_time_s", "s", "wall time of the stage"};
+}  // namespace gfr
 
 }  // namespace graceloop::layout

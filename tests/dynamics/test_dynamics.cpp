@@ -149,8 +149,7 @@ TEST(Orbit, FileFollowsTheDeclaredLayout) {
   EXPECT_EQ(rd.attribute_number("/", layout::version_attribute), layout::version);
   const auto epochs = rd.dims(layout::path(layout::orbit::t_tt_s)).at(0);
   EXPECT_EQ(epochs, 0.1 * 86400 / 10 + 1);
-  const auto& kind = layout::kinds().front();
-  ASSERT_EQ(kind.name, "orbit");
+  const auto& kind = layout::kind("orbit");
   int checked = 0;
   for (const layout::Dataset* d : kind.datasets) {
     for (const char* sat : {"A", "B"}) {

@@ -9,6 +9,7 @@
 
 #include "closed_loop.hpp"
 #include "gfr/recovery.hpp"
+#include "io/layout.hpp"
 #include "parallel/gram.hpp"
 #include "parallel/scalapack.hpp"
 #include "reference_basis.hpp"
@@ -550,19 +551,32 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   }
   world.barrier();
   io::Reader in(path);
-  auto c = in.read("/solution/C");
+  namespace G = layout::gfr;
+  auto read = [&in](const layout::Dataset& d) { return in.read(layout::path(d)); };
+  auto c = read(G::solution_C);
   ASSERT_EQ(c.dims, (std::vector<hsize_t>{9, 9}));
   EXPECT_NEAR(c.values[2 * 9 + 0], lp.reference.c[tri(2, 0)], 1e-9 * 4.84e-4);
   EXPECT_EQ(c.values[0], 0.0);  // degree 0 not estimated
-  EXPECT_EQ(in.read("/degree_rms/geoid_height_m").values.size(), 9u);
-  EXPECT_EQ(in.read("/degree_rms/formal_geoid_height_m").units, "m");
-  EXPECT_EQ(in.read("/sigma0").values.size(), 1u);
-  auto dx = in.read("/iterations/refinement_dx");
+  EXPECT_EQ(read(G::geoid_height_m).values.size(), 9u);
+  EXPECT_EQ(read(G::formal_geoid_height_m).units, "m");
+  EXPECT_EQ(read(G::sigma0).values.size(), 1u);
+  auto dx = read(G::refinement_dx);
   ASSERT_EQ(dx.dims, (std::vector<hsize_t>{1, 2}));  // one iteration, two refinement steps (default)
   EXPECT_EQ(dx.values[1], r.iterations[0].refinement_dx[1]);
-  EXPECT_EQ(in.read_strings("/parameters/names")[1], "C_2_1");
-  EXPECT_EQ(in.attribute("/", "functional_model"), "with_centrifugal");
-  auto nfile = in.read("/normals/N");
+  EXPECT_EQ(in.read_strings(layout::path(G::parameter_names))[1], "C_2_1");
+  EXPECT_EQ(in.attribute(G::functional_model.object, G::functional_model.name), "with_centrifugal");
+  // One time axis, one name: the observations' epochs are the orbit's, under the orbit's name.
+  EXPECT_EQ(layout::path(G::t_tt_s), layout::path(layout::orbit::t_tt_s));
+  EXPECT_EQ(read(G::t_tt_s).values, lp.orbit.t_s);
+  // Every declared dataset the recovery writes in this configuration, with the declared units.
+  for (const layout::Dataset* d : layout::kind("gfr").datasets) {
+    if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters) continue;  // optional
+    ASSERT_TRUE(in.has(layout::path(*d))) << d->path;
+    if (d != &G::parameter_names && d != &G::parameter_degree && d != &G::parameter_order && d != &G::parameter_is_sine)
+      EXPECT_EQ(read(*d).units, d->units) << d->path;
+  }
+  EXPECT_EQ(in.attribute_number("/", layout::version_attribute), layout::version);
+  auto nfile = read(G::normals_N);
   Eigen::MatrixXd a = design_rows(lp.basis, lp.params, lp.orbit, 0, lp.orbit.size());
   Eigen::MatrixXd nref = a.transpose() * a;
   int np = lp.params.size();

@@ -42,6 +42,14 @@ def O(key, s=None):  # noqa: E743
 def NZ(key, s=None):
     return layout.path("noise", key, s)
 
+
+def G(key):
+    return layout.path("gfr", key)
+
+
+def G_ATTR(key):
+    return layout.attribute("gfr", key)[1]
+
 DAY = 86400.0
 SPAN_DAYS = 2
 SCENARIOS = {  # name: shape, c_D, area [m^2], decay rate of A [m/day], wall times or None
@@ -171,17 +179,17 @@ def write_gfr(path, factor, wall, k=None, year=None):
     rms = np.where(deg >= 2, 1e-3 * factor / np.maximum(deg, 1) ** 2, 0.0) if k is None else np.where(deg >= 2, k * deg, 0.0)
     with h5py.File(path, "w") as f:
         provenance(f, "gfr", wall)
-        f.attrs["min_degree"], f.attrs["max_degree"] = 2, lmax
-        f.attrs["functional_model"] = "with_centrifugal"
-        f["degree_rms/degree"] = deg
-        f["degree_rms/geoid_height_m"] = rms
-        f["degree_rms/formal_geoid_height_m"] = 2 * rms
-        f["degree_rms/reference_geoid_height_m"] = np.where(deg >= 2, 1.0 / np.maximum(deg, 1), 0.0)
-        f["sigma0"] = np.array([3e-11, 2.5e-11, 2.4e-11]) * factor
-        f.attrs["reference_field"] = "/somewhere/gravity/eigen-6s.gfc"
+        f.attrs[G_ATTR("min_degree")], f.attrs[G_ATTR("max_degree")] = 2, lmax
+        f.attrs[G_ATTR("functional_model")] = "with_centrifugal"
+        f[G("degree")] = deg
+        f[G("geoid_height_m")] = rms
+        f[G("formal_geoid_height_m")] = 2 * rms
+        f[G("reference_geoid_height_m")] = np.where(deg >= 2, 1.0 / np.maximum(deg, 1), 0.0)
+        f[G("sigma0")] = np.array([3e-11, 2.5e-11, 2.4e-11]) * factor
+        f.attrs[G_ATTR("reference_field")] = "/somewhere/gravity/eigen-6s.gfc"
         if k is not None:
-            f["degree_rms/monthly_signal_geoid_height_m"] = proxy_signal(deg)
-            f["degree_rms/monthly_signal_geoid_height_m"].attrs["year"] = float(year)
+            f[G("monthly_signal_geoid_height_m")] = proxy_signal(deg)
+            f[G("monthly_signal_geoid_height_m")].attrs[G_ATTR("signal_year")] = float(year)
 
 
 def write_scenario(run, i, name, shape, cd, area, rate, walls, noise=True, epoch=None, orbit_epoch=None, flux=None,
