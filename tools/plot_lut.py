@@ -13,6 +13,7 @@ Usage: /usr/bin/python3 tools/plot_lut.py -o DIR [--standard standard.h5] LUT.h5
 """
 import argparse
 import os
+import sys
 
 import h5py
 import matplotlib
@@ -22,6 +23,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import graceloop_layout as layout  # noqa: E402
 
 TITLES = {
     "standard": "standard (GRACE-FO body)",
@@ -34,18 +38,18 @@ TITLES = {
 
 def load(path):
     with h5py.File(path, "r") as f:
-        name = f.attrs["shape_name"]
+        name = f.attrs[layout.attribute("lut", "shape_name")[1]]
         name = name.decode() if isinstance(name, bytes) else str(name)
         return {
             "name": name,
-            "theta": np.degrees(f["theta_rad"][:]),
-            "phi": np.degrees(f["phi_rad"][:]),
-            "srp": f["srp/force_coefficient"][:],
-            "drag": f["drag/force_coefficient"][:],
-            "area": f["projected_area"][:],
-            "tri": f["shape/triangles"][:],
-            "tri_facet": f["shape/triangle_facet"][:],
-            "facet_names": [s.decode() if isinstance(s, bytes) else str(s) for s in f["shape/facet_names"][:]],
+            "theta": np.degrees(f[layout.path("lut", "theta_rad")][:]),
+            "phi": np.degrees(f[layout.path("lut", "phi_rad")][:]),
+            "srp": f[layout.path("lut", "srp_force")][:],
+            "drag": f[layout.path("lut", "drag_force")][:],
+            "area": f[layout.path("lut", "projected_area")][:],
+            "tri": f[layout.path("lut", "triangles")][:],
+            "tri_facet": f[layout.path("lut", "triangle_facet")][:],
+            "facet_names": [s.decode() if isinstance(s, bytes) else str(s) for s in f[layout.path("lut", "facet_names")][:]],
         }
 
 

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 
 namespace graceloop::geometry {
 
@@ -147,12 +148,17 @@ DirectionCoefficients ForceTable::node(int i, int j) const {
 }
 
 void ForceTable::write(const std::filesystem::path& path, const io::Provenance& provenance) const {
+  namespace L = layout::lut;
+  auto put = [](io::Writer& w, const layout::Dataset& d, const std::vector<double>& v, const std::vector<hsize_t>& dims) {
+    w.write(layout::path(d), v, dims, d.units, d.description);
+  };
+  auto attr = [](io::Writer& w, const layout::Attribute& a, const auto& value) { w.attribute(a.object, a.name, value); };
   io::Writer w(path, provenance);
   std::vector<double> theta(n_theta_), phi(n_phi_);
   for (int i = 0; i < n_theta_; ++i) theta[i] = i == n_theta_ - 1 ? std::numbers::pi : i * step_rad_;
   for (int j = 0; j < n_phi_; ++j) phi[j] = j * step_rad_;
-  w.write("theta_rad", theta, "rad", "polar angle of the direction from +Z (nadir) of the SRF");
-  w.write("phi_rad", phi, "rad", "azimuth of the direction from +X towards +Y of the SRF (periodic)");
+  put(w, L::theta_rad, theta, {theta.size()});
+  put(w, L::phi_rad, phi, {phi.size()});
   const hsize_t nt = static_cast<hsize_t>(n_theta_), np = static_cast<hsize_t>(n_phi_);
   const std::size_t nodes = static_cast<std::size_t>(n_theta_) * n_phi_;
   auto split = [&](const std::vector<double>& t, int first, int count) {
@@ -161,50 +167,46 @@ void ForceTable::write(const std::filesystem::path& path, const io::Provenance& 
       for (int k = 0; k < count; ++k) out[n * count + k] = t[n * kValues + first + k];
     return out;
   };
-  w.write("projected_area", split(drag_, 6, 1), {nt, np}, "m^2", "shadow-aware projected area seen from d");
-  w.write("drag/force_coefficient", split(drag_, 0, 3), {nt, np, 3}, "m^2",
-          "drag force per unit 1/2 rho v^2 c_D, SRF components, d = velocity direction");
-  w.write("drag/torque_coefficient", split(drag_, 3, 3), {nt, np, 3}, "m^3",
-          "drag torque about the centre of mass per unit 1/2 rho v^2 c_D, SRF components");
-  w.write("srp/force_coefficient", split(srp_, 0, 3), {nt, np, 3}, "m^2",
-          "SRP force per unit P, SRF components, d = direction to the Sun");
-  w.write("srp/torque_coefficient", split(srp_, 3, 3), {nt, np, 3}, "m^3",
-          "SRP torque about the centre of mass per unit P, SRF components");
-  w.write("shape/mass", std::vector<double>{mass_.mass_kg}, "kg", "satellite mass");
-  w.write("shape/center_of_mass", std::vector<double>(mass_.center_of_mass_srf_m.data(), mass_.center_of_mass_srf_m.data() + 3),
-          "m", "centre of mass in the SRF (torque reference point)");
+  put(w, L::projected_area, split(drag_, 6, 1), {nt, np});
+  put(w, L::drag_force, split(drag_, 0, 3), {nt, np, 3});
+  put(w, L::drag_torque, split(drag_, 3, 3), {nt, np, 3});
+  put(w, L::srp_force, split(srp_, 0, 3), {nt, np, 3});
+  put(w, L::srp_torque, split(srp_, 3, 3), {nt, np, 3});
+  put(w, L::mass, {mass_.mass_kg}, {1});
+  put(w, L::center_of_mass, std::vector<double>(mass_.center_of_mass_srf_m.data(), mass_.center_of_mass_srf_m.data() + 3), {3});
   Eigen::Matrix3d in = mass_.inertia_kg_m2;
-  w.write("shape/inertia", std::vector<double>(in.data(), in.data() + 9), {3, 3}, "kg m^2",
-          "inertia tensor about the centre of mass, SRF axes (symmetric)");
-  w.write("shape/drag_coefficient", std::vector<double>{c_d_}, "1", "c_D given with the shape (0: none)");
-  w.write("shape/triangles", triangles_m_, {triangle_facet_.size(), 3, 3}, "m",
-          "ray-tracing triangles: vertex, coordinate (SRF)");
-  w.write_int("shape/triangle_facet", triangle_facet_, {triangle_facet_.size()}, "1", "facet index of each triangle");
-  w.write_strings("shape/facet_names", facet_names_, "facet names in input order");
-  w.attribute("/", "format", kFormat);
-  w.attribute("/", "shape_name", shape_name_);
-  w.attribute("/", "direction_convention", kDirectionConvention);
-  w.attribute("/", "drag_convention", kDragConvention);
-  w.attribute("/", "srp_convention", kSrpConvention);
-  w.attribute("/", "grid",
+  put(w, L::inertia, std::vector<double>(in.data(), in.data() + 9), {3, 3});
+  put(w, L::drag_coefficient, {c_d_}, {1});
+  put(w, L::triangles, triangles_m_, {triangle_facet_.size(), 3, 3});
+  w.write_int(layout::path(L::triangle_facet), triangle_facet_, {triangle_facet_.size()}, L::triangle_facet.units,
+              L::triangle_facet.description);
+  w.write_strings(layout::path(L::facet_names), facet_names_, L::facet_names.description);
+  attr(w, L::format, std::string(kFormat));
+  attr(w, L::shape_name, shape_name_);
+  attr(w, L::direction_convention, std::string(kDirectionConvention));
+  attr(w, L::drag_convention, std::string(kDragConvention));
+  attr(w, L::srp_convention, std::string(kSrpConvention));
+  w.attribute(L::grid.object, L::grid.name,
               "theta_i = i h, i = 0..n_theta-1 (poles included); phi_j = j h, j = 0..n_phi-1 (periodic, 2 pi not "
               "stored); data arrays [theta, phi, component]");
-  w.attribute("/", "resolution_deg", options_.resolution_deg);
-  w.attribute("/", "sample_spacing_m", options_.sample_spacing_m);
-  w.attribute("/", "wall_time_s", build_s_);
+  attr(w, L::resolution_deg, options_.resolution_deg);
+  attr(w, L::sample_spacing_m, options_.sample_spacing_m);
+  attr(w, L::wall_time_s, build_s_);
   w.commit();
 }
 
 ForceTable ForceTable::load(const std::filesystem::path& path) {
+  namespace L = layout::lut;
   io::Reader r(path);
-  if (!r.has_attribute("/", "format") || r.attribute("/", "format") != kFormat)
+  if (!r.has_attribute(L::format.object, L::format.name) || r.attribute(L::format.object, L::format.name) != kFormat)
     throw InputError({path.string()}, std::string("not a graceloop force lookup table (root attribute format != '") +
                                           kFormat + "')");
   ForceTable t;
-  t.options_.resolution_deg = r.attribute_number("/", "resolution_deg");
-  t.options_.sample_spacing_m = r.attribute_number("/", "sample_spacing_m");
-  t.shape_name_ = r.attribute("/", "shape_name");
-  auto theta = r.read("theta_rad"), phi = r.read("phi_rad");
+  t.options_.resolution_deg = r.attribute_number(L::resolution_deg.object, L::resolution_deg.name);
+  t.options_.sample_spacing_m = r.attribute_number(L::sample_spacing_m.object, L::sample_spacing_m.name);
+  t.shape_name_ = r.attribute(L::shape_name.object, L::shape_name.name);
+  auto read = [&r](const layout::Dataset& d) { return r.read(layout::path(d)); };
+  auto theta = read(L::theta_rad), phi = read(L::phi_rad);
   t.n_theta_ = static_cast<int>(theta.values.size());
   t.n_phi_ = static_cast<int>(phi.values.size());
   if (t.n_theta_ < 3 || t.n_phi_ != 2 * (t.n_theta_ - 1))
@@ -214,7 +216,8 @@ ForceTable ForceTable::load(const std::filesystem::path& path) {
   const std::size_t nodes = static_cast<std::size_t>(t.n_theta_) * t.n_phi_;
   t.drag_.assign(nodes * kValues, 0.0);
   t.srp_.assign(nodes * kValues, 0.0);
-  auto merge = [&](std::vector<double>& dst, const std::string& name, int first, int count) {
+  auto merge = [&](std::vector<double>& dst, const layout::Dataset& d, int first, int count) {
+    const std::string name = layout::path(d);
     auto ds = r.read(name);
     if (ds.values.size() != nodes * count)
       throw InputError({path.string()}, name + " has " + std::to_string(ds.values.size()) + " values, expected " +
@@ -222,21 +225,21 @@ ForceTable ForceTable::load(const std::filesystem::path& path) {
     for (std::size_t n = 0; n < nodes; ++n)
       for (int k = 0; k < count; ++k) dst[n * kValues + first + k] = ds.values[n * count + k];
   };
-  merge(t.drag_, "drag/force_coefficient", 0, 3);
-  merge(t.drag_, "drag/torque_coefficient", 3, 3);
-  merge(t.drag_, "projected_area", 6, 1);
-  merge(t.srp_, "srp/force_coefficient", 0, 3);
-  merge(t.srp_, "srp/torque_coefficient", 3, 3);
-  merge(t.srp_, "projected_area", 6, 1);
-  t.mass_.mass_kg = r.read("shape/mass").values.at(0);
-  auto com = r.read("shape/center_of_mass").values;
+  merge(t.drag_, L::drag_force, 0, 3);
+  merge(t.drag_, L::drag_torque, 3, 3);
+  merge(t.drag_, L::projected_area, 6, 1);
+  merge(t.srp_, L::srp_force, 0, 3);
+  merge(t.srp_, L::srp_torque, 3, 3);
+  merge(t.srp_, L::projected_area, 6, 1);
+  t.mass_.mass_kg = read(L::mass).values.at(0);
+  auto com = read(L::center_of_mass).values;
   t.mass_.center_of_mass_srf_m = Eigen::Vector3d(com.at(0), com.at(1), com.at(2));
-  auto in = r.read("shape/inertia").values;
+  auto in = read(L::inertia).values;
   for (int k = 0; k < 9; ++k) t.mass_.inertia_kg_m2.data()[k] = in.at(k);
-  t.c_d_ = r.read("shape/drag_coefficient").values.at(0);
-  t.triangles_m_ = r.read("shape/triangles").values;
-  t.triangle_facet_ = r.read_int("shape/triangle_facet");
-  t.facet_names_ = r.read_strings("shape/facet_names");
+  t.c_d_ = read(L::drag_coefficient).values.at(0);
+  t.triangles_m_ = read(L::triangles).values;
+  t.triangle_facet_ = r.read_int(layout::path(L::triangle_facet));
+  t.facet_names_ = r.read_strings(layout::path(L::facet_names));
   return t;
 }
 

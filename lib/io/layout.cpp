@@ -59,6 +59,12 @@ const std::vector<const Dataset*>& row_columns() {
 const std::vector<FileKind>& kinds() {
   static const std::vector<FileKind> all = [] {
     std::vector<FileKind> k;
+    k.push_back({"lut", "graceloop lut", "drag and SRP force and torque coefficients of a shape over the directions of the SRF",
+                 {&lut::theta_rad, &lut::phi_rad, &lut::projected_area, &lut::drag_force, &lut::drag_torque, &lut::srp_force,
+                  &lut::srp_torque, &lut::mass, &lut::center_of_mass, &lut::inertia, &lut::drag_coefficient, &lut::triangles,
+                  &lut::triangle_facet, &lut::facet_names},
+                 {&lut::format, &lut::shape_name, &lut::direction_convention, &lut::drag_convention, &lut::srp_convention,
+                  &lut::grid, &lut::resolution_deg, &lut::sample_spacing_m, &lut::wall_time_s}});
     {
       FileKind f{"orbit", "graceloop orbit", "the two satellites' states, attitude, forces and per-revolution diagnostics at the output times",
                  {&orbit::t_tt_s, &orbit::mjd_tt, &orbit::mjd_utc}, {}};

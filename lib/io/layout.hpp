@@ -67,6 +67,34 @@ std::string json();
 /// The declarations of one kind (all when empty) as Markdown tables (docs/layout.md).
 std::string markdown(const std::string& kind = "");
 
+/// The force lookup table (`graceloop lut`, geometry/lut.cpp): n_theta x n_phi directions d.
+namespace lut {
+inline constexpr Dataset theta_rad{"theta_rad", "/theta_rad", "rad", "n_theta", "polar angle of the direction from +Z (nadir) of the SRF"};
+inline constexpr Dataset phi_rad{"phi_rad", "/phi_rad", "rad", "n_phi", "azimuth of the direction from +X towards +Y of the SRF (periodic)"};
+inline constexpr Dataset projected_area{"projected_area", "/projected_area", "m^2", "n_theta x n_phi", "shadow-aware projected area seen from d"};
+inline constexpr Dataset drag_force{"drag_force", "/drag/force_coefficient", "m^2", "n_theta x n_phi x 3", "drag force per unit 1/2 rho v^2 c_D, SRF components, d = velocity direction"};
+inline constexpr Dataset drag_torque{"drag_torque", "/drag/torque_coefficient", "m^3", "n_theta x n_phi x 3", "drag torque about the centre of mass per unit 1/2 rho v^2 c_D, SRF components"};
+inline constexpr Dataset srp_force{"srp_force", "/srp/force_coefficient", "m^2", "n_theta x n_phi x 3", "SRP force per unit P, SRF components, d = direction to the Sun"};
+inline constexpr Dataset srp_torque{"srp_torque", "/srp/torque_coefficient", "m^3", "n_theta x n_phi x 3", "SRP torque about the centre of mass per unit P, SRF components"};
+inline constexpr Dataset mass{"mass", "/shape/mass", "kg", "1", "satellite mass"};
+inline constexpr Dataset center_of_mass{"center_of_mass", "/shape/center_of_mass", "m", "3", "centre of mass in the SRF (torque reference point)"};
+inline constexpr Dataset inertia{"inertia", "/shape/inertia", "kg m^2", "3 x 3", "inertia tensor about the centre of mass, SRF axes (symmetric)"};
+inline constexpr Dataset drag_coefficient{"drag_coefficient", "/shape/drag_coefficient", "1", "1", "c_D given with the shape (0: none)"};
+inline constexpr Dataset triangles{"triangles", "/shape/triangles", "m", "triangles x 3 x 3", "ray-tracing triangles: vertex, coordinate (SRF)"};
+inline constexpr Dataset triangle_facet{"triangle_facet", "/shape/triangle_facet", "1", "triangles (integers)", "facet index of each triangle"};
+inline constexpr Dataset facet_names{"facet_names", "/shape/facet_names", "", "facets (strings)", "facet names in input order"};
+
+inline constexpr Attribute format{"format", "/", "format", "", "file format tag of the force lookup table"};
+inline constexpr Attribute shape_name{"shape_name", "/", "shape_name", "", "name of the shape"};
+inline constexpr Attribute direction_convention{"direction_convention", "/", "direction_convention", "", "how d is parametrised"};
+inline constexpr Attribute drag_convention{"drag_convention", "/", "drag_convention", "", "what the drag coefficients multiply"};
+inline constexpr Attribute srp_convention{"srp_convention", "/", "srp_convention", "", "what the SRP coefficients multiply"};
+inline constexpr Attribute grid{"grid", "/", "grid", "", "the direction grid and the array order"};
+inline constexpr Attribute resolution_deg{"resolution_deg", "/", "resolution_deg", "deg", "grid step h"};
+inline constexpr Attribute sample_spacing_m{"sample_spacing_m", "/", "sample_spacing_m", "m", "ray spacing of the ray tracing"};
+inline constexpr Attribute wall_time_s{"wall_time_s", "/", "wall_time_s", "s", "wall time of the table's build"};
+}  // namespace lut
+
 /// The orbit file (`graceloop orbit`, lib/dynamics/output.cpp).
 namespace orbit {
 inline constexpr Dataset t_tt_s{"t_tt_s", "/time/t_tt_s", "s", "N", "TT seconds since the epoch (the integrator's time variable)"};

@@ -106,14 +106,16 @@ def write_lut(path, shape, scale, wall):
     force = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), 1.0 + 0.5 * np.cos(th)], axis=-1) * scale
     with h5py.File(path, "w") as f:
         provenance(f, "lut", wall)
-        f.attrs["shape_name"] = shape
-        f["theta_rad"], f["phi_rad"] = theta, phi
-        f["srp/force_coefficient"] = force
-        f["drag/force_coefficient"] = force
-        f["projected_area"] = np.linalg.norm(force, axis=-1)
-        f["shape/triangles"] = np.array([[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]]], float)
-        f["shape/triangle_facet"] = np.array([0, 1])
-        f["shape/facet_names"] = np.array([b"nadir", b"front"])
+        def lut(key):
+            return layout.path("lut", key)
+        f.attrs[layout.attribute("lut", "shape_name")[1]] = shape
+        f[lut("theta_rad")], f[lut("phi_rad")] = theta, phi
+        f[lut("srp_force")] = force
+        f[lut("drag_force")] = force
+        f[lut("projected_area")] = np.linalg.norm(force, axis=-1)
+        f[lut("triangles")] = np.array([[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]]], float)
+        f[lut("triangle_facet")] = np.array([0, 1])
+        f[lut("facet_names")] = np.array([b"nadir", b"front"])
 
 
 def revolutions():
