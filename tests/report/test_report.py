@@ -29,6 +29,27 @@ import tempfile
 import h5py
 import numpy as np
 
+# The dataset names come from the declared layout next to the report (tools/layout.json, the
+# output of `graceloop layout --json`), so that a renamed dataset cannot pass this test silently.
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else __file__)))
+import graceloop_layout as layout  # noqa: E402
+
+
+def O(key, s=None):  # noqa: E743
+    return layout.path("orbit", key, s)
+
+
+def NZ(key, s=None):
+    return layout.path("noise", key, s)
+
+
+def G(key):
+    return layout.path("gfr", key)
+
+
+def G_ATTR(key):
+    return layout.attribute("gfr", key)[1]
+
 DAY = 86400.0
 SPAN_DAYS = 2
 SCENARIOS = {  # name: shape, c_D, area [m^2], decay rate of A [m/day], wall times or None
@@ -85,14 +106,16 @@ def write_lut(path, shape, scale, wall):
     force = np.stack([np.sin(th) * np.cos(ph), np.sin(th) * np.sin(ph), 1.0 + 0.5 * np.cos(th)], axis=-1) * scale
     with h5py.File(path, "w") as f:
         provenance(f, "lut", wall)
-        f.attrs["shape_name"] = shape
-        f["theta_rad"], f["phi_rad"] = theta, phi
-        f["srp/force_coefficient"] = force
-        f["drag/force_coefficient"] = force
-        f["projected_area"] = np.linalg.norm(force, axis=-1)
-        f["shape/triangles"] = np.array([[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]]], float)
-        f["shape/triangle_facet"] = np.array([0, 1])
-        f["shape/facet_names"] = np.array([b"nadir", b"front"])
+        def lut(key):
+            return layout.path("lut", key)
+        f.attrs[layout.attribute("lut", "shape_name")[1]] = shape
+        f[lut("theta_rad")], f[lut("phi_rad")] = theta, phi
+        f[lut("srp_force")] = force
+        f[lut("drag_force")] = force
+        f[lut("projected_area")] = np.linalg.norm(force, axis=-1)
+        f[lut("triangles")] = np.array([[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]]], float)
+        f[lut("triangle_facet")] = np.array([0, 1])
+        f[lut("facet_names")] = np.array([b"nadir", b"front"])
 
 
 def revolutions():
@@ -106,28 +129,28 @@ def write_orbit(path, cd, area, rate, wall, epoch=None):
     wiggle = 300.0 * np.sin(2 * np.pi * t_max / (0.7 * DAY))  # common to all scenarios (satellite B)
     with h5py.File(path, "w") as f:
         provenance(f, "orbit", wall)
-        f["time/t_tt_s"] = t
+        f[O("t_tt_s")] = t
         if epoch is not None:
-            f["time"].attrs["epoch_utc"] = epoch
+            obj, name = layout.attribute("orbit", "epoch_utc")
+            f[obj].attrs[name] = epoch
         for s in ("A", "B"):
-            f[f"satellites/{s}/cross_section_area_m2"] = area + 0.05 * np.sin(2 * np.pi * t / 5400.0)
-            f[f"satellites/{s}/c_d"] = np.array([cd])
-            d = f"diagnostics/{s}"
-            f[d + "/revolution_start_t_s"] = start
-            f[d + "/revolution_end_t_s"] = start + 5400.0
-            f[d + "/max_height_t_s"] = t_max
+            f[O("cross_section_area_m2", s)] = area + 0.05 * np.sin(2 * np.pi * t / 5400.0)
+            f[O("c_d", s)] = np.array([cd])
+            f[O("revolution_start_t_s", s)] = start
+            f[O("revolution_end_t_s", s)] = start + 5400.0
+            f[O("max_height_t_s", s)] = t_max
             h = 500e3 - rate * t_max / DAY + (wiggle if s == "B" else 0.0)
             # The per-revolution maximum of a modified shape jumps by 40 m (two nearly equal maxima
             # in a revolution): the decay is measured on the mean height, which must not see it.
-            f[d + "/max_height_m"] = h + (40.0 * (t_max > DAY) if rate != 100.0 else 0.0)
+            f[O("max_height_m", s)] = h + (40.0 * (t_max > DAY) if rate != 100.0 else 0.0)
             # Height along the orbit: the linear decay, B's common wiggle, and a 5 km oscillation
             # once per revolution that averages to zero over each revolution (60 s samples).
             wig_t = 300.0 * np.sin(2 * np.pi * t / (0.7 * DAY)) if s == "B" else 0.0
-            f[f"satellites/{s}/height_m"] = 500e3 - rate * t / DAY + wig_t + 5e3 * np.sin(2 * np.pi * t / 5400.0)
-            f[d + "/mean_cross_section_area_m2"] = np.array([area])
-        f["diagnostics/distance_revolution_start_t_s"] = start
-        f["diagnostics/distance_min_m"] = 220e3 + start / DAY * 100.0
-        f["diagnostics/distance_max_m"] = 240e3 + start / DAY * 100.0
+            f[O("height_m", s)] = 500e3 - rate * t / DAY + wig_t + 5e3 * np.sin(2 * np.pi * t / 5400.0)
+            f[O("mean_cross_section_area_m2", s)] = np.array([area])
+        f[O("distance_revolution_start_t_s")] = start
+        f[O("distance_min_m")] = 220e3 + start / DAY * 100.0
+        f[O("distance_max_m")] = 240e3 + start / DAY * 100.0
 
 
 def write_noise(path, level, wall):
@@ -136,14 +159,15 @@ def write_noise(path, level, wall):
     freq = np.logspace(-5, -1, 50)
     with h5py.File(path, "w") as f:
         provenance(f, "noise", wall)
-        f.attrs["sampling_s"] = dt
-        f["targets/frequency_hz"] = freq
-        lri = f.create_dataset("lri/range_acceleration_m_s2", data=1e-12 * rng.standard_normal(n))
-        lri.attrs["sampling_s"] = dt
-        f["targets/lri/range_acceleration_m_s2"] = np.full(50, 1e-12 * np.sqrt(2 * dt))
+        sampling = layout.attribute("noise", "sampling_s")[1]
+        f.attrs[sampling] = dt
+        f[NZ("target_frequency_hz")] = freq
+        lri = f.create_dataset(NZ("lri"), data=1e-12 * rng.standard_normal(n))
+        lri.attrs[sampling] = dt
+        f[NZ("target_lri")] = np.full(50, 1e-12 * np.sqrt(2 * dt))
         for s in ("A", "B"):
-            f[f"satellites/{s}/accelerometer/a_srf_m_s2"] = level * rng.standard_normal((n, 3))
-            f[f"targets/satellites/{s}/accelerometer/a_srf_m_s2"] = np.full(50, level * np.sqrt(2 * dt))
+            f[NZ("accelerometer", s)] = level * rng.standard_normal((n, 3))
+            f[NZ("target_accelerometer", s)] = np.full(50, level * np.sqrt(2 * dt))
 
 
 def proxy_signal(deg):
@@ -157,17 +181,17 @@ def write_gfr(path, factor, wall, k=None, year=None):
     rms = np.where(deg >= 2, 1e-3 * factor / np.maximum(deg, 1) ** 2, 0.0) if k is None else np.where(deg >= 2, k * deg, 0.0)
     with h5py.File(path, "w") as f:
         provenance(f, "gfr", wall)
-        f.attrs["min_degree"], f.attrs["max_degree"] = 2, lmax
-        f.attrs["functional_model"] = "with_centrifugal"
-        f["degree_rms/degree"] = deg
-        f["degree_rms/geoid_height_m"] = rms
-        f["degree_rms/formal_geoid_height_m"] = 2 * rms
-        f["degree_rms/reference_geoid_height_m"] = np.where(deg >= 2, 1.0 / np.maximum(deg, 1), 0.0)
-        f["sigma0"] = np.array([3e-11, 2.5e-11, 2.4e-11]) * factor
-        f.attrs["reference_field"] = "/somewhere/gravity/eigen-6s.gfc"
+        f.attrs[G_ATTR("min_degree")], f.attrs[G_ATTR("max_degree")] = 2, lmax
+        f.attrs[G_ATTR("functional_model")] = "with_centrifugal"
+        f[G("degree")] = deg
+        f[G("geoid_height_m")] = rms
+        f[G("formal_geoid_height_m")] = 2 * rms
+        f[G("reference_geoid_height_m")] = np.where(deg >= 2, 1.0 / np.maximum(deg, 1), 0.0)
+        f[G("sigma0")] = np.array([3e-11, 2.5e-11, 2.4e-11]) * factor
+        f.attrs[G_ATTR("reference_field")] = "/somewhere/gravity/eigen-6s.gfc"
         if k is not None:
-            f["degree_rms/monthly_signal_geoid_height_m"] = proxy_signal(deg)
-            f["degree_rms/monthly_signal_geoid_height_m"].attrs["year"] = float(year)
+            f[G("monthly_signal_geoid_height_m")] = proxy_signal(deg)
+            f[G("monthly_signal_geoid_height_m")].attrs[G_ATTR("signal_year")] = float(year)
 
 
 def write_scenario(run, i, name, shape, cd, area, rate, walls, noise=True, epoch=None, orbit_epoch=None, flux=None,
