@@ -22,13 +22,8 @@ graceloop_mpi_test(gfr.bench_assembly_1rank RANKS 1 COMMAND $<TARGET_FILE:bench_
 graceloop_mpi_test(gfr.bench_assembly_2ranks RANKS 2 COMMAND $<TARGET_FILE:bench_gfr> LABELS bench)
 
 # The command end to end on 2 ranks (needs gravity/eigen-6s.gfc in the data directory).
-if(DEFINED ENV{GRACELOOP_DATA})
-  set(gfr_data $ENV{GRACELOOP_DATA})
-else()
-  get_filename_component(gfr_data ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
-endif()
 add_test(NAME gfr.command_2ranks
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmd_gfr_test.sh $<TARGET_FILE:graceloop> $<TARGET_FILE:bench_gfr> ${gfr_data}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmd_gfr_test.sh $<TARGET_FILE:graceloop> $<TARGET_FILE:bench_gfr> ${graceloop_test_data}
           ${CMAKE_CURRENT_BINARY_DIR}/cmd_gfr ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
 set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300 SKIP_RETURN_CODE 77
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
@@ -36,7 +31,7 @@ set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300
 # Issue 12's Monte Carlo acceptance: 8 realisations of the quick campaign's standard scenario
 # with the welch, budget and paper models on 2 ranks (~5-8 min on 2 cores; label montecarlo).
 add_test(NAME gfr.montecarlo_formal_equals_true
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_test.sh $<TARGET_FILE:graceloop> ${PROJECT_SOURCE_DIR} ${gfr_data}
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_test.sh $<TARGET_FILE:graceloop> ${PROJECT_SOURCE_DIR} ${graceloop_test_data}
           ${CMAKE_CURRENT_BINARY_DIR}/montecarlo ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
 set_tests_properties(gfr.montecarlo_formal_equals_true PROPERTIES LABELS "montecarlo" TIMEOUT 1500 SKIP_RETURN_CODE 77
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
