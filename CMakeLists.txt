@@ -9,14 +9,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-option(GRACELOOP_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+# Portable by default: the same binary runs on a cluster's login and compute nodes and gives the
+# same numbers on each. Native code (-march=native, e.g. AVX-512 kernels) only on request
+# (preset `native`); docs/performance.md says which build each figure comes from.
+option(GRACELOOP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 option(GRACELOOP_TESTS "Build the tests" ON)
 option(GRACELOOP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; preset fuzz, tools/run-fuzzers)" OFF)
 option(GRACELOOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (preset asan)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_compile_options(-Wno-restrict)
+  # -Wpsabi: the inline 4-double vector helpers of gravity/solid.hpp pass vectors by value,
+  # whose calling convention differs with and without AVX; they never cross a library
+  # boundary, so the note is moot.
+  add_compile_options(-Wno-restrict -Wno-psabi)
 endif()
 # The C API of MPI only (OpenMPI would otherwise pull in its removed C++ bindings).
 add_compile_definitions(OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)

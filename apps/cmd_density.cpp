@@ -10,8 +10,6 @@
 //   graceloop density --date ISO --lat-deg B --lon-deg L --alt-km H     indices from the
 //                     space-weather file (data directory), local solar time from UT and L
 //   graceloop density --model harris-priester --alt-km H [--date ISO --lat-deg --lon-deg]
-#include <erfa.h>
-#include <erfam.h>
 
 #include <cmath>
 #include <cstdio>
@@ -31,6 +29,8 @@
 #include "core/datadir.hpp"
 #include "core/error.hpp"
 #include "ephemeris/sun_moon.hpp"
+#include "frames/earth_rotation.hpp"
+#include "frames/geodetic.hpp"
 #include "time/time.hpp"
 
 namespace {
@@ -291,8 +291,7 @@ int run_harris_priester(const Options& o) {
       if (!o.given("--lon-deg")) throw bad("--lon-deg", "missing (with --date)");
       const double mjd = mjd_from_iso(o.date);
       const time::TimeTT tt = time::to_tt(utc_of(mjd));
-      const double gmst = eraGmst06(2400000.5, mjd, tt.jd1(), tt.jd2());  // UT1 ~ UTC (< 0.9 s)
-      ra_deg = o.lon_deg + gmst / kDeg;
+      ra_deg = o.lon_deg + frames::gmst_rad(mjd, tt) / kDeg;  // UT1 ~ UTC (< 0.9 s)
       sun = ephemeris::sun(tt).r_gcrf_m.normalized();  // geocentric, ICRS axes
       out["input"]["date"] = o.date, out["input"]["lon_deg"] = o.lon_deg;
     } else if (!o.given("--ra-deg")) {
@@ -301,11 +300,10 @@ int run_harris_priester(const Options& o) {
     if (sun_given)
       sun = {std::cos(o.sun_dec_deg * kDeg) * std::cos(o.sun_ra_deg * kDeg),
              std::cos(o.sun_dec_deg * kDeg) * std::sin(o.sun_ra_deg * kDeg), std::sin(o.sun_dec_deg * kDeg)};
-    // position on the WGS84 ellipsoid in a frame turned so that its x axis points to RA 0
-    double xyz[3];
-    if (eraGd2gc(ERFA_WGS84, ra_deg * kDeg, o.lat_deg * kDeg, o.alt_km * 1e3, xyz) != 0)
-      throw bad("--lat-deg", "bad geodetic position");
-    const auto d = hp.density(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), sun, o.alt_km);
+    // the point on the ellipsoid (frames/geodetic.hpp) in a frame turned so that its x axis
+    // points to RA 0
+    const Eigen::Vector3d xyz = frames::from_geodetic({o.lat_deg * kDeg, ra_deg * kDeg, o.alt_km * 1e3});
+    const auto d = hp.density(xyz, sun, o.alt_km);
     out["rho"] = d.rho_kg_m3;
     out["cos_psi"] = d.cos_psi;
     out["sun_ra_deg"] = std::fmod(std::atan2(sun.y(), sun.x()) / kDeg + 360.0, 360.0);

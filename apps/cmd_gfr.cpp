@@ -135,7 +135,8 @@ config::Node gfr_section(const campaign::StageContext& c) {
 }
 
 campaign::StageOutcome gfr_stage(const campaign::StageContext& c) {
-  const fs::path out = c.directory / "gfr.h5", orbit = c.directory / "orbit.h5", noise = c.directory / "noise.h5";
+  const fs::path out = c.directory / layout::run::gfr.path, orbit = c.directory / layout::run::orbit.path,
+                 noise = c.directory / layout::run::noise.path;
   if (!fs::exists(orbit))
     throw InputError({orbit.string()}, "the gfr stage needs the orbit stage's output (run the orbit stage first)");
   const bool with_noise = fs::exists(noise);

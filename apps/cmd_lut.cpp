@@ -24,6 +24,7 @@
 #include "graceloop_version.hpp"
 #include "io/hdf5.hpp"
 #include "io/provenance.hpp"
+#include "campaign/lut_tables.hpp"
 #include "stages.hpp"
 
 namespace {
@@ -39,7 +40,7 @@ struct BuildArgs {
 };
 
 /// Builds one job's table and writes it to `out` (temporary name until complete).
-void build_table(const app::LutJob& job, const fs::path& out) {
+void build_table(const campaign::LutJob& job, const fs::path& out) {
   auto node = config::Node::load_file(job.shape_file.string());
   geometry::Shape shape = geometry::read_shape(node, job.shape_file.parent_path());
   geometry::RayTracedForces model(std::move(shape), job.options.sample_spacing_m);
@@ -54,11 +55,11 @@ void build_table(const app::LutJob& job, const fs::path& out) {
 }
 
 /// The job of `lut build`: the options from the command line.
-app::LutJob command_job(const std::string& shape_file, const BuildArgs& a) {
+campaign::LutJob command_job(const std::string& shape_file, const BuildArgs& a) {
   YAML::Node lut_cfg;
   lut_cfg["resolution_deg"] = a.resolution_deg;
   lut_cfg["sample_spacing_m"] = a.spacing_m;
-  return app::lut_job(shape_file, config::Node::from_string(YAML::Dump(lut_cfg), "command line"));
+  return campaign::lut_job(shape_file, config::Node::from_string(YAML::Dump(lut_cfg), "command line"));
 }
 
 int run_build(const BuildArgs& a, const parallel::Comm& world) {
@@ -197,15 +198,15 @@ std::optional<fs::path> complete_twin(const fs::path& run, const fs::path& name,
 campaign::StageOutcome lut_stage(const campaign::StageContext& c) {
   campaign::StageOutcome outcome;
   outcome.skipped = true;
-  std::vector<fs::path> done;
-  for (const auto& [sat, shape_file] : app::satellite_shapes(c.config)) {
-    if (std::find(done.begin(), done.end(), shape_file) != done.end()) continue;
-    done.push_back(shape_file);
-    app::LutJob job = app::lut_job(shape_file, c.config.child_or_empty("lut", "lookup-table settings"));
-    fs::path out = app::lut_output(c.directory, job);
-    outcome.output = out;
+  std::vector<campaign::LutTable> tables;  // the statement for the orbit stage
+  for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config)) {
+    const campaign::LutJob job = campaign::lut_job(shape_file, c.config.child_or_empty("lut", "lookup-table settings"));
+    const fs::path out = campaign::lut_output(c.directory, job);
     const std::string hash = sha256_hex(job.resolved);
-    if (io::is_complete_output(out, hash)) continue;
+    const bool built_already = std::any_of(tables.begin(), tables.end(), [&](const auto& t) { return t.table == out; });
+    tables.push_back({sat, shape_file, out, hash});
+    outcome.output = out;
+    if (built_already || io::is_complete_output(out, hash)) continue;
     outcome.skipped = false;
     fs::create_directories(out.parent_path());
     if (auto twin = complete_twin(c.directory.parent_path(), out.filename(), hash)) {
@@ -217,54 +218,15 @@ campaign::StageOutcome lut_stage(const campaign::StageContext& c) {
     }
     build_table(job, out);
   }
+  if (!tables.empty()) campaign::write_lut_statement(c.directory, tables);
   return outcome;
 }
-
-const int schemas = (config::register_schema({"scenario.lut", "The lut section of a scenario: the force table the lut stage builds for each satellite's shape",
-                                              [](const config::Node& n) { geometry::read_lut_options(n); }}),
-                     config::register_schema({"shape", "A satellite shape (configs/shapes/*.yaml): mesh parts, surface properties, mass",
-                                              [](const config::Node& n) { geometry::read_shape(n, "."); }}),
-                     0);
 
 app::StageRegistration stage(
     "lut", [](const campaign::StageContext& c) { return app::on_first_rank(c, [&] { return lut_stage(c); }); },
     [](const campaign::StageContext& c) {
-      for (const auto& [sat, shape_file] : app::satellite_shapes(c.config))
-        app::lut_job(shape_file, c.config.child_or_empty("lut", "lookup-table settings"));
+      for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config))
+        campaign::lut_job(shape_file, c.config.child_or_empty("lut", "lookup-table settings"));
     });
 
 }  // namespace
-
-namespace graceloop::app {
-
-LutJob lut_job(const std::filesystem::path& shape_file, const config::Node& lut_section) {
-  LutJob job{shape_file, geometry::read_lut_options(lut_section), ""};
-  lut_section.finish();
-  auto node = config::Node::load_file(shape_file.string());
-  geometry::read_shape(node, shape_file.parent_path());  // checks it, fills the resolved keys
-  YAML::Node resolved;
-  resolved["lut"] = YAML::Load(lut_section.resolved_yaml());
-  resolved["shape"] = YAML::Load(node.resolved_yaml());
-  job.resolved = YAML::Dump(resolved);
-  return job;
-}
-
-std::filesystem::path lut_output(const std::filesystem::path& scenario_dir, const LutJob& job) {
-  return scenario_dir / "lut" / (job.shape_file.stem().string() + "-" + sha256_hex(job.resolved).substr(0, 12) + ".h5");
-}
-
-std::vector<std::pair<std::string, std::filesystem::path>> satellite_shapes(const config::Node& scenario) {
-  std::vector<std::pair<std::string, std::filesystem::path>> out;
-  const YAML::Node sats = scenario.yaml()["satellites"];
-  if (!sats || !sats.IsMap()) return out;
-  for (const auto& kv : sats) {
-    const YAML::Node shape = kv.second["shape"];
-    if (!shape || !shape.IsScalar() || shape.as<std::string>().empty()) continue;
-    fs::path p(shape.as<std::string>());
-    if (!p.is_absolute()) p = fs::path(scenario.file()).parent_path() / p;
-    out.emplace_back(kv.first.as<std::string>(), p);
-  }
-  return out;
-}
-
-}  // namespace graceloop::app

@@ -20,6 +20,7 @@
 #include "io/layout.hpp"
 #include "sensors/lri.hpp"
 #include "sensors/noise.hpp"
+#include "sensors/noise_file.hpp"
 #include "sensors/settings.hpp"
 #include "sensors/sgrs.hpp"
 
@@ -140,126 +141,6 @@ struct SeriesOptions {
   std::string settings, output = "noise.h5";
 };
 
-/// A series: its dataset, its ASD, and the random streams of its columns.
-struct SeriesPlan {
-  std::string dataset, units, description;
-  std::string target;  // its target ASD's dataset
-  std::function<double(double)> asd;  // target one-sided ASD [units/sqrt(Hz)]
-  std::shared_ptr<const ShapingFilter> filter;
-  std::vector<StreamKey> keys;  // one per column
-};
-
-/// Writes the plan's dataset: blocks are shared out contiguously among the ranks; every rank
-/// makes the same number of (collective) slab writes.
-void write_series(io::Writer& w, const SeriesPlan& p, long n, const parallel::Comm& world) {
-  const long cols = static_cast<long>(p.keys.size());
-  std::vector<hsize_t> dims = {static_cast<hsize_t>(n)};
-  if (cols > 1) dims.push_back(static_cast<hsize_t>(cols));
-  w.create(p.dataset, dims, p.units, p.description);
-  w.attribute(p.dataset, layout::noise::sampling_s.name, p.filter->sampling_s);
-  const long B = p.filter->taps;
-  const long blocks = (n + B - 1) / B;
-  const long per = (blocks + world.size() - 1) / world.size();
-  std::vector<std::unique_ptr<NoiseGenerator>> gens;
-  for (const StreamKey& k : p.keys) gens.push_back(std::make_unique<NoiseGenerator>(p.filter, k));
-  for (long i = 0; i < per; ++i) {
-    const long k = world.rank() * per + i;
-    const long first = k * B;
-    const long count = k < blocks ? std::min(B, n - first) : 0;
-    std::vector<double> rows(static_cast<std::size_t>(std::max(0L, count) * cols));
-    for (long c = 0; c < cols && count > 0; ++c) {
-      const std::vector<double> y = gens[c]->block(k);
-      for (long j = 0; j < count; ++j) rows[j * cols + c] = y[j];
-    }
-    std::vector<hsize_t> offset = {static_cast<hsize_t>(count > 0 ? first : 0)};
-    std::vector<hsize_t> cnt = {static_cast<hsize_t>(std::max(0L, count))};
-    if (cols > 1) {
-      offset.push_back(0);
-      cnt.push_back(static_cast<hsize_t>(cols));
-    }
-    w.write_slab(p.dataset, offset, cnt, rows.data());
-  }
-}
-
-/// A noise file to write: the settings, the instruments and the resolved text that identifies it.
-struct NoiseJob {
-  NoiseSettings settings;
-  SgrsBudget sgrs;
-  LriModel lri;
-  std::string resolved;  ///< settings + instruments (+ input identities); its hash identifies the file
-};
-
-NoiseJob noise_job(const config::Node& node, const std::string& identity_suffix) {
-  NoiseJob job{read_noise_settings(node), {}, {}, ""};
-  node.finish();
-  const config::Node acc_node = config::Node::load_file(job.settings.accelerometer.string());
-  job.sgrs = read_sgrs(acc_node);
-  acc_node.finish();
-  const config::Node lri_node = config::Node::load_file(job.settings.lri.string());
-  job.lri = read_lri(lri_node);
-  lri_node.finish();
-  job.resolved = node.resolved_yaml() + "\n---\n" + acc_node.resolved_yaml() + "\n---\n" + lri_node.resolved_yaml() +
-                 identity_suffix;
-  return job;
-}
-
-/// Writes the job's series to `output` on all ranks of `world` (each rank its blocks).
-void write_noise(const NoiseJob& job, const std::filesystem::path& output, const parallel::Comm& world) {
-  const NoiseSettings& s = job.settings;
-  const double separation = s.separation_m > 0 ? s.separation_m : job.lri.separation_m;
-  const long n = s.samples();
-  namespace N = layout::noise;
-  std::vector<SeriesPlan> plans;
-  for (const std::string& sat : s.satellites) {
-    const OrbitConditions oc = s.orbit ? read_orbit_file(*s.orbit, sat, job.sgrs.orbit.c_d) : job.sgrs.orbit;
-    auto asd = [&sgrs = job.sgrs, oc](double f) { return total_asd(sgrs, oc, f); };
-    SeriesPlan p{layout::at(N::accelerometer, sat), N::accelerometer.units, N::accelerometer.description,
-                 layout::at(N::target_accelerometer, sat), asd,
-                 std::make_shared<const ShapingFilter>(design_filter(asd, s.sampling_s, s.f_floor_hz)), {}};
-    for (const char* axis : {"x", "y", "z"}) p.keys.push_back({s.seed, s.scenario, sat, "sgrs", axis});
-    plans.push_back(std::move(p));
-    if (world.rank() == 0)
-      spdlog::info("noise {} {}: A_SC {:.3f} m^2, c_D {:.2f}, rho {:.3e} kg/m^3, SGRS ASD at 1 mHz {:.3e} m/s^2/sqrt(Hz)",
-                   s.scenario, sat, oc.area_m2, oc.c_d, oc.density_kg_m3, total_asd(job.sgrs, oc, 1e-3));
-  }
-  auto lri_asd = [&lri = job.lri, separation](double f) { return lri_acceleration_asd(lri, separation, f); };
-  plans.push_back({layout::path(N::lri), N::lri.units, N::lri.description, layout::path(N::target_lri), lri_asd,
-                   std::make_shared<const ShapingFilter>(design_filter(lri_asd, s.sampling_s, s.f_floor_hz)),
-                   {StreamKey{s.seed, s.scenario, "pair", "lri", "range"}}});
-
-  const auto t0 = std::chrono::steady_clock::now();
-  parallel::collective(world, [&] {
-    const double columns = 3.0 * static_cast<double>(s.satellites.size()) + 1.0;
-    io::require_free_space(output, static_cast<double>(n) * columns * 8.0,
-                           "the noise series (" + std::to_string(n) + " samples x " + std::to_string(int(columns)) + " columns)");
-  });
-  io::Writer w(output, io::make_provenance("noise-series", job.resolved), world);
-  const std::vector<double> f_axis = log_axis(1e-5, 0.5 / s.sampling_s, 300);
-  w.write(layout::path(N::target_frequency_hz), f_axis, N::target_frequency_hz.units, N::target_frequency_hz.description);
-  w.attribute(N::f_floor_hz.object, N::f_floor_hz.name, s.f_floor_hz);
-  for (const SeriesPlan& p : plans) {
-    write_series(w, p, n, world);
-    std::vector<double> target(f_axis.size());
-    for (std::size_t i = 0; i < f_axis.size(); ++i) target[i] = p.asd(f_axis[i]);
-    w.write(p.target, target, p.units + "/sqrt(Hz)", "target one-sided ASD of " + p.dataset);
-    spdlog::debug("wrote {}", p.dataset);
-  }
-  w.attribute(N::sampling_s.object, N::sampling_s.name, s.sampling_s);
-  w.attribute(N::samples.object, N::samples.name, static_cast<double>(n));
-  w.attribute(N::scenario.object, N::scenario.name, s.scenario);
-  if (s.orbit) {  // the orbit the series belongs to: gfr refuses it with another orbit
-    const io::Reader orbit(*s.orbit);
-    if (orbit.has_attribute("/", "config_sha256")) w.attribute(N::orbit_config_sha256.object, N::orbit_config_sha256.name, orbit.attribute("/", "config_sha256"));
-    const layout::Attribute& epoch = layout::orbit::epoch_utc;
-    if (orbit.has_attribute(epoch.object, epoch.name)) w.attribute(N::orbit_epoch_utc.object, N::orbit_epoch_utc.name, orbit.attribute(epoch.object, epoch.name));
-  }
-  w.attribute(N::wall_time_s.object, N::wall_time_s.name, app::seconds_since(t0));
-  w.commit();
-  if (world.rank() == 0)
-    spdlog::info("noise: wrote {}: {} samples at {} s for {} satellites + LRI ({} ranks)", output.string(), n,
-                 s.sampling_s, s.satellites.size(), world.size());
-}
-
 int run_series(const SeriesOptions& o, const parallel::Comm& world) {
   io::check_output_file(o.output, "-o");
   write_noise(noise_job(config::Node::load_file(o.settings), ""), o.output, world);
@@ -301,7 +182,7 @@ config::Node noise_section(const campaign::StageContext& c, const std::filesyste
 }
 
 campaign::StageOutcome noise_stage(const campaign::StageContext& c) {
-  const std::filesystem::path out = c.directory / "noise.h5", orbit = c.directory / "orbit.h5";
+  const std::filesystem::path out = c.directory / layout::run::noise.path, orbit = c.directory / layout::run::orbit.path;
   const bool with_orbit = std::filesystem::exists(orbit);
   const NoiseJob job = noise_job(noise_section(c, orbit), with_orbit ? app::input_identity({orbit}) : "");
   if (io::is_complete_output(out, sha256_hex(job.resolved))) return {out, true};
@@ -319,7 +200,7 @@ const int schemas = (config::register_schema({"scenario.noise", "The noise secti
                      0);
 
 app::StageRegistration stage("noise", noise_stage, [](const campaign::StageContext& c) {
-  noise_job(noise_section(c, c.directory / "orbit.h5"), "");
+  noise_job(noise_section(c, c.directory / layout::run::orbit.path), "");
 });
 
 app::Registration reg("noise", "Instrument noise: SGRS/LRI budgets (budget) and noise time series (series)",
@@ -356,10 +237,10 @@ app::Registration reg("noise", "Instrument noise: SGRS/LRI budgets (budget) and 
 namespace graceloop::app {
 
 bool noise_to_file(const config::Node& settings, const std::filesystem::path& output, const parallel::Comm& world) {
-  NoiseJob job;
-  parallel::collective(world, [&] { job = noise_job(settings, ""); });
+  sensors::NoiseJob job;
+  parallel::collective(world, [&] { job = sensors::noise_job(settings, ""); });
   if (io::is_complete_output(output, sha256_hex(job.resolved))) return true;
-  write_noise(job, output, world);
+  sensors::write_noise(job, output, world);
   return false;
 }
 

@@ -4,12 +4,15 @@
 // before any computation starts, so a bad file ends the run at once with its key and reason.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "command.hpp"
 #include "core/hash.hpp"
 #include "io/guard.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
+#include "campaign/lut_tables.hpp"
 #include "stages.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -40,18 +43,21 @@ void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) 
   spdlog::info("orbit {}: inter-satellite distance {:.1f} m to {:.1f} m", sc.name, d.min_distance_m, d.max_distance_m);
 }
 
-/// The scenario as the orbit stage reads it: satellites whose shape has a complete table
-/// from the lut stage use that table (`lut:`) instead of building one at start-up.
+/// The scenario as the orbit stage reads it: satellites for which the lut stage states a
+/// complete table built from the shape the scenario names use that table (`lut:`) instead of
+/// building one at start-up (campaign/lut_tables.hpp).
 config::Node with_stage_luts(const campaign::StageContext& c) {
+  const std::vector<campaign::LutTable> stated = campaign::read_lut_statement(c.directory);
   YAML::Node doc = YAML::Clone(c.config.yaml());
-  for (const auto& [sat, shape_file] : app::satellite_shapes(c.config)) {
-    app::LutJob job = app::lut_job(shape_file, c.config.child_or_empty("lut", "lookup-table settings"));
-    std::filesystem::path table = app::lut_output(c.directory, job);
-    if (!io::is_complete_output(table, sha256_hex(job.resolved))) continue;
+  for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config)) {
+    const auto t = std::find_if(stated.begin(), stated.end(), [&](const campaign::LutTable& t) {
+      return t.satellite == sat && t.shape_file == std::filesystem::absolute(shape_file).lexically_normal();
+    });
+    if (t == stated.end() || !io::is_complete_output(t->table, t->identity)) continue;
     YAML::Node s = doc["satellites"][sat];
     s.remove("shape");
     s.remove("lut_resolution_deg");
-    s["lut"] = std::filesystem::absolute(table).lexically_normal().string();
+    s["lut"] = t->table.string();
   }
   return config::Node::from_yaml(doc, c.config.file());
 }
@@ -60,7 +66,7 @@ config::Node with_stage_luts(const campaign::StageContext& c) {
 campaign::StageOutcome orbit_stage(const campaign::StageContext& c) {
   const dynamics::Scenario sc = dynamics::read_scenario(with_stage_luts(c));
   dynamics::RunOptions opt;
-  opt.output = c.directory / "orbit.h5";
+  opt.output = c.directory / layout::run::orbit.path;
   if (io::is_complete_output(opt.output, sc.config_hash)) return {opt.output, true};
   std::filesystem::create_directories(c.directory);
   opt.resume = dynamics::checkpoint_matches(dynamics::checkpoint_path(opt.output), sc.config_hash);
@@ -78,7 +84,7 @@ const int schema = (config::register_schema({"scenario", "A scenario file (confi
 /// a shape's start-up table (only built when the lut stage made none) is built on a 90 deg grid.
 void orbit_check(const campaign::StageContext& c) {
   YAML::Node doc = YAML::Clone(c.config.yaml());
-  for (const auto& [sat, shape_file] : app::satellite_shapes(c.config))
+  for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config))
     if (!doc["satellites"][sat]["lut_resolution_deg"]) doc["satellites"][sat]["lut_resolution_deg"] = 90.0;
   dynamics::read_scenario(config::Node::from_yaml(doc, c.config.file()));
 }

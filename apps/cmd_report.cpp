@@ -1,4 +1,4 @@
-// `graceloop report RUN -o OUT`: the campaign report (PNG figures of the seed paper, a table
+// `graceloop report RUN -o OUT`: the campaign report (PNG figures of Leipner et al., a table
 // per scenario, index.html) drawn by tools/report.py (Debian's python3 with matplotlib and
 // h5py) from the HDF5 files of a run directory; also the campaign's last stage.
 #include <spdlog/spdlog.h>
@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "io/layout.hpp"
 #include "core/error.hpp"
 #include "stages.hpp"
 
@@ -20,7 +21,7 @@ int draw_report(const fs::path& run, const fs::path& out, const std::string& scr
 }
 
 app::StageRegistration stage("report", [](const campaign::StageContext& c) -> campaign::StageOutcome {
-  const fs::path out = c.directory / "report";
+  const fs::path out = c.directory / layout::run::report.path;
   if (int status = draw_report(c.directory, out, ""); status != 0)
     throw Error("report: tools/report.py ended with status " + std::to_string(status));
   return {out / "index.html", false};
@@ -30,7 +31,7 @@ struct Options {
   std::string run, output, script;
 };
 
-app::Registration reg("report", "Campaign report: the paper's figures (PNG), a table and index.html from a run directory",
+app::Registration reg("report", "Campaign report: Leipner et al.'s figures (PNG), a table and index.html from a run directory",
                       [](CLI::App& cmd) -> app::Action {
   auto o = std::make_shared<Options>();
   cmd.add_option("run", o->run, "Run directory of `graceloop run` (RUN/<scenario>/*.h5)")->required();
@@ -38,7 +39,7 @@ app::Registration reg("report", "Campaign report: the paper's figures (PNG), a t
   cmd.add_option("--script", o->script, "Report script (default: tools/report.py of the source tree)");
   return [o](const parallel::Comm& world) {
     if (world.rank() != 0) return 0;
-    return draw_report(o->run, o->output.empty() ? fs::path(o->run) / "report" : fs::path(o->output), o->script);
+    return draw_report(o->run, o->output.empty() ? fs::path(o->run) / layout::run::report.path : fs::path(o->output), o->script);
   };
 });
 

@@ -6,7 +6,7 @@
 //
 // Run directory of a campaign (docs/campaign.md):
 //   RUN/campaign.yaml, RUN/<scenario>/scenario.yaml       what was run
-//   RUN/<scenario>/lut/<shape>-<hash>.h5                  lut stage
+//   RUN/<scenario>/lut/<shape>-<hash>.h5, tables.yaml     lut stage (campaign/lut_tables.hpp)
 //   RUN/<scenario>/orbit.h5 (+ .ckpt while running)       orbit stage
 //   RUN/<scenario>/noise.h5, gfr.h5                       noise, gfr stages
 //   RUN/report/                                           report stage
@@ -22,7 +22,6 @@
 #include <chrono>
 
 #include "campaign/plan.hpp"
-#include "geometry/lut.hpp"
 
 namespace graceloop::app {
 
@@ -41,19 +40,6 @@ config::Node section_with(const campaign::StageContext& context, const std::stri
 /// Lines naming each input file and its config hash, appended to a stage's resolved config so
 /// that its identity changes when an input does.
 std::string input_identity(const std::vector<std::filesystem::path>& inputs);
-
-/// A force table to build: the shape, the options, and the resolved text that identifies it.
-struct LutJob {
-  std::filesystem::path shape_file;  ///< shape YAML
-  geometry::LutOptions options;      ///< grid and ray spacing
-  std::string resolved;              ///< resolved lut options and shape (its SHA-256 is the table's identity)
-};
-/// Reads and checks the shape and the lut options (a `lut` section or the command line's).
-LutJob lut_job(const std::filesystem::path& shape_file, const config::Node& lut_section);
-/// Where the lut stage puts a job's table: DIR/lut/<shape>-<first 12 hex of its hash>.h5.
-std::filesystem::path lut_output(const std::filesystem::path& scenario_dir, const LutJob& job);
-/// The satellites of a scenario config that name a `shape` file, with the path resolved.
-std::vector<std::pair<std::string, std::filesystem::path>> satellite_shapes(const config::Node& scenario);
 
 /// Runs a serial stage's work on the group's first rank only; the others wait for it.
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,

@@ -3,11 +3,17 @@
 # graceloop_library(NAME SOURCES a.cpp ... DEPS graceloop::core ...)
 #   builds the static library graceloop_NAME (alias graceloop::NAME) from
 #   lib/NAME; headers are included as "NAME/header.hpp".
+#   A library sees its own headers and, through DEPS, those of the libraries it declares:
+#   its include root build/include/NAME holds one link, NAME -> lib/NAME, so including a
+#   header of an undeclared domain does not compile.
 function(graceloop_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(graceloop_${name} STATIC ${ARG_SOURCES})
   add_library(graceloop::${name} ALIAS graceloop_${name})
-  target_include_directories(graceloop_${name} PUBLIC ${PROJECT_SOURCE_DIR}/lib)
+  set(root ${PROJECT_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/lib/${name} ${root}/${name} SYMBOLIC)
+  target_include_directories(graceloop_${name} PUBLIC ${root})
   target_link_libraries(graceloop_${name} PUBLIC ${ARG_DEPS})
 endfunction()
 

@@ -1,6 +1,6 @@
-# The seed paper's nine runs at its resolution: epoch 2008-01-08 00:00 UTC, 30 days, output and
+# Leipner et al.'s nine runs at its resolution: epoch 2008-01-08 00:00 UTC, 30 days, output and
 # observations every 5 s, gravity forces and recovery to degree and order 90. The c_D study's
-# shape is named once "top" and once "bottom" in the paper, so both are run.
+# shape is named once "top" and once "bottom" in Leipner et al., so both are run.
 # Run: mpirun -np P graceloop run jobs/paper.yaml -o runs/paper   (or `graceloop slurm`)
 name: paper
 scenarios:

@@ -1,4 +1,4 @@
-# The README's default campaign: three shapes of the seed paper (standard c_D 2.25, single and
+# The README's default campaign: three shapes of Leipner et al. (standard c_D 2.25, single and
 # double panels on top, c_D 3.0) for 4 days instead of a month, with coarser force tables and
 # the gravity field recovered to degree 30 instead of 90 (4 days give ~62 revolutions, enough
 # for degree 30 by the Colombo-Nyquist rule, 2L <= revolutions). Under 10 minutes on 2 cores

@@ -1,4 +1,4 @@
-# Beyond the seed paper: its shapes under high solar activity. The paper's runs at 2008-01-08
+# Beyond Leipner et al.: its shapes under high solar activity. Leipner et al.'s runs at 2008-01-08
 # (solar minimum, F10.7 ~ 72) moved to 2002-01-08 00:00 UTC (cycle 23's maximum: observed
 # F10.7 192.6, 81-day mean ~220, Ap 3-19 in the days around), the same initial GCRF states,
 # a month at 5 s, recovery to d/o 90. Four of the nine runs: the standard shape, the single

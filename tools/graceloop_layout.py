@@ -35,3 +35,12 @@ def attribute(kind, key, sat=None):
     a = LAYOUT["kinds"][kind]["attributes"][key]
     obj = a["object"].replace("{sat}", sat) if sat is not None else a["object"]
     return obj, a["name"]
+
+
+def run_path(key, run_dir, scenario=None):
+    """The path of run-directory entry `key` (lib/io/layout.hpp, layout::run) in `run_dir`;
+    `scenario` names the scenario's folder (required exactly for the scenario's entries)."""
+    r = LAYOUT["run_directory"][key]
+    if (r["scope"] == "scenario") != (scenario is not None):
+        raise ValueError(f"run directory {key}: {r['path']} " + ("needs a scenario" if scenario is None else "is not a scenario's"))
+    return os.path.join(run_dir, scenario, r["path"]) if scenario is not None else os.path.join(run_dir, r["path"])

@@ -15,8 +15,8 @@ Panels: 3.12 m (X) x 2.00 m (Y) = 6.24 m^2, 0.03 m thick boxes (cell side facing
 body), 0.15 m gap between the body face and the panel's near face.
 
 Also prints the inertia computed from this geometry (body inertia from the design table plus
-thin-plate panels, parallel-axis theorem about the combined centre of mass) next to the
-paper's table (docs/geometry.md quotes it).
+thin-plate panels, parallel-axis theorem about the combined centre of mass) next to Leipner
+et al.'s table (docs/geometry.md quotes it).
 
 Usage: /usr/bin/python3 tools/make_shapes.py [configs/shapes]
 """
@@ -197,7 +197,7 @@ def write(kind, outdir):
         "inertia_kg_m2:  # design table (paper), about the centre of mass, SRF axes",
         "  xx: %.2f" % t[1], "  yy: %.2f" % t[2], "  zz: %.2f" % t[3],
         "  xy: %.2f" % t[4], "  xz: %.2f" % t[5], "  yz: %.2f" % t[6],
-        "drag_coefficient: %.2f  # c_D of the paper for this shape (used by the orbit stage)" % t[7],
+        "drag_coefficient: %.2f  # c_D of Leipner et al. for this shape (used by the orbit stage)" % t[7],
         "closed: true",
         "materials:",
     ]

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Degree-RMS figure of graceloop gfr outputs (as the seed paper's GFR figures).
+"""Degree-RMS figure of graceloop gfr outputs (as Leipner et al.'s GFR figures).
 
 Usage: tools/plot_gfr_degree_rms.py OUT.png LABEL=gfr1.h5 [LABEL=gfr2.h5 ...]
 

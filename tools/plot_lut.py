@@ -4,7 +4,7 @@
 For the tables given, writes PNG files into the output directory:
   srp_<name>.png          SRP force magnitude |F|/P [m^2] over (theta, phi) for each table
   srp_differences.png     |F|/P of each table minus that of the --standard table (force maps
-                          as in the seed paper)
+                          as in Leipner et al.)
   area_<name>.png         shadow-aware projected area [m^2] over (theta, phi)
   mesh_<name>.png         rendering of the facet mesh in the SRF
 

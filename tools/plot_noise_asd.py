@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The seed paper's ASD figure from graceloop's noise budgets: total SGRS ASD for the standard,
+"""Leipner et al.'s ASD figure from graceloop's noise budgets: total SGRS ASD for the standard,
 single-panel and double-panel shapes (monthly mean areas 1.16, 1.32, 1.47 m^2, c_D 2.25/3.0/3.0,
 masses of the shapes) with the LRI 2033 range-acceleration curve; and the components of the
 standard budget. Optionally a generated series' LPSD over its target.
@@ -27,7 +27,7 @@ ASD_UNIT = "ASD [m/s$^2$/$\\sqrt{Hz}$]"
 
 
 def style_asd_axes(ax, title, ylabel=True):
-    """Log-log ASD axes as in the seed paper's ASD figure: 1e-5..1 Hz, grid, legend."""
+    """Log-log ASD axes as in Leipner et al.'s ASD figure: 1e-5..1 Hz, grid, legend."""
     ax.set_xlabel("frequency [Hz]")
     ax.grid(True, which="both", alpha=0.3)
     ax.set_title(title)

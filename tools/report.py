@@ -1,10 +1,11 @@
 #!/usr/bin/python3
-"""The campaign report: the seed paper's figures and a per-scenario table from a run directory.
+"""The campaign report: Leipner et al.'s figures and a per-scenario table from a run directory.
 
 Usage: /usr/bin/python3 tools/report.py RUN_DIR -o OUT_DIR [--title T]
 
 RUN_DIR is what `graceloop run` writes: campaign.yaml and one folder per scenario with
-scenario.yaml, lut/<shape>.h5, orbit.h5, noise.h5 and gfr.h5. Writes into OUT_DIR the PNG
+scenario.yaml, the lut stage's tables (lut/tables.yaml names them), orbit.h5, noise.h5 and
+gfr.h5, as lib/io/layout.hpp declares the run directory (layout.run_path). Writes into OUT_DIR the PNG
 figures, summary.csv, summary.json and index.html (each to a temporary name, renamed when
 complete). Missing or unreadable stage files skip the figures and columns that need them; the
 HTML lists them. The reference of every comparison is the campaign's first scenario; the
@@ -51,7 +52,7 @@ except ImportError:  # the HDF5 files carry shape and c_D too
 
 STAGES = ("lut", "orbit", "noise", "gfr")
 TABLE_DEGREES = (10, 30, 60, 90)
-DEFAULT_SOLAR_FLUX_W_M2 = 1368.0  # default of forces.srp.flux_w_m2 (lib/dynamics/scenario.cpp; the paper's W)
+DEFAULT_SOLAR_FLUX_W_M2 = 1368.0  # default of forces.srp.flux_w_m2 (lib/dynamics/scenario.cpp; Leipner et al.'s W)
 DEFAULT_EPOCH_UTC = "2008-01-08T00:00:00"  # default of epoch_utc (lib/dynamics/scenario.cpp)
 SPEED_OF_LIGHT_M_S = 299792458.0
 DAY_S = 86400.0
@@ -72,7 +73,7 @@ DECAY_METHOD = ("For each satellite, a straight line h(t) = a + b t is fitted by
                 "per revolution: the height profile of a revolution has two nearly equal maxima, and the "
                 "maximum jumps between them at slightly different revolutions in different scenarios (a "
                 "30-40 m artefact in the differences); the maximum is still drawn for the reference scenario, "
-                "as in the paper. Orbit files without height_m fall back to the maximum per revolution.")
+                "as in Leipner et al. Orbit files without height_m fall back to the maximum per revolution.")
 
 
 # ---------------------------------------------------------------- reading
@@ -110,7 +111,7 @@ def scalar(dataset):
 
 def campaign_of(run_dir):
     """(campaign name, scenario names in campaign order) from RUN_DIR/campaign.yaml."""
-    path = os.path.join(run_dir, "campaign.yaml")
+    path = layout.run_path("campaign", run_dir)
     data = read_yaml(path)
     if data is None:
         return yaml_text_name(path), []
@@ -125,8 +126,8 @@ def scenario_dirs(run_dir, listed, out_dir):
         d = os.path.join(run_dir, entry)
         if entry in names or not os.path.isdir(d) or os.path.abspath(d) == os.path.abspath(out_dir):
             continue
-        if any(os.path.exists(os.path.join(d, f)) for f in ("scenario.yaml", "orbit.h5", "noise.h5", "gfr.h5")) \
-                or glob.glob(os.path.join(d, "lut", "*.h5")):
+        if any(os.path.exists(layout.run_path(k, run_dir, entry)) for k in ("scenario", "orbit", "noise", "gfr")) \
+                or glob.glob(lut_table_pattern(run_dir, entry, "*")):
             names.append(entry)
     return names
 
@@ -276,14 +277,28 @@ def load_gfr(path):
 LOADERS = {"lut": load_lut, "orbit": load_orbit, "noise": load_noise, "gfr": load_gfr}
 
 
-def stage_file(d, stage, shape):
+def lut_table_pattern(run_dir, name, shape):
+    """The glob of the lut stage's tables of `shape` in the scenario's folder (layout lut_table)."""
+    return layout.run_path("lut_table", run_dir, name).replace("{shape}", shape).replace("{hash12}", "*")
+
+
+def stated_lut_table(run_dir, name, satellite="A"):
+    """The table the lut stage states for `satellite` (lut/tables.yaml), or None."""
+    statement = read_yaml(layout.run_path("lut_tables", run_dir, name)) or {}
+    entry = (statement.get("satellites") or {}).get(satellite) or {}
+    return entry.get("table")
+
+
+def stage_file(run_dir, name, stage, shape):
+    """The scenario's file of `stage`; for lut the table the lut stage states for satellite A,
+    else (a run directory from before the statement) the newest table of the scenario's shape."""
     if stage != "lut":
-        return os.path.join(d, stage + ".h5")
-    preferred = os.path.join(d, "lut", f"{shape}.h5") if shape else None
-    if preferred and os.path.exists(preferred):
-        return preferred
-    found = sorted(glob.glob(os.path.join(d, "lut", "*.h5")))
-    return found[0] if found else (preferred or os.path.join(d, "lut", "<shape>.h5"))
+        return layout.run_path(stage, run_dir, name)
+    stated = stated_lut_table(run_dir, name)
+    if stated:
+        return stated if os.path.isabs(stated) else os.path.join(run_dir, name, stated)
+    found = sorted(glob.glob(lut_table_pattern(run_dir, name, shape or "*")), key=os.path.getmtime)
+    return found[-1] if found else lut_table_pattern(run_dir, name, shape or "<shape>")
 
 
 def shape_and_cd(config):
@@ -336,16 +351,15 @@ def epoch_of(sc, config, orbit):
 
 
 def load_scenario(run_dir, name):
-    d = os.path.join(run_dir, name)
     sc = {"name": name, "missing": [], "problems": [], "provenance": {}, "data": {}, "files": {}}
-    config = read_yaml(os.path.join(d, "scenario.yaml"))
+    config = read_yaml(layout.run_path("scenario", run_dir, name))
     sc["config"] = config
-    if not os.path.exists(os.path.join(d, "scenario.yaml")):
-        sc["missing"].append(os.path.join(name, "scenario.yaml"))
+    if not os.path.exists(layout.run_path("scenario", run_dir, name)):
+        sc["missing"].append(os.path.relpath(layout.run_path("scenario", run_dir, name), run_dir))
     shape, cd = shape_and_cd(config)
     sc["span_s"] = float(config["span_days"]) * DAY_S if config and "span_days" in config else None
     for stage in STAGES:
-        path = stage_file(d, stage, shape)
+        path = stage_file(run_dir, name, stage, shape)
         rel = os.path.relpath(path, run_dir)
         sc["files"][stage] = rel
         if not os.path.exists(path):
@@ -453,7 +467,7 @@ def summary_row(sc, std):
 
 
 def cd_text(cd):
-    """2.25, 3.0, 4.5: at least one decimal, as the paper writes c_D."""
+    """2.25, 3.0, 4.5: at least one decimal, as Leipner et al. write c_D."""
     t = f"{cd:.6f}".rstrip("0")
     return t + "0" if t.endswith(".") else t
 
@@ -1039,7 +1053,7 @@ def html_page(title, campaign, run_name, rows, scenarios, std, w, generated):
              "the largest n such that the true error (/degree_rms/geoid_height_m) is below the time-variable signal "
              "proxy (/degree_rms/monthly_signal_geoid_height_m: degree RMS of the reference model's monthly means "
              "minus their mean over the year of the orbit's epoch; trend, annual and semi-annual terms only) at every "
-             "estimated degree from min_degree to n. The proxy stands in for the seed paper's mean monthly HIS "
+             "estimated degree from min_degree to n. The proxy stands in for Leipner et al.'s mean monthly HIS "
              "signal of the ESA Earth System Model, which it underestimates: no sub-seasonal or interannual "
              "variability and nothing above the model's time-variable degree (50 for EIGEN-6S). Where the proxy "
              "limits the value, the real crossing lies at or above it. Blank: the gfr file has no proxy. "

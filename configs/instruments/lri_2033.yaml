@@ -1,5 +1,5 @@
-# Laser ranging interferometer as anticipated for 2033 (seed paper, Fig. of ASDs, after
-# Kupriyanov et al. 2023a), for 200 km separation. The paper gives no formula: this is a
+# Laser ranging interferometer as anticipated for 2033 (Leipner et al., Fig. of ASDs, after
+# Kupriyanov et al. 2023a), for 200 km separation. Leipner et al. give no formula: this is a
 # configurable physical model whose levels are our assumptions, documented in docs/sensors.md.
 # Range noise terms (root sum of squares), range acceleration = (2 pi f)^2 x range noise.
 name: LRI 2033 (model)

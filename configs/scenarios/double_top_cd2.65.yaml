@@ -1,5 +1,5 @@
 # Paper run 'double_top_cd2.65': shape double_top, c_D 2.65, epoch 2008-01-08 00:00:00 UTC, one month,
-# d/o 90, output every 5 s (seed paper; initial states in GCRF from ../../../shared/design.md).
+# d/o 90, output every 5 s (Leipner et al.; initial states in GCRF from ../../../shared/design.md).
 # Orbit-stage keys: docs/orbit.md; the lut, noise and gfr sections: docs/config.md (read by their stages).
 name: double_top_cd2.65
 epoch_utc: "2008-01-08T00:00:00"

@@ -1,5 +1,5 @@
 # Paper run 'single_bottom': shape single_bottom, c_D 3.0, epoch 2008-01-08 00:00:00 UTC, one month,
-# d/o 90, output every 5 s (seed paper; initial states in GCRF from ../../../shared/design.md).
+# d/o 90, output every 5 s (Leipner et al.; initial states in GCRF from ../../../shared/design.md).
 # Orbit-stage keys: docs/orbit.md; the lut, noise and gfr sections: docs/config.md (read by their stages).
 name: single_bottom
 epoch_utc: "2008-01-08T00:00:00"

@@ -14,7 +14,7 @@ inertia_kg_m2:  # design table (paper), about the centre of mass, SRF axes
   xy: -1.02
   xz: 0.35
   yz: 0.04
-drag_coefficient: 3.00  # c_D of the paper for this shape (used by the orbit stage)
+drag_coefficient: 3.00  # c_D of Leipner et al. for this shape (used by the orbit stage)
 closed: true
 materials:
   front_rear: {specular: 0.40, diffuse: 0.26}  # front/rear panels of the GRACE-FO macro model

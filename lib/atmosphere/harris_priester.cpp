@@ -1,7 +1,5 @@
 #include "atmosphere/harris_priester.hpp"
 
-#include <erfa.h>
-#include <erfam.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "frames/geodetic.hpp"
 
 namespace graceloop::atmosphere {
 
@@ -89,15 +88,7 @@ HarrisPriesterResult HarrisPriester::density(const Eigen::Vector3d& r_m, const E
 }
 
 HarrisPriesterResult HarrisPriester::density(const Eigen::Vector3d& r_m, const Eigen::Vector3d& sun) const {
-  return density(r_m, sun, wgs84_height_km(r_m));
-}
-
-double wgs84_height_km(const Eigen::Vector3d& r_m) {
-  double xyz[3] = {r_m.x(), r_m.y(), r_m.z()};
-  double elong = 0, phi = 0, height = 0;
-  const int status = eraGc2gd(ERFA_WGS84, xyz, &elong, &phi, &height);
-  GRACELOOP_REQUIRE(status == 0, "eraGc2gd failed for the position (status " + std::to_string(status) + ")");
-  return height / 1000.0;
+  return density(r_m, sun, frames::to_geodetic(r_m).height_m / 1000.0);
 }
 
 }  // namespace graceloop::atmosphere

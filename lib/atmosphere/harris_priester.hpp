@@ -44,7 +44,7 @@ class HarrisPriester {
   /// height height_km [km] above the ellipsoid.
   HarrisPriesterResult density(const Eigen::Vector3d& r_m, const Eigen::Vector3d& sun_direction, double height_km) const;
 
-  /// Same, with the geodetic height of r_m computed on the WGS84 ellipsoid (ERFA eraGc2gd,
+  /// Same, with the geodetic height of r_m on the GRS80 ellipsoid (frames/geodetic.hpp,
   /// treating the frame's z axis as the polar axis).
   HarrisPriesterResult density(const Eigen::Vector3d& r_m, const Eigen::Vector3d& sun_direction) const;
 
@@ -57,7 +57,5 @@ class HarrisPriester {
   double cos_lag_, sin_lag_;
 };
 
-/// Geodetic height [km] of a position [m] on the WGS84 ellipsoid (z = polar axis).
-double wgs84_height_km(const Eigen::Vector3d& r_m);
 
 }  // namespace graceloop::atmosphere

@@ -1,7 +1,7 @@
 // Line-of-sight (LoS) pointing of a GRACE-like pair: the reference attitude, its angular
 // rate, and the pointing error of an actual attitude against it.
 //
-// LoS frame of a satellite at r_self with its partner at r_other (the paper's LoS mode, as
+// LoS frame of a satellite at r_self with its partner at r_other (Leipner et al.'s LoS mode, as
 // flown by GRACE: +X towards the other satellite, +Z as close to nadir as possible):
 //   x = (r_other - r_self)/|.|,  z = unit(-r_self - (-r_self . x) x),  y = z x x.
 // R_ref_gcrf has rows x, y, z (v_ref = R_ref_gcrf v_gcrf).

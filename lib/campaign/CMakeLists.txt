@@ -1,1 +1,2 @@
-graceloop_library(campaign SOURCES campaign.cpp plan.cpp slurm.cpp DEPS graceloop::core graceloop::io graceloop::parallel)
+graceloop_library(campaign SOURCES campaign.cpp plan.cpp slurm.cpp lut_tables.cpp
+  DEPS graceloop::core graceloop::io graceloop::parallel graceloop::geometry yaml-cpp)

@@ -27,6 +27,23 @@ std::filesystem::path resolve(const std::string& rel, const std::filesystem::pat
   return p.is_absolute() ? p : base_dir / p;
 }
 
+/// Reads the scenario file (it must parse) and merges the overrides into it.
+void merge_overrides(Scenario& s, const YAML::Node& overrides) {
+  std::ifstream in(s.file);
+  if (!in) throw InputError({s.file.string()}, "cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  s.text = ss.str();
+  s.source = s.file.string();
+  const config::Node base = s.config();  // syntax errors name the file and line
+  if (!overrides || overrides.IsNull()) return;
+  YAML::Emitter e;
+  e << merge(base.yaml(), overrides);
+  s.text = e.c_str();
+  // Line numbers of merged files refer to the merged text; name both files in messages.
+  s.source = s.file.string() + " (with campaign overrides)";
+}
+
 }  // namespace
 
 bool Campaign::runs(const std::string& stage) const {
@@ -39,7 +56,7 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
   auto files = n.require<std::vector<std::string>>("scenarios", "", "scenario files, relative to the campaign file");
   if (!n.documenting() && files.empty()) n.fail("scenarios", "the list is empty: name at least one scenario file");
   for (const auto& f : files) {
-    Scenario s{std::filesystem::path(f).stem().string(), resolve(f, base_dir)};
+    Scenario s{std::filesystem::path(f).stem().string(), resolve(f, base_dir), "", ""};  // text: merge_overrides
     if (!n.documenting() && !std::filesystem::is_regular_file(s.file))
       n.fail("scenarios", "scenario file '" + f + "' not found (looked in " + base_dir.string() + " and the source tree)");
     for (const auto& other : c.scenarios)
@@ -86,8 +103,7 @@ Campaign read_campaign(const std::filesystem::path& file) {
   auto node = config::Node::load_file(file.string());
   Campaign c = read_campaign(node, file.parent_path().empty() ? "." : file.parent_path());
   c.file = file;
-  // Every scenario must parse before anything runs.
-  for (const auto& s : c.scenarios) scenario_config(s, c.overrides);
+  for (auto& s : c.scenarios) merge_overrides(s, c.overrides);
   return c;
 }
 
@@ -102,11 +118,6 @@ YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-config::Node scenario_config(const Scenario& scenario, const YAML::Node& overrides) {
-  auto base = config::Node::load_file(scenario.file.string());
-  if (!overrides || overrides.IsNull()) return base;
-  // Line numbers of merged files refer to the merged text; name both files in messages.
-  return config::Node::from_yaml(merge(base.yaml(), overrides), scenario.file.string() + " (with campaign overrides)");
-}
+config::Node Scenario::config() const { return config::Node::from_string(text, source); }
 
 }  // namespace graceloop::campaign

@@ -39,9 +39,15 @@ struct SlurmSettings {
   Resources report;
 };
 
+/// One scenario of a campaign, read once when the campaign is read: the file's text with the
+/// campaign's overrides merged in (mappings merged key by key, anything else replaced).
 struct Scenario {
   std::string name;             ///< file stem, e.g. "double_top_cd3.0"
   std::filesystem::path file;   ///< resolved path
+  std::string text;             ///< the scenario as the stages read it (YAML; the file's own text without overrides)
+  std::string source;           ///< how messages name it: the file, "(with campaign overrides)" when merged
+  /// A fresh view of `text` for one stage: each stage records its own keys and defaults.
+  config::Node config() const;
 };
 
 struct Campaign {
@@ -56,14 +62,12 @@ struct Campaign {
   bool runs(const std::string& stage) const;
 };
 
-/// Reads and checks a campaign file (every scenario file must exist and parse).
+/// Reads and checks a campaign file: every scenario file must exist and parse; each is read
+/// and merged with the overrides here, once.
 Campaign read_campaign(const std::filesystem::path& file);
 /// Reads the campaign keys from a config node (also the documentation reader).
 Campaign read_campaign(const config::Node& node, const std::filesystem::path& base_dir);
 
-/// A scenario file with the campaign's overrides merged in (mappings merged key by key,
-/// anything else replaced), as a config node named after the scenario file.
-config::Node scenario_config(const Scenario& scenario, const YAML::Node& overrides);
 /// Deep merge of `over` onto `base` (returns a new node).
 YAML::Node merge(const YAML::Node& base, const YAML::Node& over);
 

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "io/guard.hpp"
+#include "io/layout.hpp"
 #include "io/text.hpp"
 
 namespace graceloop::campaign {
@@ -85,7 +86,7 @@ void run_one(const StageFunction& f, const std::string& stage, const Campaign& c
   const Scenario& s = c.scenarios[index];
   auto t0 = std::chrono::steady_clock::now();
   if (comm.rank() == 0) spdlog::info("{} {}: started", stage, s.name);
-  config::Node node = scenario_config(s, c.overrides);
+  config::Node node = s.config();
   StageOutcome out = f(StageContext{comm, s, node, o.output / s.name, c.stages});
   double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   book.done(stage, dt, out.skipped);
@@ -97,13 +98,13 @@ void run_one(const StageFunction& f, const std::string& stage, const Campaign& c
 /// What was run, next to the results: RUN/campaign.yaml and RUN/<scenario>/scenario.yaml.
 void write_run_description(const Campaign& c, const std::vector<std::size_t>& scenarios, const RunOptions& o) {
   std::filesystem::create_directories(o.output);
-  io::write_text_file(o.output / "campaign.yaml", c.resolved_yaml);
+  io::write_text_file(o.output / layout::run::campaign.path, c.resolved_yaml);
   for (std::size_t i : scenarios) {
     const Scenario& s = c.scenarios[i];
     std::filesystem::create_directories(o.output / s.name);
     YAML::Emitter e;
-    e << scenario_config(s, c.overrides).yaml();
-    io::write_text_file(o.output / s.name / "scenario.yaml",
+    e << s.config().yaml();
+    io::write_text_file(o.output / s.name / layout::run::scenario.path,
                         "# " + s.file.string() + " with the overrides of campaign '" + c.name + "'\n" + e.c_str() + "\n");
   }
 }
@@ -123,7 +124,7 @@ void run(const Campaign& c, const StageTable& table, const RunOptions& o, const 
   parallel::collective(world, [&] {
     io::check_output_directory(o.output, "-o");
     for (std::size_t i : all) {
-      const config::Node node = scenario_config(c.scenarios[i], c.overrides);
+      const config::Node node = c.scenarios[i].config();
       for (const std::string& stage : all_stages)  // in pipeline order: the scenario's own keys first
         for (const auto& [name, check] : table.checks)
           if (name == stage && selected(c, o, stage))
@@ -134,7 +135,7 @@ void run(const Campaign& c, const StageTable& table, const RunOptions& o, const 
       // (scenario folders, not the whole run, so that Slurm's array tasks run side by side).
       for (std::size_t i : all) {
         std::filesystem::create_directories(o.output / c.scenarios[i].name);
-        locks.emplace_back(o.output / c.scenarios[i].name / ".lock",
+        locks.emplace_back(o.output / c.scenarios[i].name / layout::run::lock.path,
                            "graceloop run " + c.file.string() + ", scenario " + c.scenarios[i].name);
       }
       write_run_description(c, all, o);

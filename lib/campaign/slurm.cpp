@@ -1,6 +1,7 @@
 #include "campaign/slurm.hpp"
 
 #include "core/error.hpp"
+#include "io/layout.hpp"
 #include "io/text.hpp"
 
 namespace graceloop::campaign {
@@ -32,7 +33,7 @@ std::string header(const Campaign& c, const std::string& job, const Resources& r
 std::filesystem::path write_slurm_scripts(const Campaign& c, const SlurmScriptOptions& o,
                                           const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir);
-  std::filesystem::path logs = o.run_directory / "logs";
+  std::filesystem::path logs = o.run_directory / layout::run::slurm_logs.path;
   std::filesystem::create_directories(logs);
   std::string run = quote(o.executable) + " run " + quote(o.campaign_file) + " -o " + quote(o.run_directory);
   std::string array = "#SBATCH --array=0-" + std::to_string(c.scenarios.size() - 1) + "\n";

@@ -12,7 +12,7 @@ namespace graceloop::dynamics {
 enum class EclipseModel { none, cylindrical, conical };
 
 /// Fraction of the solar disc visible from r (1 sunlit, 0 umbra).
-/// cylindrical: geometric cylinder of the Earth's equatorial radius (the paper's model);
+/// cylindrical: geometric cylinder of the Earth's equatorial radius (Leipner et al.'s model);
 /// conical: umbra and penumbra with the apparent discs of Sun and Earth (Montenbruck & Gill
 /// 2000, sec. 3.4.2, eq. 3.85-3.87, spherical Earth of radius constants::earth_equatorial_radius_grs80_m,
 /// Sun of radius constants::sun_radius_m).

@@ -36,9 +36,9 @@ Eigen::Vector3d vector3(const config::Node& n, const std::string& key, const std
 
 Eigen::Matrix3d read_inertia(const config::Node& n, const std::optional<Eigen::Matrix3d>& shape) {
   Eigen::Matrix3d d;
-  d << 110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69;  // the paper's standard shape
+  d << 110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69;  // Leipner et al.'s standard shape
   if (shape) d = *shape;
-  auto I = n.child_or_empty("inertia_kg_m2", "inertia tensor about the centre of mass, SRF axes (default: the shape's, else the paper's standard shape)");
+  auto I = n.child_or_empty("inertia_kg_m2", "inertia tensor about the centre of mass, SRF axes (default: the shape's, else Leipner et al.'s standard shape)");
   double xx = I.get<double>("xx", d(0, 0), "kg m^2", "Ixx", config::positive);
   double yy = I.get<double>("yy", d(1, 1), "kg m^2", "Iyy", config::positive);
   double zz = I.get<double>("zz", d(2, 2), "kg m^2", "Izz", config::positive);
@@ -112,7 +112,7 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
   double mass0 = table ? table->mass().mass_kg : 601.214;
   double cd0 = table && table->drag_coefficient() > 0 ? table->drag_coefficient() : 2.25;
   s.body.c_d = n.get<double>("c_d", cd0, "1", "drag coefficient (default: the shape's, else 2.25)", config::positive);
-  s.body.mass_kg = n.get<double>("mass_kg", mass0, "kg", "mass (default: the shape's, else the paper's standard shape)", config::positive);
+  s.body.mass_kg = n.get<double>("mass_kg", mass0, "kg", "mass (default: the shape's, else Leipner et al.'s standard shape)", config::positive);
   s.body.inertia_kg_m2 = read_inertia(n, table ? std::optional<Eigen::Matrix3d>(table->mass().inertia_kg_m2) : std::nullopt);
   auto surf = n.child_or_empty("surface", "simple surface model used when neither shape nor lut is given");
   std::string model = surf.get<std::string>("model", "cannonball", "", "cannonball", config::one_of({"cannonball"}));
@@ -126,7 +126,7 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
     s.body.surface = SurfaceModel::cannonball(area, c_r, cp);
     s.surface_source = model;
   }
-  s.r0_gcrf_m = vector3(n, "r_gcrf_m", "m", "initial position in GCRF (the paper's table)");
+  s.r0_gcrf_m = vector3(n, "r_gcrf_m", "m", "initial position in GCRF (Leipner et al.'s table)");
   s.v0_gcrf_m_s = vector3(n, "v_gcrf_m_s", "m/s", "initial velocity in GCRF");
   if (!n.documenting()) check_initial_state(n, s.r0_gcrf_m, s.v0_gcrf_m_s);
   n.finish();
@@ -177,9 +177,9 @@ void read_forces(const config::Node& f, Scenario& sc) {
 
   auto p = f.child_or_empty("srp", "solar radiation pressure");
   sc.forces.srp = p.get<bool>("enabled", true, "", "SRP on");
-  sc.forces.srp_flux_w_m2 = p.get<double>("flux_w_m2", 1368.0, "W/m^2", "solar flux W (the paper: 1368 constant)", config::positive);
+  sc.forces.srp_flux_w_m2 = p.get<double>("flux_w_m2", 1368.0, "W/m^2", "solar flux W (Leipner et al.: 1368 constant)", config::positive);
   sc.forces.srp_scale_with_distance = p.get<bool>("scale_with_distance", false, "", "scale W by (1 AU / r_sun)^2");
-  std::string ecl = p.get<std::string>("eclipse", "cylindrical", "", "Earth shadow: cylindrical (the paper), conical (penumbra) or none",
+  std::string ecl = p.get<std::string>("eclipse", "cylindrical", "", "Earth shadow: cylindrical (Leipner et al.), conical (penumbra) or none",
                                        config::one_of({"cylindrical", "conical", "none"}));
   sc.forces.eclipse = ecl == "conical" ? EclipseModel::conical : ecl == "none" ? EclipseModel::none : EclipseModel::cylindrical;
   p.finish();

@@ -6,7 +6,7 @@
 // Sun's direction), geometric (no light time: the Sun's heliocentric motion over 8 min is
 // ~6 km). Moon: eraMoon98 (Meeus 1998; ERFA states 2.9 arcsec RMS in direction and 6.1 km
 // RMS in position against ELP/MPP02 over 1950-2100). TDB is taken equal to TT (< 2 ms).
-// The paper uses DE430 for both; the differences are far below what the force model resolves.
+// Leipner et al. use DE430 for both; the differences are far below what the force model resolves.
 #pragma once
 
 #include <Eigen/Core>

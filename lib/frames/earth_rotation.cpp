@@ -186,4 +186,6 @@ EarthRotation EarthOrientation::exact(const time::TimeUTC& utc) const {
                   time::to_ut1(utc, e.ut1_minus_utc_s), e);
 }
 
+double gmst_rad(double mjd_ut1, const time::TimeTT& tt) { return eraGmst06(2400000.5, mjd_ut1, tt.jd1(), tt.jd2()); }
+
 }  // namespace graceloop::frames

@@ -25,6 +25,12 @@
 
 namespace graceloop::frames {
 
+/// Greenwich mean sidereal time [rad], IAU 2006 (Capitaine et al. 2005; ERFA eraGmst06), at
+/// the instant whose UT1 is `mjd_ut1` and whose TT is `tt`: the equinox-based angle that
+/// places a longitude in right ascension where only a sidereal angle is wanted (the density
+/// command's --date); the rotation itself (EarthRotation) is CIO based.
+double gmst_rad(double mjd_ut1, const time::TimeTT& tt);
+
 /// GCRF -> ITRF at one instant.
 struct EarthRotation {
   Eigen::Matrix3d R_itrf_gcrf;   ///< r_itrf = R_itrf_gcrf * r_gcrf (rotation, 1)

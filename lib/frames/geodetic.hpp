@@ -1,4 +1,7 @@
-// Geodetic latitude, longitude and height on the GRS80 ellipsoid (ERFA eraGc2gd/eraGd2gc).
+// Geodetic latitude, longitude and height on the GRS80 ellipsoid (ERFA eraGc2gd/eraGd2gc): the
+// one ellipsoid of graceloop (orbit heights, the density models' heights, the density
+// command's points). WGS84 differs from it only in the flattening (1/298.257223563), by
+// less than 0.1 mm in height.
 #pragma once
 
 #include <Eigen/Core>

@@ -4,12 +4,12 @@
 // Direction d (unit vector in the SRF):
 //   drag: d = v_hat, the satellite's velocity relative to the atmosphere; per exposed facet
 //         (n . d > 0, not shadowed along +d)   df = -1/2 c_D rho v^2 (n . d) d dA
-//         (seed paper; eq. 3.97 in Montenbruck & Gill 2000 summed over facets).
+//         (Leipner et al.; eq. 3.97 in Montenbruck & Gill 2000 summed over facets).
 //         Tabulated per unit 1/2 rho v^2 c_D: force coefficient [m^2].
 //   SRP:  d = s, the unit vector from the satellite towards the Sun; per lit facet with
 //         cos(theta) = n . s > 0
 //         df = -P [ (1 - c_s) s + 2 (c_s cos(theta) + c_d / 3) n ] cos(theta) dA
-//         (seed paper; eq. 3.75/3.76 in Montenbruck & Gill 2000). Tabulated per unit P [m^2].
+//         (Leipner et al.; eq. 3.75/3.76 in Montenbruck & Gill 2000). Tabulated per unit P [m^2].
 // Torques: sum over facets of (c_lit - r_com) x df, c_lit the centroid of the lit part
 // (the force per area is uniform over a flat facet) [m^3 per unit 1/2 rho v^2 c_D or P].
 // Projected area: sum of (n . d) x lit area [m^2] (shadow-aware cross-section).

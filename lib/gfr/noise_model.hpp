@@ -2,7 +2,7 @@
 // comes from, the per-arc empirical parameters eliminated with it, and the spectra that show
 // how well a model describes the noise (docs/gfr.md, "Stochastic models").
 //
-//   paper   the seed paper's recipe (after Koch 2010): biased autocovariance
+//   paper   Leipner et al.'s recipe (after Koch 2010): biased autocovariance
 //           r_k = 1/N sum v_n v_{n+k} of the post-fit residuals, untapered, pooled over arcs.
 //           Known bias: for noise whose variance lies at periods near the arc length (the
 //           SGRS 1/f^2 ASD below 1 mHz) the estimator's factor (1 - k/N) puts a kink at lag 0,

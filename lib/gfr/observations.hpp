@@ -1,6 +1,6 @@
 // Range-acceleration observations of the acceleration approach and their design matrix.
 //
-// Functional model (eq. of the seed paper, sec. "Gravity field recovery"; e.g. Rummel 1979,
+// Functional model (eq. of Leipner et al., sec. "Gravity field recovery"; e.g. Rummel 1979,
 // Ditmar & van Eck van der Sluijs 2004):
 //
 //   rho_ddot = (grad V(r_B) - grad V(r_A)) . e_AB  +  rdot_AB . edot_AB
@@ -8,7 +8,7 @@
 // with e_AB = r_AB / |r_AB|. The second ("centrifugal") term depends on the orbit only:
 // rdot_AB . edot_AB = (|rdot_AB|^2 - (rdot_AB . e_AB)^2) / |r_AB| from inertial positions and
 // velocities. Two variants (Settings::functional_model):
-//   gradient_only     the paper's optimistic QACC variant: the observation is the gradient
+//   gradient_only     Leipner et al.'s optimistic QACC variant: the observation is the gradient
 //                     term alone (the centrifugal term is neither observed nor modelled);
 //   with_centrifugal  the observation is the full rho_ddot, and the centrifugal term computed
 //                     from the orbit is subtracted before the adjustment (reduced observation).

@@ -232,7 +232,7 @@ std::vector<std::vector<double>> absorbed_draws(const parallel::Comm& comm, cons
 }
 
 /// The autocovariance estimate of the noise from the residuals (after the arc polynomials),
-/// pooled over arcs: the paper's biased one, the tapered one, or the tapered one corrected
+/// pooled over arcs: Leipner et al.'s biased one, the tapered one, or the tapered one corrected
 /// for the absorbed noise when there are draws of it.
 std::vector<double> noise_autocovariance(StochasticModel model, const std::vector<double>& v,
                                          const std::vector<std::size_t>& arcs, int order,

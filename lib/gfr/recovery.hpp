@@ -1,6 +1,6 @@
 // The gravity field recovery: iterative weighted least squares of the spherical-harmonic
-// coefficients from range accelerations, with the empirical stochastic model of the seed
-// paper (sec. "Gravity field recovery"):
+// coefficients from range accelerations, with the empirical stochastic model of Leipner
+// et al. (sec. "Gravity field recovery"):
 //
 //   iteration 0:  P = I (stochastic model `budget`: the instrument budgets' correlation, and
 //                 no further iteration)
@@ -12,7 +12,7 @@
 //   every one:    x = N^-1 w (PDPOTRF/PDPOTRS), refined `refinement_steps` times by the
 //                 corrected semi-normal equations (x += N^-1 A^T P (l - A x), residuals from
 //                 the observations; Bjorck 1996, sec. 2.5 and 6.6.5), v = l - A x,
-//                 sigma0^2 = v^T P v / (s - r - arcs (d + 1))        (seed paper, eq. for sigma0,
+//                 sigma0^2 = v^T P v / (s - r - arcs (d + 1))        (Leipner et al., eq. for sigma0,
 //                 with the arc parameters counted)
 //
 // P is the inverse correlation (not covariance), so sigma0 stays in m/s^2 in every

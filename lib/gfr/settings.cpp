@@ -31,7 +31,7 @@ Settings Settings::read(const config::Node& n) {
   if (!n.documenting() && s.max_degree > 2000)
     n.fail("max_degree", "value " + std::to_string(s.max_degree) + " must be within 1..2000");
   s.iterations = n.get<int>("iterations", s.iterations, "1",
-                            "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; the paper used 3; budget computes one)",
+                            "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; Leipner et al. used 3; budget computes one)",
                             config::positive_int);
   s.model_degree = n.get<int>(
       "model_degree", s.model_degree, "1",
@@ -47,12 +47,12 @@ Settings Settings::read(const config::Node& n) {
       "(corrected semi-normal equations, Bjorck 1996); 0: plain Cholesky solution",
       config::non_negative_int);
   std::string model = n.get<std::string>("functional_model", "with_centrifugal", "",
-                                         "with_centrifugal (rigorous) or gradient_only (the paper's optimistic variant)",
+                                         "with_centrifugal (rigorous) or gradient_only (Leipner et al.'s optimistic variant)",
                                          config::one_of({"with_centrifugal", "gradient_only"}));
   s.model = model == "gradient_only" ? FunctionalModel::gradient_only : FunctionalModel::with_centrifugal;
   const std::string stochastic = n.get<std::string>(
       "stochastic_model", "welch", "",
-      "welch (Hann-tapered autocovariance of the residuals per arc; default), paper (the seed paper's biased "
+      "welch (Hann-tapered autocovariance of the residuals per arc; default), paper (Leipner et al.'s biased "
       "untapered autocovariance: leaks red noise into the gravity band) or budget (the noise file's target PSDs, "
       "fixed: one solution); docs/gfr.md",
       config::one_of({"welch", "paper", "budget"}));

@@ -1,4 +1,4 @@
-// The empirical stochastic model of the recovery (seed paper, sec. "Gravity field recovery",
+// The empirical stochastic model of the recovery (Leipner et al., sec. "Gravity field recovery",
 // after Koch 2010): from post-fit residuals v_0..v_{N-1} the biased autocovariance
 //
 //   r_i = 1/N sum_{n=0}^{N-1-i} v_n v_{n+i},   i = 0..p                     (biased estimate)

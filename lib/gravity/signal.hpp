@@ -1,7 +1,7 @@
 // A time-variable signal reference for degree-RMS figures: the size of a month's gravity
 // signal that a monthly solution must resolve, from the time-variable terms of an ICGEM model.
 //
-// The seed paper draws the mean monthly HIS signal (hydrology, ice, solid Earth of the ESA
+// Leipner et al. draw the mean monthly HIS signal (hydrology, ice, solid Earth of the ESA
 // Earth System Model; Dobslaw et al. 2015) as the line below which a mission recovers the
 // time-variable field. That model is not available offline; this is a proxy of the same
 // measure from what a .gfc model with trend, annual and semi-annual terms holds (EIGEN-6S:

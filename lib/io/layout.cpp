@@ -105,6 +105,14 @@ const std::vector<FileKind>& kinds() {
   return all;
 }
 
+namespace run {
+const std::vector<const RunEntry*>& entries() {
+  static const std::vector<const RunEntry*> all{&campaign, &scenario, &lock, &lut_table, &lut_tables, &orbit,
+                                                &orbit_checkpoint, &noise, &gfr, &report, &slurm_logs};
+  return all;
+}
+}  // namespace run
+
 const FileKind& kind(std::string_view name) {
   for (const FileKind& k : kinds())
     if (k.name == name) return k;
@@ -134,6 +142,13 @@ std::string json() {
     }
     out += "\n      }\n    }";
   }
+  out += "\n  },\n  \"run_directory\": {";
+  for (std::size_t i = 0; i < run::entries().size(); ++i) {
+    const RunEntry& r = *run::entries()[i];
+    out += std::string(i ? "," : "") + "\n    " + json_string(r.key) + ": {\"scope\": " + json_string(r.scope) +
+           ", \"path\": " + json_string(r.path) + ", \"produced_by\": " + json_string(r.produced_by) +
+           ", \"description\": " + json_string(r.description) + "}";
+  }
   return out + "\n  }\n}\n";
 }
 
@@ -149,6 +164,13 @@ std::string markdown(const std::string& kind) {
     out += std::string("| `") + version_attribute + "` | `/` | 1 | layout version (integer, " + std::to_string(version) + ") |\n";
     for (const Attribute* a : k.attributes)
       out += "| `" + std::string(a->name) + "` | `" + a->object + "` | " + cell(a->units) + " | " + cell(a->description) + " |\n";
+  }
+  if (kind.empty() || kind == "run") {
+    out += "\n## run directory\n\nWhat `graceloop run -o RUN` writes; `<scenario>/` is one folder per scenario.\n\n";
+    out += "| path | written by | description |\n|---|---|---|\n";
+    for (const RunEntry* r : run::entries())
+      out += "| `" + std::string(std::string_view(r->scope) == "run" ? "" : "<scenario>/") + r->path + "` | " +
+             r->produced_by + " | " + cell(r->description) + " |\n";
   }
   return out;
 }

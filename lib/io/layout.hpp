@@ -1,6 +1,6 @@
 // The layout of every HDF5 file graceloop writes, declared once: for each file kind (orbit,
 // noise, lut, gfr) its datasets and attributes with path, units, shape and a one-line
-// description. Writers and readers name a dataset by its constant here (layout::orbit::t_tt_s),
+// description; and the names of a campaign's run directory (layout::run). Writers and readers name a dataset by its constant here (layout::orbit::t_tt_s),
 // so that a rename breaks the build of each of them; `graceloop layout` prints the
 // declarations (docs/layout.md and tools/layout.json, which the Python tools read, are
 // generated from it). Every file carries the root attribute `layout_version` (io::Writer).
@@ -62,7 +62,8 @@ const FileKind& kind(std::string_view name);
 
 /// The declarations as JSON: {"layout_version": N, "kinds": {NAME: {"datasets": {KEY:
 /// {path, units, shape, description, width}}, "attributes": {KEY: {object, name, units,
-/// description}}}}} (the format tools/layout.json has).
+/// description}}}}, "run_directory": {KEY: {scope, path, produced_by, description}}} (the
+/// format tools/layout.json has).
 std::string json();
 /// The declarations of one kind (all when empty) as Markdown tables (docs/layout.md).
 std::string markdown(const std::string& kind = "");
@@ -200,7 +201,7 @@ inline constexpr Dataset formal_geoid_height_m{"formal_geoid_height_m", "/degree
 inline constexpr Dataset reference_geoid_height_m{"reference_geoid_height_m", "/degree_rms/reference_geoid_height_m", "m", "L+1", "degree RMS of the reference field (signal), times the reference radius"};
 inline constexpr Dataset monthly_signal_geoid_height_m{"monthly_signal_geoid_height_m", "/degree_rms/monthly_signal_geoid_height_m", "m", "L+1",
     "time-variable signal reference: degree RMS of the reference model's monthly means minus their mean over the calendar year of the orbit's epoch, "
-    "RMS over the 12 months (trend and periodic terms only; a proxy of the seed paper's mean monthly HIS signal; zero above the model's "
+    "RMS over the 12 months (trend and periodic terms only; a proxy of Leipner et al.'s mean monthly HIS signal; zero above the model's "
     "time-variable degree); only with a time-variable reference"};
 inline constexpr Dataset sigma0{"sigma0", "/sigma0", "m/s^2", "I", "a-posteriori sigma0 per iteration (iteration 0: P = I)"};
 inline constexpr Dataset filter_order{"filter_order", "/iterations/filter_order", "1", "I", "order of the decorrelation filter per iteration (0: P = I)"};
@@ -238,5 +239,34 @@ inline constexpr Attribute orbit_file{"orbit_file", "/", "orbit_file", "", "the 
 inline constexpr Attribute noise_file{"noise_file", "/", "noise_file", "", "the noise file, or none (noise-free)"};
 inline constexpr Attribute wall_time_s{"wall_time_s", "/", "wall_time_s", "s", "wall time of the stage"};
 }  // namespace gfr
+
+/// One file or folder of a campaign's run directory (`graceloop run -o RUN`): its path
+/// relative to RUN (`scope` "run") or to the scenario's folder RUN/<scenario> (`scope`
+/// "scenario"). A path with `{shape}` and `{hash12}` is a pattern: the lut stage's statement
+/// (lut_tables) names the actual table of each satellite.
+struct RunEntry {
+  const char* key;
+  const char* scope;
+  const char* path;
+  const char* produced_by;
+  const char* description;
+};
+
+/// The run directory (docs/campaign.md): every stage and the report find their files here.
+namespace run {
+inline constexpr RunEntry campaign{"campaign", "run", "campaign.yaml", "graceloop run", "the campaign as read, defaults filled in"};
+inline constexpr RunEntry scenario{"scenario", "scenario", "scenario.yaml", "graceloop run", "the scenario with the campaign's overrides merged in"};
+inline constexpr RunEntry lock{"lock", "scenario", ".lock", "graceloop run", "held while a run works in the folder (who holds it, inside)"};
+inline constexpr RunEntry lut_table{"lut_table", "scenario", "lut/{shape}-{hash12}.h5", "lut stage", "force table of a shape (kind lut); hash12: the first 12 hex digits of its identity"};
+inline constexpr RunEntry lut_tables{"lut_tables", "scenario", "lut/tables.yaml", "lut stage", "the lut stage's statement: satellite -> {shape, table, identity}; the orbit stage and the report take the tables from it"};
+inline constexpr RunEntry orbit{"orbit", "scenario", "orbit.h5", "orbit stage", "kind orbit"};
+inline constexpr RunEntry orbit_checkpoint{"orbit_checkpoint", "scenario", "orbit.h5.ckpt", "orbit stage", "daily checkpoint while the orbit runs (removed when complete)"};
+inline constexpr RunEntry noise{"noise", "scenario", "noise.h5", "noise stage", "kind noise"};
+inline constexpr RunEntry gfr{"gfr", "scenario", "gfr.h5", "gfr stage", "kind gfr"};
+inline constexpr RunEntry report{"report", "run", "report", "report stage", "folder: index.html, the PNG figures, summary.csv and summary.json"};
+inline constexpr RunEntry slurm_logs{"slurm_logs", "run", "logs", "graceloop slurm", "folder: the Slurm jobs' logs (prepare_<job>_<task>.log, gfr_..., report_...)"};
+/// All entries, in pipeline order.
+const std::vector<const RunEntry*>& entries();
+}  // namespace run
 
 }  // namespace graceloop::layout

@@ -1,6 +1,6 @@
 // The orbit conditions an instrument noise budget depends on: mean air density, altitude,
 // cross-sectional area, mass and drag coefficient of one satellite, and what follows from them
-// in the seed paper's single-degree-of-freedom drag model (circular-orbit speed, eq. of
+// in Leipner et al.'s single-degree-of-freedom drag model (circular-orbit speed, eq. of
 // Wertz 1980, and along-track drag acceleration a = 1/2 rho v^2 c_D A_SC / M).
 //
 // They come from a config section (keys with units) or from an orbit HDF5 file, which must
@@ -35,10 +35,10 @@ OrbitConditions read_orbit_conditions(const config::Node& n);
 OrbitConditions read_orbit_file(const std::filesystem::path& file, const std::string& satellite,
                                 double c_d_fallback);
 
-/// Circular-orbit speed v = sqrt(GM / (R + h)) [m/s] (Wertz 1980, as in the seed paper).
+/// Circular-orbit speed v = sqrt(GM / (R + h)) [m/s] (Wertz 1980, as in Leipner et al.).
 double circular_speed_m_s(double height_m);
 
-/// Along-track drag acceleration a = 1/2 rho v^2 c_D A_SC / M [m/s^2] (seed paper, sec. 2.3).
+/// Along-track drag acceleration a = 1/2 rho v^2 c_D A_SC / M [m/s^2] (Leipner et al., sec. 2.3).
 double drag_acceleration_m_s2(const OrbitConditions& o);
 
 }  // namespace graceloop::sensors

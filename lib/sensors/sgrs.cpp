@@ -11,14 +11,14 @@ namespace {
 
 TestMass read_test_mass(const config::Node& n) {
   TestMass t;
-  t.side_m = n.get<double>("side_m", t.side_m, "m", "cube side (seed paper: 40 mm)", config::positive);
+  t.side_m = n.get<double>("side_m", t.side_m, "m", "cube side (Leipner et al.: 40 mm)", config::positive);
   t.density_kg_m3 = n.get<double>("density_kg_m3", t.density_kg_m3, "kg/m^3",
                                   "Au-Pt density (LISA Pathfinder: 1.928 kg for a 46 mm cube)", config::positive);
-  t.gap_m = n.get<double>("gap_m", t.gap_m, "m", "gap to the electrodes (seed paper: 1 mm)", config::positive);
+  t.gap_m = n.get<double>("gap_m", t.gap_m, "m", "gap to the electrodes (Leipner et al.: 1 mm)", config::positive);
   t.electrode_area_m2 = n.get<double>("electrode_area_m2", t.electrode_area_m2, "m^2",
                                       "actuation electrode area on one axis (assumption)", config::positive);
   t.reference_voltage_v = n.get<double>("reference_voltage_v", t.reference_voltage_v, "V",
-                                        "reference voltage (seed paper: 10 V)", config::positive);
+                                        "reference voltage (Leipner et al.: 10 V)", config::positive);
   return t;
 }
 
@@ -94,7 +94,7 @@ SgrsBudget load_sgrs(const std::filesystem::path& file) {
 ActuationState actuation_state(const TestMass& tm, const OrbitConditions& o) {
   ActuationState s;
   s.drag_m_s2 = drag_acceleration_m_s2(o);
-  // F = m a = 1/2 eps0 A_el V^2 / d^2 (Josselin et al. 1999, as in the seed paper).
+  // F = m a = 1/2 eps0 A_el V^2 / d^2 (Josselin et al. 1999, as in Leipner et al.).
   s.voltage_v = std::sqrt(2.0 * tm.mass_kg() * s.drag_m_s2 * tm.gap_m * tm.gap_m / (constants::epsilon0_f_m * tm.electrode_area_m2));
   // dF/dd = eps0 A_el V^2 / d^3 = 2 F / d, per unit test-mass mass.
   s.stiffness_s2 = 2.0 * s.drag_m_s2 / tm.gap_m;

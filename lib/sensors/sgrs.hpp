@@ -1,5 +1,5 @@
 // Noise budget of the simplified gravitational reference sensor (SGRS), the optical
-// accelerometer of the seed paper (sec. 2.3; parameters after Davila Alvarez et al. 2022 and
+// accelerometer of Leipner et al. (sec. 2.3; parameters after Davila Alvarez et al. 2022 and
 // Kupriyanov et al. 2023): a list of acceleration noise components, each an amplitude spectral
 // density [m/s^2/sqrt(Hz)] with its parameters and source from the instrument YAML; the total
 // is their root sum of squares. Component kinds:
@@ -10,7 +10,7 @@
 //              2016, PRL 116:231101), with omega^2 = |parasitic stiffness| + the electrostatic
 //              stiffness of the actuation, k/m = eps0 A_el V^2 / (m d^3) = 2 a_drag / d
 //   actuation  2 a_drag (dV/V)(f)                    reference-voltage noise on the voltage that
-//              balances drag (seed paper: F = 1/2 eps0 A_el V^2/d^2, V from eq. for V)
+//              balances drag (Leipner et al.: F = 1/2 eps0 A_el V^2/d^2, V from eq. for V)
 //   brownian   sqrt(S_F)/m, S_F = p s^2 (1 + pi/8) sqrt(512 m0 k_B T / pi) * proximity
 //              (gas damping of a cube, Cavalleri et al. 2009, PRL 103:140601; the enhancement
 //              in a narrow housing, Dolesi et al. 2011, PRD 84:063007, as a factor)
@@ -80,7 +80,7 @@ SgrsBudget load_sgrs(const std::filesystem::path& file);
 /// What the actuation has to do for given orbit conditions.
 struct ActuationState {
   double drag_m_s2 = 0;       ///< along-track drag acceleration a [m/s^2]
-  double voltage_v = 0;       ///< voltage V that balances it (seed paper) [V]
+  double voltage_v = 0;       ///< voltage V that balances it (Leipner et al.) [V]
   double stiffness_s2 = 0;    ///< electrostatic stiffness k/m = 2 a / d [1/s^2]
 };
 ActuationState actuation_state(const TestMass& tm, const OrbitConditions& o);

@@ -74,11 +74,18 @@ TEST(HarrisPriester, ExponentN) {
   EXPECT_THROW(HarrisPriester(0.0), InputError);
 }
 
-// The height overload uses the WGS84 geodetic height: a point on the pole 500 km above the
-// ellipsoid (polar radius 6356752.314 m) is at 500 km.
-TEST(HarrisPriester, GeodeticHeightOnWgs84) {
-  EXPECT_NEAR(wgs84_height_km(Eigen::Vector3d(0, 0, 6356752.3142 + 500e3)), 500.0, 1e-6);
-  EXPECT_NEAR(wgs84_height_km(Eigen::Vector3d(6378137.0 + 480e3, 0, 0)), 480.0, 1e-9);
+// Guards the overload without a height: it takes the geodetic height on GRS80, graceloop's one
+// ellipsoid (frames/geodetic.hpp). Points 500 km above the pole (GRS80 polar radius
+// b = 6356752.3141 m, Moritz 1980) and 480 km above the equator (a = 6378137 m) get the
+// densities of those heights (the scale height there is about 60 km: 1 m off is 1.7e-5 in rho).
+TEST(HarrisPriester, HeightOverloadUsesTheGrs80GeodeticHeight) {
+  const HarrisPriester hp;
+  const Eigen::Vector3d sun(1, 0, 0);
+  for (const auto& [r, h_km] : {std::pair{Eigen::Vector3d(0, 0, 6356752.3141 + 500e3), 500.0},
+                                std::pair{Eigen::Vector3d(0, 6378137.0 + 480e3, 0), 480.0}}) {
+    const double rho = hp.density(r, sun).rho_kg_m3, expected = hp.density(r, sun, h_km).rho_kg_m3;
+    EXPECT_NEAR(rho, expected, 1e-7 * expected) << h_km;  // 1e-7: 6 mm in height
+  }
 }
 
 }  // namespace

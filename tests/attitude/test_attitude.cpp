@@ -14,7 +14,7 @@ using namespace graceloop::attitude;
 namespace {
 Eigen::Matrix3d grace_inertia() {
   Eigen::Matrix3d I;
-  I << 110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69;  // the paper's standard shape
+  I << 110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69;  // Leipner et al.'s standard shape
   return I;
 }
 }  // namespace

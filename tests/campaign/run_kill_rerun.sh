@@ -31,6 +31,13 @@ run "$work/a" > "$work/a.log" 2>&1 || { cat "$work/a.log"; bad "unbroken run fai
 for s in standard single_top; do
   for f in orbit.h5 noise.h5 gfr.h5 scenario.yaml; do [ -s "$work/a/$s/$f" ] || bad "missing $s/$f"; done
   ls "$work/a/$s"/lut/*.h5 >/dev/null 2>&1 || bad "missing $s/lut/*.h5"
+  # The lut stage states its table per satellite; the orbit stage ran on exactly that table
+  # (the orbit file's resolved scenario names it as `lut:`, and no shape is left to build from).
+  table=$(sed -n 's/^ *table: *//p' "$work/a/$s/lut/tables.yaml" | head -n 1)
+  [ -s "$table" ] && [ "$(sed -n 's/^ *table: *//p' "$work/a/$s/lut/tables.yaml" | wc -l)" -eq 2 ] \
+    || bad "$s/lut/tables.yaml does not state a table for A and B"
+  h5dump -w 0 -a /config "$work/a/$s/orbit.h5" 2>/dev/null | grep -q "lut: $table" \
+    && note "ok: $s's orbit ran on the table the lut stage stated" || bad "$s's orbit does not name $table"
 done
 run "$work/a" > "$work/a2.log" 2>&1 || bad "rerun failed"
 skipped=$(grep -c "complete output exists, skipped" "$work/a2.log")

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "campaign/campaign.hpp"
+#include "campaign/lut_tables.hpp"
 #include "campaign/plan.hpp"
 #include "campaign/slurm.hpp"
 #include "testing/testing.hpp"
@@ -75,7 +76,7 @@ TEST(Campaign, ErrorsNameTheKeyAndTheProblem) {
 TEST(Campaign, OverridesMergeKeyByKey) {
   auto dir = setup("campaign_merge", "name: q\nscenarios: [a.yaml]\noverrides: {span_days: 3, gfr: {max_degree: 20}}\n");
   Campaign c = read_campaign(dir / "job.yaml");
-  config::Node n = scenario_config(c.scenarios[0], c.overrides);
+  config::Node n = c.scenarios[0].config();
   EXPECT_EQ(n.yaml()["span_days"].as<double>(), 3.0);
   EXPECT_EQ(n.yaml()["gfr"]["max_degree"].as<int>(), 20);
   EXPECT_EQ(n.yaml()["gfr"]["sampling_s"].as<int>(), 5) << "untouched keys of a merged section stay";
@@ -152,4 +153,29 @@ TEST(Campaign, DuplicateKeysAndStageOrderAreErrors) {
   write(dir / "job.yaml", "name: q\nscenarios: [a.yaml]\nstages: [gfr, orbit]\n");
   e = error_of(dir / "job.yaml");
   EXPECT_NE(e.find("pipeline order"), std::string::npos) << e;
+}
+
+// Guards the statement between the lut and the orbit stage (campaign/lut_tables.hpp): what
+// the lut stage writes, the orbit stage reads back, satellite by satellite; a broken
+// statement names its file and key.
+TEST(LutTables, StatementRoundTripsAndNamesItsErrors) {
+  const auto dir = test::temp_dir("lut_statement");
+  EXPECT_TRUE(read_lut_statement(dir).empty());
+  std::filesystem::create_directories(dir / "lut");
+  write_lut_statement(dir, {{"A", dir / "shapes/standard.yaml", dir / "lut/standard-0123456789ab.h5", std::string(64, 'a')},
+                            {"B", dir / "shapes/other.yaml", dir / "lut/other-ba9876543210.h5", std::string(64, 'b')}});
+  const auto tables = read_lut_statement(dir);
+  ASSERT_EQ(tables.size(), 2u);
+  EXPECT_EQ(tables[0].satellite, "A");
+  EXPECT_EQ(tables[1].shape_file, dir / "shapes/other.yaml");
+  EXPECT_EQ(tables[1].table, dir / "lut/other-ba9876543210.h5");
+  EXPECT_EQ(tables[1].identity, std::string(64, 'b'));
+  write(lut_statement_path(dir), "satellites:\n  A: {shape: s.yaml, table: t.h5}\n");
+  try {
+    read_lut_statement(dir);
+    FAIL() << "a statement without identity was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tables.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("identity"), std::string::npos) << e.what();
+  }
 }

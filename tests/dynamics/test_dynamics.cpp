@@ -29,7 +29,7 @@ namespace {
 
 const double kGM = 3.986004415e14;
 
-// The paper's initial states (../shared/design.md), GCRF.
+// Leipner et al.'s initial states (../shared/design.md), GCRF.
 const char* kSatellites = R"(
 satellites:
   A:
@@ -457,8 +457,8 @@ TEST(Attitude, FreeBodyConservesAngularMomentum) {
 }
 
 // Acceptance: LoS pointing under disturbance torques for a day. Stated bound: |pointing
-// error| < 1e-4 rad (0.1 mrad) for the default controller (bandwidth 0.05 rad/s) with the
-// paper's standard shape torques (drag and SRP from its LUT, gravity gradient), an exponential
+// error| < 1e-4 rad (0.1 mrad) for the default controller (bandwidth 0.05 rad/s) with Leipner
+// et al.'s standard shape torques (drag and SRP from its LUT, gravity gradient), an exponential
 // atmosphere of GRACE-like density and a 1 mrad initial error (settles within minutes).
 TEST(Attitude, PointingErrorBoundedUnderDisturbances) {
   std::string shape = (test::source_dir() / "configs/shapes/standard.yaml").string();

@@ -80,7 +80,8 @@ class ReferenceBasis {
 
   GradientBasis basis() const {
     return {nmax_, [self = *this](const Eigen::Vector3d& r, const Eigen::Vector3d& e, std::span<double> dc,
-                                  std::span<double> ds) { self.projected(r, e, dc, ds); }};
+                                  std::span<double> ds) { self.projected(r, e, dc, ds); },
+            {}};  // no truncation: the full basis serves at every degree
   }
 
  private:

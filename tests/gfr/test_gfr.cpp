@@ -109,7 +109,7 @@ TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_EQ(s.stochastic, StochasticModel::welch);
   EXPECT_EQ(s.arc_polynomial_degree, 1);
   EXPECT_EQ(s.absorbed_noise_draws, 8);
-  // The paper's recipe: no arc parameters unless asked for; explicit choices win.
+  // Leipner et al.'s recipe: no arc parameters unless asked for; explicit choices win.
   EXPECT_EQ(Settings::read(config::Node::from_string("stochastic_model: paper\n", "s.yaml")).arc_polynomial_degree, -1);
   EXPECT_EQ(Settings::read(config::Node::from_string("stochastic_model: paper\narc_parameters: bias\n", "s.yaml"))
                 .arc_polynomial_degree, 0);

@@ -143,7 +143,7 @@ TEST(NoiseModel, ArcWeightingEqualsExplicitProjection) {
 // A_SC 1.133 m^2 and rho 1.726e-13 kg/m^3, on both satellites, plus the LRI of
 // configs/instruments/lri_2033.yaml), line of sight lri + a_B,x - a_A,x: the default model
 // (bias + drift per 1-day arc removed, Hann-tapered autocovariance, AR(100)) has a PSD within
-// 1.3x of the target over 1e-4..0.05 Hz; the paper's biased estimator is off by > 10x there
+// 1.3x of the target over 1e-4..0.05 Hz; Leipner et al.'s biased estimator is off by > 10x there
 // (so this test can fail).
 TEST(NoiseModel, DefaultModelFollowsTheCampaignBudget) {
   config::Node sn = config::Node::load_file(GRACELOOP_SOURCE_DIR "/configs/instruments/sgrs.yaml");

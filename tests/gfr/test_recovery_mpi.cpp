@@ -104,7 +104,8 @@ TEST(BlockCyclic, CholeskySolveInverseAndFailingMinor) {
                                                    std::move(parallel::distribute(grid, full, nb)).release());
   auto chol = parallel::cholesky(std::move(nm));
   ASSERT_TRUE(chol.ok());
-  auto x = parallel::solve(*chol.factor, parallel::distribute(grid, b, nb)).gather(world).col(0);
+  // A vector, not `auto`: .col(0) of the gathered temporary would dangle past this line.
+  const Eigen::VectorXd x = parallel::solve(*chol.factor, parallel::distribute(grid, b, nb)).gather(world).col(0);
   Eigen::VectorXd xref = lapack_solve(full, b);
   EXPECT_LT((x - xref).cwiseAbs().maxCoeff(), 1e-12 * xref.cwiseAbs().maxCoeff());
   auto inv = parallel::diagonal(parallel::inverse(std::move(*chol.factor)), world);
@@ -572,8 +573,9 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   for (const layout::Dataset* d : layout::kind("gfr").datasets) {
     if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters) continue;  // optional
     ASSERT_TRUE(in.has(layout::path(*d))) << d->path;
-    if (d != &G::parameter_names && d != &G::parameter_degree && d != &G::parameter_order && d != &G::parameter_is_sine)
+    if (d != &G::parameter_names && d != &G::parameter_degree && d != &G::parameter_order && d != &G::parameter_is_sine) {
       EXPECT_EQ(read(*d).units, d->units) << d->path;
+    }
   }
   EXPECT_EQ(in.attribute_number("/", layout::version_attribute), layout::version);
   auto nfile = read(G::normals_N);

@@ -9,7 +9,7 @@ construction (analytic references, not a second run of the report's own code):
     must cancel in the extra decay; a 5 km once-per-revolution oscillation must average out of
     the mean height per revolution, and a 40 m jump of the modified shapes' per-revolution
     maximum (two nearly equal maxima) must not enter the decay;
-  * mean area: the diagnostics' mean_cross_section_area_m2 (1.16, 1.32, 1.47 m^2, the paper's);
+  * mean area: the diagnostics' mean_cross_section_area_m2 (1.16, 1.32, 1.47 m^2, Leipner et al.'s);
   * degree RMS: geoid_height_m = 1e-3 / n^2 m, so 1e-5 m at degree 10 and 1e-3/900 m at 30;
     degrees 60 and 90 are above max_degree 40 and must be blank (null);
   * sigma0 per iteration and the wall times (root attribute wall_time_s, summed per scenario);
@@ -60,7 +60,7 @@ SCENARIOS = {  # name: shape, c_D, area [m^2], decay rate of A [m/day], wall tim
     "single_bottom": ("single_bottom", 3.0, 1.32, 120.0, None),  # its gfr.h5 is truncated below
     "double_bottom": ("double_bottom", 3.0, 1.47, 160.0, None),  # with double_top: the family "double"
 }
-# A second campaign with names that are not the paper's, the first scenario the reference:
+# A second campaign with names that are not Leipner et al.'s, the first scenario the reference:
 # families by the part before the first underscore (box_wide, box_tall: "box"; plate: other
 # shapes), box_wide at two epochs (the 2009 one only in the orbit file), W = 1361 W/m^2 in the
 # reference's scenario.yaml, and the time-variable signal proxy s_n = 1e-3/n m for n = 2..30
@@ -196,24 +196,35 @@ def write_gfr(path, factor, wall, k=None, year=None):
 
 def write_scenario(run, i, name, shape, cd, area, rate, walls, noise=True, epoch=None, orbit_epoch=None, flux=None,
                    k=None):
-    d = os.path.join(run, name)
-    os.makedirs(os.path.join(d, "lut"))
+    """One scenario's folder with the names the run directory's declaration gives
+    (layout.run_path, lib/io/layout.hpp), the lut table where the lut stage puts it and its
+    statement lut/tables.yaml; the first scenario also holds a stale table of its shape, newer
+    than the stated one, which the report must not take."""
+    def at(key):
+        return layout.run_path(key, run, name)
+    os.makedirs(os.path.dirname(at("lut_tables")))
     walls = walls or {}
-    with open(os.path.join(d, "scenario.yaml"), "w") as f:
+    with open(at("scenario"), "w") as f:
         f.write(f"name: {name}\n" + (f"epoch_utc: \"{epoch}\"\n" if epoch else "") + f"span_days: {SPAN_DAYS}\n"
                 f"output_step_s: 5\nsatellites:\n"
                 f"  A: {{shape: ../shapes/{shape}.yaml, c_d: {cd}}}\n  B: {{shape: ../shapes/{shape}.yaml, c_d: {cd}}}\n"
                 + (f"forces:\n  srp: {{enabled: true, flux_w_m2: {flux:g}, eclipse: cylindrical}}\n" if flux else ""))
-    write_lut(os.path.join(d, "lut", shape + ".h5"), shape, 1.0 + 0.1 * i, walls.get("lut"))
-    write_orbit(os.path.join(d, "orbit.h5"), cd, area, rate, walls.get("orbit"), orbit_epoch)
+    table = at("lut_table").replace("{shape}", shape).replace("{hash12}", f"{i:012x}")
+    write_lut(table, shape, 1.0 + 0.1 * i, walls.get("lut"))
+    with open(at("lut_tables"), "w") as f:
+        f.write("satellites:\n" + "".join(f"  {s}: {{shape: /shapes/{shape}.yaml, table: {os.path.abspath(table)}, "
+                                          f"identity: {i:064x}}}\n" for s in ("A", "B")))
+    if i == 0:
+        write_lut(at("lut_table").replace("{shape}", shape).replace("{hash12}", "f" * 12), shape, 9.0, walls.get("lut"))
+    write_orbit(at("orbit"), cd, area, rate, walls.get("orbit"), orbit_epoch)
     if noise:
-        write_noise(os.path.join(d, "noise.h5"), 1e-11 * (1 + i), walls.get("noise"))
+        write_noise(at("noise"), 1e-11 * (1 + i), walls.get("noise"))
     year = (epoch or orbit_epoch or "2008")[:4]
-    write_gfr(os.path.join(d, "gfr.h5"), 1.0 + i, walls.get("gfr"), k, year)
+    write_gfr(at("gfr"), 1.0 + i, walls.get("gfr"), k, year)
 
 
 def write_campaign(run, name, scenarios):
-    with open(os.path.join(run, "campaign.yaml"), "w") as f:
+    with open(layout.run_path("campaign", run), "w") as f:
         f.write(f"name: {name}\nscenarios:\n" + "".join(f"  - configs/scenarios/{n}.yaml\n" for n in scenarios))
 
 
@@ -384,11 +395,14 @@ def main():
         for needle in ['<img src="degree_rms_cd_study.png"', "double_top_cd4.5/noise.h5", "synthetic-commit",
                        "sha-orbit-0123456789abcdef", "single_bottom/gfr.h5: unreadable", "synthetic test", "Campaign: <b>synthetic</b>", "<table>"]:
             check(needle in page, f"index.html lacks {needle!r}")
+        # the table the lut stage stated, not the newer stale one beside it
+        check("standard/lut/standard-000000000000.h5" in page and "standard-ffffffffffff.h5" not in page,
+              "the report did not take the lut table that lut/tables.yaml states")
         with open(os.path.join(out, "summary.csv")) as f:
             lines = f.read().splitlines()
         check(len(lines) == 1 + len(SCENARIOS) and lines[0].startswith("scenario,shape,c_d"), "summary.csv rows")
         check(not [n for n in os.listdir(out) if n.startswith(".partial-")], "temporary files left")
-        # the paper's names: families single and double, the reference (first scenario) and the first of each shape
+        # Leipner et al.'s names: families single and double, the reference (first scenario) and the first of each shape
         by_file = {f["file"]: f for f in summary["figures"]}
         check(by_file.get("degree_rms_single.png", {}).get("scenarios") == ["standard", "single_top"],
               f"degree_rms_single.png draws {by_file.get('degree_rms_single.png', {}).get('scenarios')} "

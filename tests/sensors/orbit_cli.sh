@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `noise budget --orbit` and `noise series` with an orbit file: the budget takes the file's
-# mean area, density, height, mass and c_D; the actuation ASD must equal the seed paper's
+# mean area, density, height, mass and c_D; the actuation ASD must equal Leipner et al.'s
 # 2 a dV/V computed here independently in Python from the values written.
 # Usage: orbit_cli.sh GRACELOOP PYTHON SRCDIR WORKDIR
 set -euo pipefail

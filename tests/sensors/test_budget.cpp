@@ -1,4 +1,4 @@
-// SGRS noise budget: the paper's actuation model and its scaling, the readout dynamics, RSS,
+// SGRS noise budget: Leipner et al.'s actuation model and its scaling, the readout dynamics, RSS,
 // the orbit file reader, and bad input.
 #include <gtest/gtest.h>
 
@@ -24,7 +24,7 @@ const Component& find(const SgrsBudget& b, const std::string& name) {
 
 OrbitConditions standard() { return {1e-12, 470e3, 1.16, 601.214, 2.25}; }
 
-// Guards the drag acceleration and the paper's 2 a dV/V. Reference: the seed paper's
+// Guards the drag acceleration and Leipner et al.'s 2 a dV/V. Reference: Leipner et al.'s
 // equations evaluated independently in Python (GM = 3.986004418e14, R = 6378137 m):
 // a = 1/2 rho GM/(R+h) c_D A / M = 1.2634171338361855e-07 m/s^2, 2 a 0.6e-6 = 1.5161005606e-13.
 TEST(SgrsBudget, ActuationMatchesPaperFormula) {
@@ -34,14 +34,14 @@ TEST(SgrsBudget, ActuationMatchesPaperFormula) {
 }
 
 // Guards the voltage: the implementation uses V^2 = 2 m a d^2/(eps0 A_el); the reference is
-// the paper's closed form V = sqrt(d^2/(eps0 A_el) m/M c_D A_SC rho GM/(R+h)), evaluated in
+// Leipner et al.'s closed form V = sqrt(d^2/(eps0 A_el) m/M c_D A_SC rho GM/(R+h)), evaluated in
 // Python with m = 0.04^3 * 19810 kg, A_el = 8e-4 m^2: 6.725138693693433 V.
 TEST(SgrsBudget, VoltageMatchesPaperClosedForm) {
   const SgrsBudget b = load_sgrs(sgrs_yaml);
   EXPECT_NEAR(actuation_state(b.test_mass, standard()).voltage_v, 6.725138693693433, 1e-9);
 }
 
-// Acceptance: actuation noise scales exactly with c_D * A_SC (the paper's areas 1.16, 1.32,
+// Acceptance: actuation noise scales exactly with c_D * A_SC (Leipner et al.'s areas 1.16, 1.32,
 // 1.47 m^2 with c_D 2.25, 3.0, 3.0) and with rho; the other components do not depend on area
 // except the readout through the electrostatic stiffness.
 TEST(SgrsBudget, ActuationScalesWithDragAreaAndDensity) {
