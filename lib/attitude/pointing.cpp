@@ -35,8 +35,8 @@ LosReference los_reference(const PointMotion& self, const PointMotion& other, do
   Eigen::Matrix3d W = -(Rp - Rm) * R0.transpose() / (2.0 * dt);
   Eigen::Matrix3d S = 0.5 * (W - W.transpose());
   LosReference ref;
-  ref.q_gcrf_to_ref = Eigen::Quaterniond(R0);
-  if (ref.q_gcrf_to_ref.w() < 0) ref.q_gcrf_to_ref.coeffs() *= -1.0;
+  ref.q_ref_gcrf = Eigen::Quaterniond(R0);
+  if (ref.q_ref_gcrf.w() < 0) ref.q_ref_gcrf.coeffs() *= -1.0;
   ref.omega_ref_rad_s = {S(2, 1), S(0, 2), S(1, 0)};
   return ref;
 }

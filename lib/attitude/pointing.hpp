@@ -27,7 +27,7 @@ struct PointMotion {
 
 /// Reference attitude and its rate.
 struct LosReference {
-  Eigen::Quaterniond q_gcrf_to_ref;   ///< quaternion of R_ref_gcrf [1]
+  Eigen::Quaterniond q_ref_gcrf;   ///< quaternion of R_ref_gcrf [1]
   Eigen::Vector3d omega_ref_rad_s;    ///< angular velocity of the LoS frame, in its own axes [rad/s]
 };
 
@@ -36,11 +36,11 @@ struct LosReference {
 /// dt = 0.5 s in LEO).
 LosReference los_reference(const PointMotion& self, const PointMotion& other, double dt_s = 0.5);
 
-/// Pointing error theta (SRF, rad) of q_gcrf_to_srf against q_gcrf_to_ref.
-Eigen::Vector3d pointing_error_rad(const Eigen::Quaterniond& q_gcrf_to_srf, const Eigen::Quaterniond& q_gcrf_to_ref);
+/// Pointing error theta (SRF, rad) of q_srf_gcrf against q_ref_gcrf.
+Eigen::Vector3d pointing_error_rad(const Eigen::Quaterniond& q_srf_gcrf, const Eigen::Quaterniond& q_ref_gcrf);
 
 /// Quaternion of the error rotation E = R_srf_gcrf R_ref_gcrf^T (for composing a reference
 /// attitude with a known error: R_srf = E R_ref).
-Eigen::Quaterniond error_rotation(const Eigen::Quaterniond& q_gcrf_to_srf, const Eigen::Quaterniond& q_gcrf_to_ref);
+Eigen::Quaterniond error_rotation(const Eigen::Quaterniond& q_srf_gcrf, const Eigen::Quaterniond& q_ref_gcrf);
 
 }  // namespace graceloop::attitude

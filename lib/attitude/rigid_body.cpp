@@ -22,7 +22,7 @@ Derivative derivative(const AttitudeState& s, const Inertia& in, const Eigen::Ve
   const Eigen::Vector3d& w = s.omega_srf_rad_s;
   // dq/dt = -1/2 (0, w) (x) q
   Eigen::Quaterniond wq(0.0, w.x(), w.y(), w.z());
-  Eigen::Quaterniond p = wq * s.q_gcrf_to_srf;
+  Eigen::Quaterniond p = wq * s.q_srf_gcrf;
   Derivative d;
   d.dq = -0.5 * as_vector(p);
   Eigen::Vector3d h_total = in.I_kg_m2 * w + s.wheel_momentum_srf_N_m_s;
@@ -33,7 +33,7 @@ Derivative derivative(const AttitudeState& s, const Inertia& in, const Eigen::Ve
 
 AttitudeState advance(const AttitudeState& s, const Derivative& d, double h) {
   AttitudeState r;
-  r.q_gcrf_to_srf = as_quaternion(as_vector(s.q_gcrf_to_srf) + h * d.dq);
+  r.q_srf_gcrf = as_quaternion(as_vector(s.q_srf_gcrf) + h * d.dq);
   r.omega_srf_rad_s = s.omega_srf_rad_s + h * d.domega;
   r.wheel_momentum_srf_N_m_s = s.wheel_momentum_srf_N_m_s + h * d.dh;
   return r;
@@ -58,14 +58,14 @@ AttitudeState rk4_step(const AttitudeState& s, double t, double h, const Inertia
   sum.domega = (k1.domega + 2 * k2.domega + 2 * k3.domega + k4.domega) / 6.0;
   sum.dh = (k1.dh + 2 * k2.dh + 2 * k3.dh + k4.dh) / 6.0;
   AttitudeState out = advance(s, sum, h);
-  out.q_gcrf_to_srf.normalize();
-  if (out.q_gcrf_to_srf.w() < 0) out.q_gcrf_to_srf.coeffs() *= -1.0;  // keep the w >= 0 hemisphere
+  out.q_srf_gcrf.normalize();
+  if (out.q_srf_gcrf.w() < 0) out.q_srf_gcrf.coeffs() *= -1.0;  // keep the w >= 0 hemisphere
   return out;
 }
 
 Eigen::Vector3d angular_momentum_gcrf(const AttitudeState& s, const Inertia& in) {
   Eigen::Vector3d h_srf = in.I_kg_m2 * s.omega_srf_rad_s + s.wheel_momentum_srf_N_m_s;
-  return s.q_gcrf_to_srf.toRotationMatrix().transpose() * h_srf;
+  return s.q_srf_gcrf.toRotationMatrix().transpose() * h_srf;
 }
 
 double kinetic_energy_J(const AttitudeState& s, const Inertia& in) {

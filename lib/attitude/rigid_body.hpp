@@ -2,7 +2,7 @@
 // Euler's equations with the wheels' stored angular momentum, a fixed-step classical
 // Runge-Kutta (RK4) step, and the gravity-gradient torque.
 //
-// Conventions: q_gcrf_to_srf is the unit quaternion whose rotation matrix (Eigen's
+// Conventions: q_srf_gcrf is the unit quaternion whose rotation matrix (Eigen's
 // toRotationMatrix) is R_srf_gcrf, v_srf = R_srf_gcrf v_gcrf. omega_srf_rad_s is the body's
 // angular velocity with respect to GCRF, in SRF axes. Then dR/dt = -[omega x] R, i.e.
 // dq/dt = -1/2 (0, omega) (x) q (Hamilton product; e.g. eq. 2.87 of Markley & Crassidis 2014
@@ -20,7 +20,7 @@ namespace graceloop::attitude {
 
 /// Attitude state of one satellite.
 struct AttitudeState {
-  Eigen::Quaterniond q_gcrf_to_srf = Eigen::Quaterniond::Identity();  ///< unit quaternion, R_srf_gcrf [1]
+  Eigen::Quaterniond q_srf_gcrf = Eigen::Quaterniond::Identity();  ///< unit quaternion, R_srf_gcrf [1]
   Eigen::Vector3d omega_srf_rad_s = Eigen::Vector3d::Zero();          ///< body rate w.r.t. GCRF, SRF axes [rad/s]
   Eigen::Vector3d wheel_momentum_srf_N_m_s = Eigen::Vector3d::Zero(); ///< stored wheel angular momentum, SRF [N m s]
 };

@@ -89,7 +89,7 @@ std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s,
     if (settings_.sun) a += third_body(r, r_sun, constants::gm_sun_m3_s2);
     if (settings_.moon) a += third_body(r, r_moon, constants::gm_moon_m3_s2);
     Eigen::Matrix3d R_srf = (error[k] * Eigen::Quaterniond(attitude::los_frame(r, s.r_gcrf_m[1 - k]))).toRotationMatrix();
-    d.q_gcrf_to_srf = Eigen::Quaterniond(R_srf);
+    d.q_srf_gcrf = Eigen::Quaterniond(R_srf);
     timing_.other_s += since(t0);
     if (settings_.drag) {
       t0 = Clock::now();

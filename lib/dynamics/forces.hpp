@@ -61,7 +61,7 @@ struct ForceDetail {
   Eigen::Vector3d torque_srp_srf_N_m = Eigen::Vector3d::Zero();   ///< SRP torque about the CoM [N m]
   Eigen::Vector3d r_itrf_m = Eigen::Vector3d::Zero();             ///< position, ITRF [m]
   Eigen::Vector3d v_itrf_m_s = Eigen::Vector3d::Zero();           ///< velocity, ITRF (relative to the co-rotating air) [m/s]
-  Eigen::Quaterniond q_gcrf_to_srf = Eigen::Quaterniond::Identity();  ///< attitude used [1]
+  Eigen::Quaterniond q_srf_gcrf = Eigen::Quaterniond::Identity();  ///< attitude used [1]
   double density_kg_m3 = 0;         ///< air density [kg/m^3] (0 when drag is off)
   double cross_section_area_m2 = 0; ///< projected area along the relative wind [m^2]
   double sunlight_fraction = 1;     ///< 1 sunlit, 0 umbra

@@ -29,10 +29,10 @@ void pack(const SatelliteSample& s, double* o) {
   put3(s.v_gcrf_m_s);
   put3(s.r_itrf_m);
   put3(s.v_itrf_m_s);
-  *o++ = s.q_gcrf_to_srf.w();
-  *o++ = s.q_gcrf_to_srf.x();
-  *o++ = s.q_gcrf_to_srf.y();
-  *o++ = s.q_gcrf_to_srf.z();
+  *o++ = s.q_srf_gcrf.w();
+  *o++ = s.q_srf_gcrf.x();
+  *o++ = s.q_srf_gcrf.y();
+  *o++ = s.q_srf_gcrf.z();
   put3(s.omega_srf_rad_s);
   put3(s.a_drag_srf_m_s2);
   put3(s.a_srp_srf_m_s2);

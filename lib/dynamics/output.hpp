@@ -24,7 +24,7 @@ namespace graceloop::dynamics {
 /// One satellite at one output time.
 struct SatelliteSample {
   Eigen::Vector3d r_gcrf_m, v_gcrf_m_s, r_itrf_m, v_itrf_m_s;  ///< [m], [m/s]
-  Eigen::Quaterniond q_gcrf_to_srf;                             ///< attitude [1]
+  Eigen::Quaterniond q_srf_gcrf;                             ///< attitude [1]
   Eigen::Vector3d omega_srf_rad_s;                              ///< body rate [rad/s]
   Eigen::Vector3d a_drag_srf_m_s2, a_srp_srf_m_s2;              ///< non-gravitational accelerations, SRF [m/s^2]
   Eigen::Vector3d torque_control_srf_N_m, torque_drag_srf_N_m, torque_srp_srf_N_m, torque_gravity_gradient_srf_N_m;  ///< [N m]

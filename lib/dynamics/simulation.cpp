@@ -66,7 +66,7 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& hash
   std::vector<double> d(c.y);
   for (int k = 0; k < 2; ++k) {
     const auto& a = c.attitude[k];
-    for (double v : {a.q_gcrf_to_srf.w(), a.q_gcrf_to_srf.x(), a.q_gcrf_to_srf.y(), a.q_gcrf_to_srf.z()}) d.push_back(v);
+    for (double v : {a.q_srf_gcrf.w(), a.q_srf_gcrf.x(), a.q_srf_gcrf.y(), a.q_srf_gcrf.z()}) d.push_back(v);
     for (int i = 0; i < 3; ++i) d.push_back(a.omega_srf_rad_s[i]);
     for (int i = 0; i < 3; ++i) d.push_back(a.wheel_momentum_srf_N_m_s[i]);
     for (int i = 0; i < 3; ++i) d.push_back(c.pid[k].integral_rad_s[i]);
@@ -138,7 +138,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const std::string&
   const double* p = d.data() + 12;
   for (int k = 0; k < 2; ++k) {
     auto& a = c.attitude[k];
-    a.q_gcrf_to_srf = Eigen::Quaterniond(p[0], p[1], p[2], p[3]);
+    a.q_srf_gcrf = Eigen::Quaterniond(p[0], p[1], p[2], p[3]);
     a.omega_srf_rad_s = Eigen::Vector3d(p + 4);
     a.wheel_momentum_srf_N_m_s = Eigen::Vector3d(p + 7);
     c.pid[k].integral_rad_s = Eigen::Vector3d(p + 10);
@@ -253,11 +253,11 @@ class Loop {
       for (int i = 0; i < 2; ++i) {
         ref[i] = attitude::los_reference(motion(s, i, gm_), motion(s, 1 - i, gm_));
         if (!sc_.attitude.enabled) {
-          attitude_[i].q_gcrf_to_srf = ref[i].q_gcrf_to_ref;
+          attitude_[i].q_srf_gcrf = ref[i].q_ref_gcrf;
           attitude_[i].omega_srf_rad_s = ref[i].omega_ref_rad_s;
         }
-        errors_[i] = attitude::error_rotation(attitude_[i].q_gcrf_to_srf, ref[i].q_gcrf_to_ref);
-        theta[i] = attitude::pointing_error_rad(attitude_[i].q_gcrf_to_srf, ref[i].q_gcrf_to_ref);
+        errors_[i] = attitude::error_rotation(attitude_[i].q_srf_gcrf, ref[i].q_ref_gcrf);
+        theta[i] = attitude::pointing_error_rad(attitude_[i].q_srf_gcrf, ref[i].q_ref_gcrf);
         control[i].setZero();
         if (sc_.attitude.enabled && sc_.attitude.unload_threshold_N_m_s > 0 &&
             attitude_[i].wheel_momentum_srf_N_m_s.norm() > sc_.attitude.unload_threshold_N_m_s) {
@@ -351,7 +351,7 @@ class Loop {
       // R_srf = (I - [e x]) R_ref: active rotation by -e composed with the reference.
       Eigen::Quaterniond err = e.norm() > 0 ? Eigen::Quaterniond(Eigen::AngleAxisd(-e.norm(), e.normalized()))
                                             : Eigen::Quaterniond::Identity();
-      attitude_[i].q_gcrf_to_srf = (err * ref.q_gcrf_to_ref).normalized();
+      attitude_[i].q_srf_gcrf = (err * ref.q_ref_gcrf).normalized();
       attitude_[i].omega_srf_rad_s = err.toRotationMatrix() * ref.omega_ref_rad_s + sc_.attitude.initial_rate_offset_rad_s;
       attitude_[i].wheel_momentum_srf_N_m_s.setZero();
     }
@@ -407,7 +407,7 @@ class Loop {
       auto external = [&, i](double tau, const attitude::AttitudeState& st) {
         double sfrac = (tau - t) / period_;
         attitude::PointMotion p = hermite(s0.r_gcrf_m[i], s0.v_gcrf_m_s[i], s1.r_gcrf_m[i], s1.v_gcrf_m_s[i], period_, sfrac, gm_);
-        return disturbance(i, p, st.q_gcrf_to_srf.toRotationMatrix(), *env_);
+        return disturbance(i, p, st.q_srf_gcrf.toRotationMatrix(), *env_);
       };
       for (int j = 0; j < n; ++j) attitude_[i] = attitude::rk4_step(attitude_[i], t + j * h, h, inertia_[i], control[i], external);
     }
@@ -425,14 +425,14 @@ class Loop {
       x.v_gcrf_m_s = s.v_gcrf_m_s[i];
       x.r_itrf_m = d[i].r_itrf_m;
       x.v_itrf_m_s = d[i].v_itrf_m_s;
-      x.q_gcrf_to_srf = attitude_[i].q_gcrf_to_srf;
+      x.q_srf_gcrf = attitude_[i].q_srf_gcrf;
       x.omega_srf_rad_s = attitude_[i].omega_srf_rad_s;
       x.a_drag_srf_m_s2 = d[i].a_drag_srf_m_s2;
       x.a_srp_srf_m_s2 = d[i].a_srp_srf_m_s2;
       x.torque_control_srf_N_m = control[i];
       x.torque_drag_srf_N_m = d[i].torque_drag_srf_N_m;
       x.torque_srp_srf_N_m = d[i].torque_srp_srf_N_m;
-      Eigen::Matrix3d R = attitude_[i].q_gcrf_to_srf.toRotationMatrix();
+      Eigen::Matrix3d R = attitude_[i].q_srf_gcrf.toRotationMatrix();
       x.torque_gravity_gradient_srf_N_m = attitude::gravity_gradient_torque_srf(R * s.r_gcrf_m[i], inertia_[i], gm_);
       x.wheel_momentum_srf_N_m_s = attitude_[i].wheel_momentum_srf_N_m_s;
       x.pointing_error_srf_rad = theta[i];

@@ -11,11 +11,10 @@
 // rows theta = 0 and theta = pi hold one direction each, so the interpolant is continuous
 // at the poles too. A lookup allocates nothing and costs a few tens of nanoseconds.
 //
-// HDF5 layout (written with io::Writer, see docs/geometry.md): theta_rad [n_theta],
-// phi_rad [n_phi], projected_area [n_theta, n_phi] (m^2), drag/force_coefficient and
-// srp/force_coefficient [n_theta, n_phi, 3] (m^2), drag/torque_coefficient and
-// srp/torque_coefficient [n_theta, n_phi, 3] (m^3), shape/* (mass, centre of mass,
-// inertia, c_D, triangles for plots); root attributes explain the conventions.
+// HDF5 layout (io/layout.hpp, layout::lut; docs/layout.md): theta_rad [n_theta], phi_rad
+// [n_phi], projected_area_m2 [n_theta, n_phi], drag/ and srp/force_coefficient_m2 and
+// torque_coefficient_m3 [n_theta, n_phi, 3], shape/* (mass_kg, center_of_mass_m,
+// inertia_kg_m2, c_D, triangles_m for plots); root attributes explain the conventions.
 #pragma once
 
 #include <Eigen/Core>

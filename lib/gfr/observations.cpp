@@ -37,13 +37,13 @@ Coefficients reference_from_icgem(const gravity::IcgemModel& model) { return to_
 
 Reference reference_for_orbit(const gravity::IcgemModel& model, const PairOrbit& orbit) {
   const std::string& mode = orbit.gravity_time_variable;
-  if (!model.time_variable() || !orbit.epoch_mjd_tt || orbit.t_s.empty() || (mode != "interpolated" && mode != "epoch"))
+  if (!model.time_variable() || !orbit.epoch_mjd_tt || orbit.t_tt_s.empty() || (mode != "interpolated" && mode != "epoch"))
     return {reference_from_icgem(model), model.time_variable() ? "static part of the model (the orbit file does not say how its "
                                                                  "gravity followed time)"
                                                                : "static model"};
   const double epoch = *orbit.epoch_mjd_tt;
   if (mode == "epoch") return {to_gfr(model.at_epoch_mjd_tt(epoch)), "coefficients at the epoch MJD " + std::to_string(epoch) + " (TT)"};
-  const double begin = epoch + orbit.t_s.front() / 86400.0, end = epoch + orbit.t_s.back() / 86400.0;
+  const double begin = epoch + orbit.t_tt_s.front() / 86400.0, end = epoch + orbit.t_tt_s.back() / 86400.0;
   return {to_gfr(model.mean_over_mjd_tt(begin, end)),
           "mean of the time-variable coefficients over MJD " + std::to_string(begin) + " .. " + std::to_string(end) + " (TT)"};
 }

@@ -66,8 +66,8 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   o.source = path;
   if (r.has_attribute("/", "config_sha256")) o.config_sha256 = r.attribute("/", "config_sha256");
   if (r.has_attribute(L::epoch_utc.object, L::epoch_utc.name)) o.epoch_utc = r.attribute(L::epoch_utc.object, L::epoch_utc.name);
-  o.t_s = read_time(r);
-  std::size_t n = o.t_s.size();
+  o.t_tt_s = read_time(r);
+  std::size_t n = o.t_tt_s.size();
   auto vectors = [&r, n](const layout::Dataset& d, const char* sat) { return read_vectors(r, layout::at(d, sat), n, d.units); };
   o.r_a_itrf_m = vectors(L::r_itrf_m, "A");
   o.r_b_itrf_m = vectors(L::r_itrf_m, "B");
@@ -79,9 +79,9 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
     o.v_a_gcrf_m_s = vectors(L::v_gcrf_m_s, "A");
     o.v_b_gcrf_m_s = vectors(L::v_gcrf_m_s, "B");
   }
-  const std::string q_a = layout::at(L::q_gcrf_to_srf, "A"), q_b = layout::at(L::q_gcrf_to_srf, "B");
-  if (r.has(q_a)) o.q_a_gcrf_to_srf = read_quaternions(r, q_a, n);
-  if (r.has(q_b)) o.q_b_gcrf_to_srf = read_quaternions(r, q_b, n);
+  const std::string q_a = layout::at(L::q_srf_gcrf, "A"), q_b = layout::at(L::q_srf_gcrf, "B");
+  if (r.has(q_a)) o.q_a_srf_gcrf = read_quaternions(r, q_a, n);
+  if (r.has(q_b)) o.q_b_srf_gcrf = read_quaternions(r, q_b, n);
   if (r.has_attribute(L::epoch_mjd_tt.object, L::epoch_mjd_tt.name))
     o.epoch_mjd_tt = r.attribute_number(L::epoch_mjd_tt.object, L::epoch_mjd_tt.name);
   if (r.has_attribute(L::gravity_time_variable.object, L::gravity_time_variable.name))
@@ -138,7 +138,7 @@ NoiseSeries read_noise(const std::string& path) {
     if (r.has(name)) n = r.dims(name).at(0);
   if (n == 0)
     throw InputError({path}, "no noise dataset: expected at least one of " + lri + ", " + acc_a + ", " + acc_b);
-  for (std::size_t i = 0; i < n; ++i) s.t_s.push_back(static_cast<double>(i) * dt);
+  for (std::size_t i = 0; i < n; ++i) s.t_tt_s.push_back(static_cast<double>(i) * dt);
   if (r.has(lri)) {
     io::Dataset d = r.read(lri);
     if (d.values.size() != n || d.units != N::lri.units)
@@ -155,7 +155,7 @@ NoiseSeries read_noise(const std::string& path) {
 
 void write_pair_orbit(const std::string& path, const PairOrbit& o) {
   io::Writer w(path, io::make_provenance("orbit", "source: write_pair_orbit\n"));
-  w.write(kTime, o.t_s, L::t_tt_s.units, "epochs since the scenario epoch");
+  w.write(kTime, o.t_tt_s, L::t_tt_s.units, "epochs since the scenario epoch");
   if (o.epoch_mjd_tt) w.attribute(L::epoch_mjd_tt.object, L::epoch_mjd_tt.name, *o.epoch_mjd_tt);
   if (!o.gravity_time_variable.empty())
     w.attribute(L::gravity_time_variable.object, L::gravity_time_variable.name, o.gravity_time_variable);
@@ -165,11 +165,11 @@ void write_pair_orbit(const std::string& path, const PairOrbit& o) {
     write_vectors(w, layout::at(*d, "A"), *a, d->units);
     write_vectors(w, layout::at(*d, "B"), *b, d->units);
   }
-  for (const auto& [sat, q] : {std::pair{"A", &o.q_a_gcrf_to_srf}, std::pair{"B", &o.q_b_gcrf_to_srf}}) {
+  for (const auto& [sat, q] : {std::pair{"A", &o.q_a_srf_gcrf}, std::pair{"B", &o.q_b_srf_gcrf}}) {
     if (q->empty()) continue;
     std::vector<double> flat;
     for (const auto& x : *q) flat.insert(flat.end(), {x.w(), x.x(), x.y(), x.z()});
-    w.write(layout::at(L::q_gcrf_to_srf, sat), flat, std::vector<hsize_t>{q->size(), 4}, L::q_gcrf_to_srf.units);
+    w.write(layout::at(L::q_srf_gcrf, sat), flat, std::vector<hsize_t>{q->size(), 4}, L::q_srf_gcrf.units);
   }
   w.commit();
 }
@@ -177,7 +177,7 @@ void write_pair_orbit(const std::string& path, const PairOrbit& o) {
 void write_noise(const std::string& path, const NoiseSeries& s) {
   io::Writer w(path, io::make_provenance("noise", "source: write_noise\n"));
   namespace N = layout::noise;
-  w.attribute(N::sampling_s.object, N::sampling_s.name, uniform_sampling_s(s.t_s, path));
+  w.attribute(N::sampling_s.object, N::sampling_s.name, uniform_sampling_s(s.t_tt_s, path));
   if (!s.lri_m_s2.empty()) w.write(layout::path(N::lri), s.lri_m_s2, N::lri.units);
   write_vectors(w, layout::at(N::accelerometer, "A"), s.acc_a_srf_m_s2, N::accelerometer.units);
   write_vectors(w, layout::at(N::accelerometer, "B"), s.acc_b_srf_m_s2, N::accelerometer.units);
@@ -206,23 +206,23 @@ void check_same_epochs(const PairOrbit& orbit, const NoiseSeries& noise) {
     throw InputError({noise.source, 0, "orbit_config_sha256"},
                      "the noise was made for another orbit (config_sha256 " + noise.orbit_config_sha256.substr(0, 12) +
                          "..., " + orbit.source + " has " + orbit.config_sha256.substr(0, 12) + "...)");
-  double dt_o = uniform_sampling_s(orbit.t_s, orbit.source);
-  double dt_n = uniform_sampling_s(noise.t_s, noise.source);
+  double dt_o = uniform_sampling_s(orbit.t_tt_s, orbit.source);
+  double dt_n = uniform_sampling_s(noise.t_tt_s, noise.source);
   auto span = [](const std::vector<double>& t) { return std::to_string(t.front()) + ".." + std::to_string(t.back()) + " s"; };
   if (std::abs(dt_o - dt_n) > 1e-9 * dt_o)
     throw InputError({noise.source, 0, kTime}, "sampling " + std::to_string(dt_n) + " s differs from the orbit's " +
                                                          std::to_string(dt_o) + " s (" + orbit.source + ")");
-  if (noise.t_s.size() != orbit.t_s.size() || std::abs(noise.t_s.front() - orbit.t_s.front()) > 1e-6 * dt_o)
-    throw InputError({noise.source, 0, kTime}, "span " + span(noise.t_s) + " (" + std::to_string(noise.t_s.size()) +
-                                                         " epochs) differs from the orbit's " + span(orbit.t_s) + " (" +
-                                                         std::to_string(orbit.t_s.size()) + " epochs, " + orbit.source + ")");
+  if (noise.t_tt_s.size() != orbit.t_tt_s.size() || std::abs(noise.t_tt_s.front() - orbit.t_tt_s.front()) > 1e-6 * dt_o)
+    throw InputError({noise.source, 0, kTime}, "span " + span(noise.t_tt_s) + " (" + std::to_string(noise.t_tt_s.size()) +
+                                                         " epochs) differs from the orbit's " + span(orbit.t_tt_s) + " (" +
+                                                         std::to_string(orbit.t_tt_s.size()) + " epochs, " + orbit.source + ")");
 }
 
 std::vector<double> line_of_sight_noise(const PairOrbit& orbit, const NoiseSeries& noise) {
   check_same_epochs(orbit, noise);
   const bool acc = !noise.acc_a_srf_m_s2.empty() || !noise.acc_b_srf_m_s2.empty();
-  if (acc && (orbit.r_a_gcrf_m.empty() || orbit.q_a_gcrf_to_srf.empty() || orbit.q_b_gcrf_to_srf.empty()))
-    throw InputError({orbit.source, 0, "/satellites/{A,B}/q_gcrf_to_srf"},
+  if (acc && (orbit.r_a_gcrf_m.empty() || orbit.q_a_srf_gcrf.empty() || orbit.q_b_srf_gcrf.empty()))
+    throw InputError({orbit.source, 0, "/satellites/{A,B}/q_srf_gcrf"},
                      "the accelerometer noise of " + noise.source +
                          " is in SRF axes: the orbit file needs the GCRF positions and attitudes to project it");
   const std::size_t n = orbit.size();
@@ -232,8 +232,8 @@ std::vector<double> line_of_sight_noise(const PairOrbit& orbit, const NoiseSerie
     if (acc) {
       const Eigen::Vector3d e_gcrf = (orbit.r_b_gcrf_m[i] - orbit.r_a_gcrf_m[i]).normalized();
       // v_srf = q v_gcrf, so v_gcrf = q^-1 v_srf.
-      if (!noise.acc_b_srf_m_s2.empty()) v += (orbit.q_b_gcrf_to_srf[i].conjugate() * noise.acc_b_srf_m_s2[i]).dot(e_gcrf);
-      if (!noise.acc_a_srf_m_s2.empty()) v -= (orbit.q_a_gcrf_to_srf[i].conjugate() * noise.acc_a_srf_m_s2[i]).dot(e_gcrf);
+      if (!noise.acc_b_srf_m_s2.empty()) v += (orbit.q_b_srf_gcrf[i].conjugate() * noise.acc_b_srf_m_s2[i]).dot(e_gcrf);
+      if (!noise.acc_a_srf_m_s2.empty()) v -= (orbit.q_a_srf_gcrf[i].conjugate() * noise.acc_a_srf_m_s2[i]).dot(e_gcrf);
     }
     out[i] = v;
   }

@@ -6,7 +6,7 @@
 //              /satellites/{A,B}/r_itrf_m (n x 3)   Earth-fixed positions
 //              /satellites/{A,B}/r_gcrf_m (n x 3)   inertial positions    } for the centrifugal
 //              /satellites/{A,B}/v_gcrf_m_s (n x 3) inertial velocities   } term and the noise
-//              /satellites/{A,B}/q_gcrf_to_srf (n x 4) attitude (w,x,y,z) } projection
+//              /satellites/{A,B}/q_srf_gcrf (n x 4) attitude (w,x,y,z) } projection
 //              attributes /time epoch_mjd_tt and / gravity_time_variable (optional): the
 //              epoch and how the orbit's gravity field followed time (the reference's time)
 // Noise file (the noise stage's, docs/sensors.md): root attribute sampling_s, sample i at
@@ -32,25 +32,25 @@ namespace graceloop::gfr {
 /// Positions and velocities of the pair at common epochs.
 struct PairOrbit {
   std::string source;                   ///< file it came from (for messages)
-  std::vector<double> t_s;              ///< epochs [s since the scenario epoch]
+  std::vector<double> t_tt_s;           ///< epochs [s of TT since the scenario epoch]
   std::vector<Eigen::Vector3d> r_a_itrf_m, r_b_itrf_m;      ///< Earth-fixed positions [m]
   std::vector<Eigen::Vector3d> r_a_gcrf_m, r_b_gcrf_m;      ///< inertial positions [m] (may be empty)
   std::vector<Eigen::Vector3d> v_a_gcrf_m_s, v_b_gcrf_m_s;  ///< inertial velocities [m/s] (may be empty)
-  std::vector<Eigen::Quaterniond> q_a_gcrf_to_srf, q_b_gcrf_to_srf;  ///< attitudes, v_srf = q v_gcrf (may be empty)
+  std::vector<Eigen::Quaterniond> q_a_srf_gcrf, q_b_srf_gcrf;  ///< attitudes, v_srf = q v_gcrf (may be empty)
   std::optional<double> epoch_mjd_tt;   ///< the scenario epoch [MJD TT] (absent in files without it)
   /// How the orbit's gravity field followed time: "interpolated", "epoch", "none", or empty
   /// when the file does not say (dynamics::GravityModel::time_variable).
   std::string gravity_time_variable;
   std::string config_sha256;            ///< identity of the run that wrote it (root attribute; may be empty)
   std::string epoch_utc;                ///< /time attribute epoch_utc (may be empty)
-  std::size_t size() const { return t_s.size(); }
+  std::size_t size() const { return t_tt_s.size(); }
   bool has_inertial() const { return !v_a_gcrf_m_s.empty(); }
 };
 
 /// Noise series on the orbit's epochs.
 struct NoiseSeries {
   std::string source;
-  std::vector<double> t_s;                                 ///< epochs [s]
+  std::vector<double> t_tt_s;                              ///< epochs [s of TT since the scenario epoch]
   std::vector<double> lri_m_s2;                            ///< LRI range-acceleration noise [m/s^2] (may be empty)
   std::vector<Eigen::Vector3d> acc_a_srf_m_s2, acc_b_srf_m_s2;  ///< accelerometer noise, SRF axes [m/s^2] (may be empty)
   /// The line-of-sight noise PSD of the targets: LRI plus both accelerometers (each axis has

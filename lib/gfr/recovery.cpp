@@ -258,7 +258,7 @@ PredictionErrorFilter budget_filter(const Settings& s, const NoisePsd& budget, i
 
 void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degree, const std::string& reference_source,
                   int basis_degree) {
-  double dt = uniform_sampling_s(orbit.t_s, orbit.source);
+  double dt = uniform_sampling_s(orbit.t_tt_s, orbit.source);
   if (std::abs(dt - s.sampling_s) > 1e-9 * s.sampling_s)
     throw InputError(s.sampling_at, "sampling " + std::to_string(s.sampling_s) + " s differs from the orbit's " +
                                         std::to_string(dt) + " s in " + orbit.source);
@@ -538,7 +538,7 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
     for (const auto& it : r.iterations) dx.insert(dx.end(), it.refinement_dx.begin(), it.refinement_dx.end());
     put(out, G::refinement_dx, dx, {r.iterations.size(), static_cast<hsize_t>(settings.refinement_steps)});
   }
-  put(out, G::t_tt_s, orbit.t_s);
+  put(out, G::t_tt_s, orbit.t_tt_s);
   put(out, G::reduced_m_s2, obs.l_m_s2);
   put(out, G::noise_m_s2, obs.noise_m_s2);
   put(out, G::centrifugal_m_s2, obs.centrifugal_m_s2);

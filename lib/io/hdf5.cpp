@@ -376,7 +376,9 @@ std::string Reader::attribute(const std::string& object, const std::string& name
   Handle attr(H5Aopen_by_name(file_.get(), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT));
   Handle type(H5Aget_type(attr.get()));
   if (H5Tget_class(type.get()) != H5T_STRING) fail("attribute '" + name + "' of '" + object + "' is not a string");
-  std::size_t size = H5Tget_size(type.get());
+  // One byte more than the file's size: a null-padded string that fills its size (as h5py
+  // writes fixed-length strings) keeps its last character in the null-terminated copy.
+  const std::size_t size = H5Tget_size(type.get()) + 1;
   std::string s(size, '\0');
   Handle mem(H5Tcopy(H5T_C_S1));
   H5Tset_size(mem.get(), size);
@@ -420,8 +422,10 @@ bool is_complete_output(const std::filesystem::path& path, const std::string& ha
   if (!std::filesystem::is_regular_file(path)) return false;
   try {
     Reader r(path);
+    // A file of another layout version has other dataset names: written anew, never misread.
     return r.has_attribute("/", "complete") && r.attribute("/", "complete") == "yes" &&
-           r.attribute("/", "config_sha256") == hash;
+           r.attribute("/", "config_sha256") == hash && r.has_attribute("/", layout::version_attribute) &&
+           r.attribute_number("/", layout::version_attribute) == layout::version;
   } catch (const std::exception&) {
     return false;
   }

@@ -48,7 +48,7 @@ std::string path(const Dataset& d) {
 namespace orbit {
 const std::vector<const Dataset*>& row_columns() {
   static const std::vector<const Dataset*> columns{
-      &r_gcrf_m, &v_gcrf_m_s, &r_itrf_m, &v_itrf_m_s, &q_gcrf_to_srf, &omega_srf_rad_s, &a_drag_srf_m_s2,
+      &r_gcrf_m, &v_gcrf_m_s, &r_itrf_m, &v_itrf_m_s, &q_srf_gcrf, &omega_srf_rad_s, &a_drag_srf_m_s2,
       &a_srp_srf_m_s2, &torque_control_srf_N_m, &torque_drag_srf_N_m, &torque_srp_srf_N_m,
       &torque_gravity_gradient_srf_N_m, &wheel_momentum_srf_N_m_s, &wheel_unloadings, &pointing_error_srf_rad,
       &density_kg_m3, &latitude_rad, &longitude_rad, &height_m, &cross_section_area_m2, &sunlight_fraction, &eclipse};

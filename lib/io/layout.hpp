@@ -15,8 +15,11 @@
 namespace graceloop::layout {
 
 /// Written as the integer root attribute `layout_version` of every file; raised whenever a
-/// declared path, unit or shape changes.
-inline constexpr int version = 1;
+/// declared path, unit or shape changes. A file of another version is never taken as a
+/// stage's complete output (io::is_complete_output): the stage writes it anew.
+/// 2: rotations named to-from like their matrices (q_srf_gcrf, was q_gcrf_to_srf); the lut
+///    datasets carry their units in their names (projected_area_m2, shape/mass_kg, ...).
+inline constexpr int version = 2;
 inline constexpr const char* version_attribute = "layout_version";
 
 /// A dataset: `key` names it for the Python tools (tools/layout.json), `width` is the number
@@ -72,16 +75,16 @@ std::string markdown(const std::string& kind = "");
 namespace lut {
 inline constexpr Dataset theta_rad{"theta_rad", "/theta_rad", "rad", "n_theta", "polar angle of the direction from +Z (nadir) of the SRF"};
 inline constexpr Dataset phi_rad{"phi_rad", "/phi_rad", "rad", "n_phi", "azimuth of the direction from +X towards +Y of the SRF (periodic)"};
-inline constexpr Dataset projected_area{"projected_area", "/projected_area", "m^2", "n_theta x n_phi", "shadow-aware projected area seen from d"};
-inline constexpr Dataset drag_force{"drag_force", "/drag/force_coefficient", "m^2", "n_theta x n_phi x 3", "drag force per unit 1/2 rho v^2 c_D, SRF components, d = velocity direction"};
-inline constexpr Dataset drag_torque{"drag_torque", "/drag/torque_coefficient", "m^3", "n_theta x n_phi x 3", "drag torque about the centre of mass per unit 1/2 rho v^2 c_D, SRF components"};
-inline constexpr Dataset srp_force{"srp_force", "/srp/force_coefficient", "m^2", "n_theta x n_phi x 3", "SRP force per unit P, SRF components, d = direction to the Sun"};
-inline constexpr Dataset srp_torque{"srp_torque", "/srp/torque_coefficient", "m^3", "n_theta x n_phi x 3", "SRP torque about the centre of mass per unit P, SRF components"};
-inline constexpr Dataset mass{"mass", "/shape/mass", "kg", "1", "satellite mass"};
-inline constexpr Dataset center_of_mass{"center_of_mass", "/shape/center_of_mass", "m", "3", "centre of mass in the SRF (torque reference point)"};
-inline constexpr Dataset inertia{"inertia", "/shape/inertia", "kg m^2", "3 x 3", "inertia tensor about the centre of mass, SRF axes (symmetric)"};
+inline constexpr Dataset projected_area{"projected_area", "/projected_area_m2", "m^2", "n_theta x n_phi", "shadow-aware projected area seen from d"};
+inline constexpr Dataset drag_force{"drag_force", "/drag/force_coefficient_m2", "m^2", "n_theta x n_phi x 3", "drag force per unit 1/2 rho v^2 c_D, SRF components, d = velocity direction"};
+inline constexpr Dataset drag_torque{"drag_torque", "/drag/torque_coefficient_m3", "m^3", "n_theta x n_phi x 3", "drag torque about the centre of mass per unit 1/2 rho v^2 c_D, SRF components"};
+inline constexpr Dataset srp_force{"srp_force", "/srp/force_coefficient_m2", "m^2", "n_theta x n_phi x 3", "SRP force per unit P, SRF components, d = direction to the Sun"};
+inline constexpr Dataset srp_torque{"srp_torque", "/srp/torque_coefficient_m3", "m^3", "n_theta x n_phi x 3", "SRP torque about the centre of mass per unit P, SRF components"};
+inline constexpr Dataset mass{"mass", "/shape/mass_kg", "kg", "1", "satellite mass"};
+inline constexpr Dataset center_of_mass{"center_of_mass", "/shape/center_of_mass_m", "m", "3", "centre of mass in the SRF (torque reference point)"};
+inline constexpr Dataset inertia{"inertia", "/shape/inertia_kg_m2", "kg m^2", "3 x 3", "inertia tensor about the centre of mass, SRF axes (symmetric)"};
 inline constexpr Dataset drag_coefficient{"drag_coefficient", "/shape/drag_coefficient", "1", "1", "c_D given with the shape (0: none)"};
-inline constexpr Dataset triangles{"triangles", "/shape/triangles", "m", "triangles x 3 x 3", "ray-tracing triangles: vertex, coordinate (SRF)"};
+inline constexpr Dataset triangles{"triangles", "/shape/triangles_m", "m", "triangles x 3 x 3", "ray-tracing triangles: vertex, coordinate (SRF)"};
 inline constexpr Dataset triangle_facet{"triangle_facet", "/shape/triangle_facet", "1", "triangles (integers)", "facet index of each triangle"};
 inline constexpr Dataset facet_names{"facet_names", "/shape/facet_names", "", "facets (strings)", "facet names in input order"};
 
@@ -107,7 +110,7 @@ inline constexpr Dataset r_gcrf_m{"r_gcrf_m", "/satellites/{sat}/r_gcrf_m", "m",
 inline constexpr Dataset v_gcrf_m_s{"v_gcrf_m_s", "/satellites/{sat}/v_gcrf_m_s", "m/s", "N x 3", "velocity, GCRF", 3};
 inline constexpr Dataset r_itrf_m{"r_itrf_m", "/satellites/{sat}/r_itrf_m", "m", "N x 3", "position, ITRF", 3};
 inline constexpr Dataset v_itrf_m_s{"v_itrf_m_s", "/satellites/{sat}/v_itrf_m_s", "m/s", "N x 3", "velocity, ITRF (relative to the rotating Earth)", 3};
-inline constexpr Dataset q_gcrf_to_srf{"q_gcrf_to_srf", "/satellites/{sat}/q_gcrf_to_srf", "1", "N x 4", "attitude quaternion (w, x, y, z), rotation matrix R_srf_gcrf", 4};
+inline constexpr Dataset q_srf_gcrf{"q_srf_gcrf", "/satellites/{sat}/q_srf_gcrf", "1", "N x 4", "attitude quaternion (w, x, y, z), rotation matrix R_srf_gcrf", 4};
 inline constexpr Dataset omega_srf_rad_s{"omega_srf_rad_s", "/satellites/{sat}/omega_srf_rad_s", "rad/s", "N x 3", "angular velocity w.r.t. GCRF, SRF axes", 3};
 inline constexpr Dataset a_drag_srf_m_s2{"a_drag_srf_m_s2", "/satellites/{sat}/a_drag_srf_m_s2", "m/s^2", "N x 3", "drag acceleration, SRF", 3};
 inline constexpr Dataset a_srp_srf_m_s2{"a_srp_srf_m_s2", "/satellites/{sat}/a_srp_srf_m_s2", "m/s^2", "N x 3", "solar radiation pressure acceleration, SRF", 3};

@@ -30,7 +30,7 @@ TEST(RigidBody, ConstantRateMatchesAnalyticRotation) {
   double th = w * 1000.0;
   Eigen::Matrix3d R3;
   R3 << std::cos(th), std::sin(th), 0, -std::sin(th), std::cos(th), 0, 0, 0, 1;
-  EXPECT_LT((s.q_gcrf_to_srf.toRotationMatrix() - R3).norm(), 1e-9);  // RK4 truncation over 10 rad
+  EXPECT_LT((s.q_srf_gcrf.toRotationMatrix() - R3).norm(), 1e-9);  // RK4 truncation over 10 rad
 }
 
 // Guards Euler's equations and the RK4 step: a torque-free asymmetric body tumbling at
@@ -66,7 +66,7 @@ TEST(Pointing, LosFrameOnCircularOrbit) {
   };
   PointMotion leader = point(0.3 + dphi), trailer = point(0.3);
   LosReference ref = los_reference(trailer, leader);
-  Eigen::Matrix3d R = ref.q_gcrf_to_ref.toRotationMatrix();
+  Eigen::Matrix3d R = ref.q_ref_gcrf.toRotationMatrix();
   Eigen::Vector3d los = (leader.r_gcrf_m - trailer.r_gcrf_m).normalized();
   EXPECT_LT((R.row(0).transpose() - los).norm(), 1e-12);
   EXPECT_NEAR(R.row(2).dot(-trailer.r_gcrf_m.normalized()), std::cos(dphi / 2), 1e-12);

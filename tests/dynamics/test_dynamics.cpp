@@ -87,7 +87,7 @@ Output run(const std::string& text, const std::string& name, const RunOptions* o
     auto series = [&rd, sat = names[k]](const layout::Dataset& d) { return rd.read(layout::at(d, sat)).values; };
     o.r[k] = series(L::r_gcrf_m);
     o.v[k] = series(L::v_gcrf_m_s);
-    o.q[k] = series(L::q_gcrf_to_srf);
+    o.q[k] = series(L::q_srf_gcrf);
     o.w[k] = series(L::omega_srf_rad_s);
     o.h[k] = series(L::wheel_momentum_srf_N_m_s);
     o.err[k] = series(L::pointing_error_srf_rad);
@@ -443,7 +443,7 @@ TEST(Attitude, FreeBodyConservesAngularMomentum) {
   for (int k = 0; k < 2; ++k) {
     auto H = [&](std::size_t i) {
       attitude::AttitudeState s;
-      s.q_gcrf_to_srf = Eigen::Quaterniond(o.q[k][4 * i], o.q[k][4 * i + 1], o.q[k][4 * i + 2], o.q[k][4 * i + 3]);
+      s.q_srf_gcrf = Eigen::Quaterniond(o.q[k][4 * i], o.q[k][4 * i + 1], o.q[k][4 * i + 2], o.q[k][4 * i + 3]);
       s.omega_srf_rad_s = at3(o.w[k], i);
       s.wheel_momentum_srf_N_m_s = at3(o.h[k], i);
       return attitude::angular_momentum_gcrf(s, in);

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
       write_pair_orbit(orbit_out, orbit);
       if (!noise_out.empty()) {
         NoiseSeries n;
-        n.t_s = orbit.t_s;
+        n.t_tt_s = orbit.t_tt_s;
         std::mt19937 rng(1);
         std::normal_distribution<double> g(0.0, sigma);
         for (std::size_t i = 0; i < orbit.size(); ++i) n.lri_m_s2.push_back(g(rng));

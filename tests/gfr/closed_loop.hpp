@@ -40,7 +40,7 @@ inline PairOrbit kepler_pair(double days, double dt_s) {
     double th = -omega_earth * t;
     Eigen::Matrix3d rz;
     rz << std::cos(th), -std::sin(th), 0, std::sin(th), std::cos(th), 0, 0, 0, 1;
-    o.t_s.push_back(t);
+    o.t_tt_s.push_back(t);
     o.r_a_gcrf_m.push_back(ra);
     o.r_b_gcrf_m.push_back(rb);
     o.v_a_gcrf_m_s.push_back(va);

@@ -145,7 +145,7 @@ TEST(Inputs, FilesRoundTripAndMismatchedEpochsFail) {
   EXPECT_EQ(back.v_a_gcrf_m_s[3], o.v_a_gcrf_m_s[3]);
 
   NoiseSeries noise;
-  noise.t_s = o.t_s;
+  noise.t_tt_s = o.t_tt_s;
   noise.lri_m_s2.assign(o.size(), 1e-10);
   noise.acc_a_srf_m_s2.assign(o.size(), Eigen::Vector3d(1e-11, 0, 0));
   write_noise((dir / "noise.h5").string(), noise);
@@ -155,20 +155,20 @@ TEST(Inputs, FilesRoundTripAndMismatchedEpochsFail) {
   // A's SRF is GCRF turned 90 deg about z (SRF x = GCRF y): the noise along SRF x lies along
   // GCRF y, so its line-of-sight part is 1e-11 e_y (hand-derived), B's attitude is irrelevant.
   const Eigen::Quaterniond turn(Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()));
-  o.q_a_gcrf_to_srf.assign(o.size(), turn);
-  o.q_b_gcrf_to_srf.assign(o.size(), Eigen::Quaterniond::Identity());
+  o.q_a_srf_gcrf.assign(o.size(), turn);
+  o.q_b_srf_gcrf.assign(o.size(), Eigen::Quaterniond::Identity());
   write_pair_orbit((dir / "orbit.h5").string(), o);
   back = read_pair_orbit((dir / "orbit.h5").string(), true);
-  ASSERT_EQ(back.q_a_gcrf_to_srf.size(), o.size());
+  ASSERT_EQ(back.q_a_srf_gcrf.size(), o.size());
   auto los = line_of_sight_noise(back, nb);
   Eigen::Vector3d e = (o.r_b_gcrf_m[5] - o.r_a_gcrf_m[5]).normalized();
   EXPECT_NEAR(los[5], 1e-10 - 1e-11 * e.y(), 1e-24);
 
   NoiseSeries other_rate = nb;
-  for (std::size_t i = 0; i < other_rate.t_s.size(); ++i) other_rate.t_s[i] = 10.0 * static_cast<double>(i);
+  for (std::size_t i = 0; i < other_rate.t_tt_s.size(); ++i) other_rate.t_tt_s[i] = 10.0 * static_cast<double>(i);
   EXPECT_THROW(check_same_epochs(back, other_rate), InputError);
   NoiseSeries shorter = nb;
-  shorter.t_s.pop_back();
+  shorter.t_tt_s.pop_back();
   try {
     check_same_epochs(back, shorter);
     FAIL();
@@ -206,7 +206,7 @@ TEST(Inputs, ReferenceFollowsTheOrbitsGravityTime) {
   ASSERT_TRUE(back.epoch_mjd_tt);
   EXPECT_EQ(*back.epoch_mjd_tt, 54473.0008);
   EXPECT_EQ(back.gravity_time_variable, "interpolated");
-  const double begin = 54473.0008 + o.t_s.front() / 86400.0, end = 54473.0008 + o.t_s.back() / 86400.0;
+  const double begin = 54473.0008 + o.t_tt_s.front() / 86400.0, end = 54473.0008 + o.t_tt_s.back() / 86400.0;
   const Reference mean = reference_for_orbit(model, back);
   EXPECT_EQ(mean.field.c[tri(2, 0)], model.mean_over_mjd_tt(begin, end).cnm(2, 0));
   EXPECT_NE(mean.field.c[tri(2, 0)], model.static_part().cnm(2, 0));

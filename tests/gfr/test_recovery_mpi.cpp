@@ -568,7 +568,7 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   EXPECT_EQ(in.attribute(G::functional_model.object, G::functional_model.name), "with_centrifugal");
   // One time axis, one name: the observations' epochs are the orbit's, under the orbit's name.
   EXPECT_EQ(layout::path(G::t_tt_s), layout::path(layout::orbit::t_tt_s));
-  EXPECT_EQ(read(G::t_tt_s).values, lp.orbit.t_s);
+  EXPECT_EQ(read(G::t_tt_s).values, lp.orbit.t_tt_s);
   // Every declared dataset the recovery writes in this configuration, with the declared units.
   for (const layout::Dataset* d : layout::kind("gfr").datasets) {
     if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters) continue;  // optional

@@ -1,6 +1,8 @@
 // HDF5 output: units on every dataset, provenance on every file, temporary name until commit.
 #include <gtest/gtest.h>
 
+#include <hdf5.h>
+
 #include <set>
 
 #include "io/hdf5.hpp"
@@ -93,4 +95,24 @@ TEST(Layout, PathsAndKeys) {
     keys.clear();
     for (const auto* a : kind.attributes) EXPECT_TRUE(keys.insert(a->key).second) << kind.name << ": attribute key " << a->key << " twice";
   }
+}
+
+// Guards reading string attributes written by other tools: h5py stores a fixed-length string
+// null-padded (H5T_STR_NULLPAD) with no terminator when it fills its size, as the small gfr
+// copies of tools/slim-gfr do; the reader must keep its last character (it once dropped it,
+// and the copied identity no longer matched). The file is written with the HDF5 C API here.
+TEST(Hdf5, NullPaddedStringAttributeReadsWhole) {
+  const auto path = (test::temp_dir("nullpad") / "nullpad.h5").string();
+  const std::string value = "0123456789abcdef";
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, value.size());
+    H5Tset_strpad(type, H5T_STR_NULLPAD);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attr = H5Acreate2(file, "config_sha256", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(H5Awrite(attr, type, value.data()), 0);
+    H5Aclose(attr), H5Sclose(space), H5Tclose(type), H5Fclose(file);
+  }
+  EXPECT_EQ(io::Reader(path).attribute("/", "config_sha256"), value);
 }
