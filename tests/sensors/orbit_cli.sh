@@ -6,16 +6,19 @@
 set -euo pipefail
 exe=$1 py=$2 src=$3 work=$4
 mkdir -p "$work"
-"$py" - "$work/orbit.h5" <<'PY'
+# The orbit file's dataset names come from the declared layout (tools/layout.json), as the
+# orbit stage's writer takes them from io/layout.hpp; the values are chosen here.
+"$py" - "$work/orbit.h5" "$src/../../tools" <<'PY'
 import sys, h5py, numpy as np
+sys.path.insert(0, sys.argv[2])
+import graceloop_layout as layout
 with h5py.File(sys.argv[1], "w") as f:
     for sat, area in (("A", [1.40, 1.54]), ("B", [1.16, 1.16])):
-        g = f.create_group(f"satellites/{sat}")
-        g["cross_section_area_m2"] = np.array(area)
-        g["density_kg_m3"] = np.array([1.5e-12, 2.5e-12])
-        g["height_m"] = np.array([471e3, 469e3])
-        g["mass_kg"] = np.array([616.814])
-        g["c_d"] = np.array([3.0])                 # as the orbit stage writes it
+        f[layout.path("orbit", "cross_section_area_m2", sat)] = np.array(area)
+        f[layout.path("orbit", "density_kg_m3", sat)] = np.array([1.5e-12, 2.5e-12])
+        f[layout.path("orbit", "height_m", sat)] = np.array([471e3, 469e3])
+        f[layout.path("orbit", "mass_kg", sat)] = np.array([616.814])
+        f[layout.path("orbit", "c_d", sat)] = np.array([3.0])  # as the orbit stage writes it
 PY
 "$exe" noise budget "$src/../../configs/instruments/sgrs.yaml" --orbit "$work/orbit.h5" --satellite A -o "$work/budget.h5"
 "$py" - "$work/budget.h5" <<'PY'
