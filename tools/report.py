@@ -60,7 +60,7 @@ DAY_S = 86400.0
 # (degree_rms_figures), all matched by FIGURE_PATTERNS when stale ones are removed.
 FIGURES = ("srp_standard.png", "srp_differences.png", "altitude_standard.png", "altitude_differences.png",
            "distance.png", "area.png", "asd_sgrs.png", "asd_lri.png", "degree_rms_cd_study.png",
-           "degree_rms_epochs.png", "stochastic_model.png")
+           "degree_rms_epochs.png", "ratio_to_reference.png", "stochastic_model.png")
 FIGURE_PATTERNS = ("degree_rms_*.png",)
 OTHER_SHAPES_FIGURE = "degree_rms_other_shapes.png"  # family names have no underscore: no clash
 DECAY_METHOD = ("For each satellite, a straight line h(t) = a + b t is fitted by least squares to the mean "
@@ -901,8 +901,59 @@ def epoch_study_figure(w, scenarios):
         w.skip(name, "no shape and c_D with gfr files at two or more epochs")
 
 
+RATIO_SMOOTH_DEGREES = 9  # running mean of ratio_to_reference.png
+
+
+def ratio_figure(w, scenarios, ref, col):
+    """Every other scenario's true-error degree RMS divided by the reference's, degree by degree
+    (thin) and as a centred running mean over RATIO_SMOOTH_DEGREES degrees (thick), on a linear
+    axis: what the shape, c_D or epoch did to the recovery, which the log axes of the degree-RMS
+    figures hide when it is a few per cent."""
+    name = "ratio_to_reference.png"
+    if ref is None or len(scenarios) < 2:
+        w.not_applicable(name, "the campaign has one scenario only: nothing to divide by a reference")
+        return
+    others = [sc for sc in scenarios if sc is not ref and "gfr" in sc["data"]]
+    if "gfr" not in ref["data"] or not others:
+        w.skip(name, "no gfr file of the reference or of any other scenario")
+        return
+    base = ref["data"]["gfr"]
+    fig, ax = plt.subplots(figsize=(9, 5))
+    k = RATIO_SMOOTH_DEGREES
+    drawn = []
+    for sc in others:
+        g = sc["data"]["gfr"]
+        common, ia, ib = np.intersect1d(g["degree"], base["degree"], return_indices=True)
+        keep = np.isfinite(g["rms_m"][ia]) & np.isfinite(base["rms_m"][ib]) & (base["rms_m"][ib] > 0)
+        if keep.sum() < k:
+            continue
+        n, r = common[keep], g["rms_m"][ia][keep] / base["rms_m"][ib][keep]
+        ax.plot(n, r, color=col[sc["name"]], lw=0.6, alpha=0.45)
+        mean = np.convolve(r, np.ones(k) / k, mode="valid")
+        ax.plot(n[k // 2:len(n) - k // 2], mean, color=col[sc["name"]], lw=2.0, label=label_of(sc))
+        drawn.append(sc["name"])
+    if not drawn:
+        plt.close(fig)
+        w.skip(name, f"fewer than {k} common degrees with the reference")
+        return
+    ax.axhline(1.0, color="black", lw=0.8)
+    ax.set_xlabel("degree")
+    ax.set_ylabel(f"true error / {ref['name']}'s")
+    ax.set_title(f"Degree RMS of the true errors relative to {ref['name']}")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    w.figure(fig, name, f"Each scenario's true-error degree RMS (geoid height) divided by that of the reference "
+             f"scenario {html.escape(ref['name'])} (the campaign's first), per degree (thin) and as a running mean "
+             f"over {k} degrees (thick). Every scenario of a campaign draws its noise from the same random "
+             f"streams, so the ratio shows what the scenario's own budget and orbit did, not a different draw; "
+             f"a single realisation still scatters by a few per cent per degree.", scenarios=drawn,
+             reference=ref["name"], smoothing_degrees=k)
+
+
 def degree_rms_figures(w, scenarios, ref, col):
     family_figures(w, scenarios, ref, col)
+    ratio_figure(w, scenarios, ref, col)
     cd_study_figure(w, scenarios)
     epoch_study_figure(w, scenarios)
     stochastic_figure(w, with_data(scenarios, "gfr"), col)

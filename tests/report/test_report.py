@@ -384,7 +384,7 @@ def main():
         figures = {f["file"] for f in summary["figures"]}
         expected = {"srp_standard.png", "srp_differences.png", "altitude_standard.png", "altitude_differences.png",
                     "distance.png", "area.png", "asd_sgrs.png", "asd_lri.png", "degree_rms_single.png",
-                    "degree_rms_double.png", "degree_rms_cd_study.png"}
+                    "degree_rms_double.png", "degree_rms_cd_study.png", "ratio_to_reference.png"}
         check(figures == expected, f"figures {sorted(figures)}")
         for name in expected:
             path = os.path.join(out, name)
@@ -404,6 +404,10 @@ def main():
         check(not [n for n in os.listdir(out) if n.startswith(".partial-")], "temporary files left")
         # Leipner et al.'s names: families single and double, the reference (first scenario) and the first of each shape
         by_file = {f["file"]: f for f in summary["figures"]}
+        ratio = by_file.get("ratio_to_reference.png", {})
+        check(ratio.get("reference") == "standard" and "single_top" in ratio.get("scenarios", [])
+              and "standard" not in ratio.get("scenarios", []) and "single_bottom" not in ratio.get("scenarios", []),
+              f"ratio_to_reference.png: {ratio} (every scenario with a readable gfr file but the reference)")
         check(by_file.get("degree_rms_single.png", {}).get("scenarios") == ["standard", "single_top"],
               f"degree_rms_single.png draws {by_file.get('degree_rms_single.png', {}).get('scenarios')} "
               "(single_bottom's gfr.h5 is unreadable)")
