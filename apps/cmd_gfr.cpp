@@ -102,11 +102,15 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
       gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree);
   gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
   if (!result.ok()) return result.problem;
-  for (const auto& it : result.iterations)
-    if (world.rank() == 0)
-      spdlog::info("gfr: assembly {:.1f} GFLOP/s over the job (design {:.1f} s, whitening {:.1f} s, update {:.1f} s)",
-                   parallel::gram_flops(params.size(), static_cast<double>(in.orbit.size())) / it.assembly.total_s * 1e-9,
-                   it.assembly.design_s, it.assembly.whiten_s, it.assembly.update_s);
+  for (std::size_t i = 0; i < result.iterations.size() && world.rank() == 0; ++i) {
+    // The unknowns of this solution: degrees min..its own max (model_degree before the last).
+    const auto& it = result.iterations[i];
+    const double unknowns = std::pow(it.max_degree + 1.0, 2) - std::pow(static_cast<double>(params.min_degree()), 2);
+    spdlog::info("gfr: solution {} (degree {}): assembly {:.1f} GFLOP/s over the job (design {:.1f} s, whitening {:.1f} s, "
+                 "update {:.1f} s)",
+                 i, it.max_degree, parallel::gram_flops(unknowns, static_cast<double>(in.orbit.size())) / it.assembly.total_s * 1e-9,
+                 it.assembly.design_s, it.assembly.whiten_s, it.assembly.update_s);
+  }
   namespace G = layout::gfr;
   io::Writer out(output, io::make_provenance("gfr", job.resolved), world);
   gfr::write_recovery(out, world, settings, params, reference, in.orbit, obs, result);
