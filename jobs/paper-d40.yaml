@@ -1,7 +1,7 @@
 # The paper campaign (jobs/paper.yaml: nine scenarios, one month from 2008-01-08, 5 s, orbit
 # forces to d/o 90) with the gravity recovery to degree 40 instead of 90: a run that fits a
 # 2-core workstation in about an hour (the assembly grows with the square of the unknowns: d/o 90
-# has 4.9x the unknowns of d/o 40 and takes ~25x as long; docs/performance.md). Its report is docs/paper-campaign/.
+# has 4.9x the unknowns of d/o 40 and takes ~25x as long; docs/performance.md). Its report is docs/paper-campaign/d40/.
 # Run: mpirun -np 2 graceloop run jobs/paper-d40.yaml -o runs/paper
 name: paper-d40
 scenarios:
