@@ -36,7 +36,9 @@ for s in standard single_top; do
   table=$(sed -n 's/^ *table: *//p' "$work/a/$s/lut/tables.yaml" | head -n 1)
   [ -s "$table" ] && [ "$(sed -n 's/^ *table: *//p' "$work/a/$s/lut/tables.yaml" | wc -l)" -eq 2 ] \
     || bad "$s/lut/tables.yaml does not state a table for A and B"
-  h5dump -w 0 -a /config "$work/a/$s/orbit.h5" 2>/dev/null | grep -q "lut: $table" \
+  # grep without -q reads all of h5dump's output: exiting early would end h5dump by SIGPIPE,
+  # which pipefail reports as a failure.
+  h5dump -w 0 -a /config "$work/a/$s/orbit.h5" 2>/dev/null | grep "lut: $table" > /dev/null \
     && note "ok: $s's orbit ran on the table the lut stage stated" || bad "$s's orbit does not name $table"
 done
 run "$work/a" > "$work/a2.log" 2>&1 || bad "rerun failed"
