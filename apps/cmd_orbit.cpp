@@ -49,9 +49,11 @@ void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) 
 config::Node with_stage_luts(const campaign::StageContext& c) {
   const std::vector<campaign::LutTable> stated = campaign::read_lut_statement(c.directory);
   YAML::Node doc = YAML::Clone(c.config.yaml());
-  for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config)) {
-    const auto t = std::find_if(stated.begin(), stated.end(), [&](const campaign::LutTable& t) {
-      return t.satellite == sat && t.shape_file == std::filesystem::absolute(shape_file).lexically_normal();
+  for (const auto& shape : campaign::satellite_shapes(c.config)) {
+    const std::string& sat = shape.first;  // named, not a structured binding: lambdas capture it
+    const std::filesystem::path shape_file = std::filesystem::absolute(shape.second).lexically_normal();
+    const auto t = std::find_if(stated.begin(), stated.end(), [&](const campaign::LutTable& entry) {
+      return entry.satellite == sat && entry.shape_file == shape_file;
     });
     if (t == stated.end() || !io::is_complete_output(t->table, t->identity)) continue;
     YAML::Node s = doc["satellites"][sat];
