@@ -210,15 +210,14 @@ app::Registration reg("gfr", "Gravity field recovery from the orbit and noise fi
   cmd.add_option("-o,--output", o->output, "output file (HDF5)")->required();
   return [o](const parallel::Comm& world) {
     GfrJob job;
+    const std::vector<fs::path> inputs = {o->settings, o->orbit, o->noise};
     parallel::collective(world, [&] {
-      io::check_output_file(o->output, "-o");
+      io::check_outputs({{o->output}}, inputs, "-o");
       job = gfr_job(config::Node::load_file(o->settings), "");
     });
-    io::Lock lock;
+    io::OutputClaim claim;
     parallel::collective(world, [&] {
-      if (world.rank() != 0) return;
-      if (fs::path(o->output).has_parent_path()) fs::create_directories(fs::path(o->output).parent_path());
-      lock = io::Lock(o->output + ".lock", "graceloop gfr -o " + o->output);
+      if (world.rank() == 0) claim = io::OutputClaim({{o->output}}, inputs, "-o", "graceloop gfr -o " + o->output);
     });
     std::string problem = run_gfr(job, o->orbit, o->noise, o->output, world);
     if (problem.empty()) return 0;

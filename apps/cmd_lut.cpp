@@ -18,6 +18,7 @@
 #include <random>
 
 #include "command.hpp"
+#include "io/guard.hpp"
 #include "core/hash.hpp"
 #include "core/log.hpp"
 #include "geometry/lut.hpp"
@@ -62,17 +63,24 @@ campaign::LutJob command_job(const std::string& shape_file, const BuildArgs& a) 
   return campaign::lut_job(shape_file, config::Node::from_string(YAML::Dump(lut_cfg), "command line"));
 }
 
+/// The table file of each shape: -o itself for one shape (unless it is a folder), else
+/// -o/<shape file stem>.h5.
+std::vector<io::Output> build_outputs(const BuildArgs& a) {
+  std::vector<io::Output> outputs;
+  for (const auto& shape : a.shapes)
+    outputs.push_back({a.shapes.size() > 1 || fs::is_directory(a.out) ? fs::path(a.out) / (fs::path(shape).stem().string() + ".h5")
+                                                                       : fs::path(a.out)});
+  return outputs;
+}
+
 int run_build(const BuildArgs& a, const parallel::Comm& world) {
-  const bool many = a.shapes.size() > 1;
-  if (many || fs::is_directory(a.out)) {
-    if (world.rank() == 0) fs::create_directories(a.out);
-    world.barrier();
-  }
+  const std::vector<io::Output> outputs = build_outputs(a);
+  const std::vector<fs::path> inputs(a.shapes.begin(), a.shapes.end());
+  parallel::collective(world, [&] { io::check_outputs(outputs, inputs, "-o"); });
   parallel::collective(world, [&] {
     for (std::size_t k = static_cast<std::size_t>(world.rank()); k < a.shapes.size(); k += world.size()) {
-      fs::path out = a.out;
-      if (many || fs::is_directory(out)) out /= fs::path(a.shapes[k]).stem().string() + ".h5";
-      build_table(command_job(a.shapes[k], a), out);
+      const io::OutputClaim claim({outputs[k]}, inputs, "-o", "graceloop lut build -o " + outputs[k].path.string());
+      build_table(command_job(a.shapes[k], a), outputs[k].path);
     }
   });
   return 0;
@@ -148,6 +156,8 @@ struct PlotArgs {
 
 int run_plot(const PlotArgs& a, const parallel::Comm& world) {
   if (world.rank() != 0) return 0;
+  const io::OutputClaim claim({{a.out, true}}, std::vector<fs::path>(a.luts.begin(), a.luts.end()), "-o",
+                              "graceloop lut plot -o " + a.out);
   std::vector<std::string> args = {"-o", a.out};
   if (!a.standard.empty()) args.insert(args.end(), {"--standard", a.standard});
   args.insert(args.end(), a.luts.begin(), a.luts.end());

@@ -12,6 +12,7 @@
 
 #include "closed_loop.hpp"
 #include "command.hpp"
+#include "io/guard.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "gfr/settings.hpp"
@@ -145,8 +146,14 @@ int run(const std::string& settings_file, const fs::path& dir, const parallel::C
     gfr::Settings::read(gfr);
     noise.finish();
     gfr.finish();
-    fs::create_directories(dir);
+    io::check_outputs({{dir, true}}, {settings_file, s.orbit}, "-o");
   });
+  io::OutputClaim claim;
+  parallel::collective(world, [&] {
+    if (world.rank() == 0)
+      claim = io::OutputClaim({{dir, true}}, {settings_file, s.orbit}, "-o", "graceloop montecarlo -o " + dir.string());
+  });
+  world.barrier();  // the folder exists on every rank from here
   const long first_seed = s.noise["seed"] ? s.noise["seed"].as<long>() : 0;
   std::vector<ModelStatistics> stats(s.models.size());
   for (int k = 0; k < s.realisations; ++k) {

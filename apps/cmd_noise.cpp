@@ -86,7 +86,8 @@ void print_table(const SgrsBudget& budget, const OrbitConditions& oc, const Actu
 }
 
 int run_budget(const BudgetOptions& o, const parallel::Comm& world) {
-  io::check_output_file(o.output, "-o");
+  const std::vector<std::filesystem::path> inputs = {o.instrument, o.orbit_file, o.lri};
+  io::check_outputs({{o.output}}, inputs, "-o");
   const config::Node node = config::Node::load_file(o.instrument);
   const SgrsBudget budget = read_sgrs(node);
   node.finish();
@@ -105,6 +106,7 @@ int run_budget(const BudgetOptions& o, const parallel::Comm& world) {
   resolved += "\norbit_used: {density_kg_m3: " + std::to_string(oc.density_kg_m3) + ", height_m: " +
               std::to_string(oc.height_m) + ", area_m2: " + std::to_string(oc.area_m2) + ", mass_kg: " +
               std::to_string(oc.mass_kg) + ", c_d: " + std::to_string(oc.c_d) + "}\n";
+  const io::OutputClaim claim({{o.output}}, inputs, "-o", "graceloop noise budget -o " + o.output);
   io::Writer w(o.output, io::make_provenance("noise-budget", resolved));
   w.write("/frequency_hz", f, "Hz", "log frequency axis");
   w.write("/sgrs/total_asd", curves.total, "m/s^2/sqrt(Hz)", "root sum of squares of the components");
@@ -142,8 +144,18 @@ struct SeriesOptions {
 };
 
 int run_series(const SeriesOptions& o, const parallel::Comm& world) {
-  io::check_output_file(o.output, "-o");
-  write_noise(noise_job(config::Node::load_file(o.settings), ""), o.output, world);
+  NoiseJob job;
+  std::vector<std::filesystem::path> inputs;
+  parallel::collective(world, [&] {
+    job = noise_job(config::Node::load_file(o.settings), "");
+    inputs = {o.settings, job.settings.accelerometer, job.settings.lri, job.settings.orbit.value_or("")};
+    io::check_outputs({{o.output}}, inputs, "-o");
+  });
+  io::OutputClaim claim;
+  parallel::collective(world, [&] {
+    if (world.rank() == 0) claim = io::OutputClaim({{o.output}}, inputs, "-o", "graceloop noise series -o " + o.output);
+  });
+  write_noise(job, o.output, world);
   return 0;
 }
 

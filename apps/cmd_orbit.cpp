@@ -23,10 +23,18 @@ namespace {
 
 using namespace graceloop;
 
-std::filesystem::path output_for(const std::string& out, const dynamics::Scenario& sc, std::size_t n_scenarios) {
-  std::filesystem::path o(out);
-  if (n_scenarios == 1 && o.extension() == ".h5") return o;
-  return o / (sc.name + ".orbit.h5");
+/// The output file of each scenario: -o itself for one scenario and a name ending in .h5,
+/// else -o/<name>.orbit.h5 (names are plain: config::plain_name). Several scenarios need a
+/// folder; a .h5 name for them is refused rather than made a folder.
+std::vector<io::Output> outputs_for(const std::string& out, const std::vector<dynamics::Scenario>& scenarios) {
+  const std::filesystem::path o(out);
+  if (scenarios.size() == 1 && o.extension() == ".h5") return {{o}};
+  if (o.extension() == ".h5")
+    throw InputError({out, 0, "-o"}, "names a .h5 file, but the " + std::to_string(scenarios.size()) +
+                                         " scenarios write one file each: give a folder");
+  std::vector<io::Output> files;
+  for (const auto& sc : scenarios) files.push_back({o / (sc.name + ".orbit.h5")});
+  return files;
 }
 
 void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) {
@@ -116,9 +124,12 @@ app::Registration reg("orbit", "Orbit and attitude simulation of the satellite p
     }
     if (files->empty() || out->empty()) throw InputError({"command line"}, "give scenario files and -o OUTPUT (or --keys)");
     std::vector<dynamics::Scenario> scenarios;
+    std::vector<io::Output> outputs;
+    const std::vector<std::filesystem::path> inputs(files->begin(), files->end());
     parallel::collective(world, [&] {
       for (const auto& f : *files) scenarios.push_back(dynamics::read_scenario(f));
-      for (const auto& sc : scenarios) io::check_output_file(output_for(*out, sc, scenarios.size()), "-o");
+      outputs = outputs_for(*out, scenarios);
+      io::check_outputs(outputs, inputs, "-o");
     });
     int status = 0;
     parallel::collective(world, [&] {
@@ -126,9 +137,8 @@ app::Registration reg("orbit", "Orbit and attitude simulation of the satellite p
         if (static_cast<int>(i % world.size()) != world.rank()) continue;
         const auto& sc = scenarios[i];
         dynamics::RunOptions opt;
-        opt.output = output_for(*out, sc, scenarios.size());
-        if (opt.output.has_parent_path()) std::filesystem::create_directories(opt.output.parent_path());
-        const io::Lock lock(opt.output.string() + ".lock", "graceloop orbit -o " + opt.output.string());
+        opt.output = outputs[i].path;
+        const io::OutputClaim claim({outputs[i]}, inputs, "-o", "graceloop orbit -o " + opt.output.string());
         opt.resume = *resume;
         if (*stop_after_h >= 0) opt.stop_after_s = *stop_after_h * 3600.0;
         dynamics::ForceModel forces = dynamics::prepare_models(sc);

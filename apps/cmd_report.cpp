@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "command.hpp"
+#include "io/guard.hpp"
 #include "io/layout.hpp"
 #include "core/error.hpp"
 #include "stages.hpp"
@@ -16,8 +17,14 @@ using namespace graceloop;
 namespace fs = std::filesystem;
 
 int draw_report(const fs::path& run, const fs::path& out, const std::string& script) {
-  if (!fs::is_directory(run)) throw InputError({run.string()}, "run directory not found (give the -o DIR of `graceloop run`)");
   return app::run_python(app::tool_script("report.py", script), {run.string(), "-o", out.string()});
+}
+
+/// `graceloop report` alone: the report folder claimed (checked, locked) like every output.
+int report_command(const fs::path& run, const fs::path& out, const std::string& script) {
+  if (!fs::is_directory(run)) throw InputError({run.string()}, "run directory not found (give the -o DIR of `graceloop run`)");
+  const io::OutputClaim claim({{out, true}}, {}, "-o", "graceloop report -o " + out.string());
+  return draw_report(run, out, script);
 }
 
 app::StageRegistration stage("report", [](const campaign::StageContext& c) -> campaign::StageOutcome {
@@ -39,7 +46,8 @@ app::Registration reg("report", "Campaign report: Leipner et al.'s figures (PNG)
   cmd.add_option("--script", o->script, "Report script (default: tools/report.py of the source tree)");
   return [o](const parallel::Comm& world) {
     if (world.rank() != 0) return 0;
-    return draw_report(o->run, o->output.empty() ? fs::path(o->run) / layout::run::report.path : fs::path(o->output), o->script);
+    return report_command(o->run, o->output.empty() ? fs::path(o->run) / layout::run::report.path : fs::path(o->output),
+                          o->script);
   };
 });
 

@@ -5,6 +5,7 @@
 
 #include "campaign/slurm.hpp"
 #include "command.hpp"
+#include "io/guard.hpp"
 
 namespace {
 
@@ -19,20 +20,26 @@ std::filesystem::path own_executable() {
 app::Registration reg("slurm", "Write Slurm job scripts for a campaign (array + dependent MPI jobs + report)",
                       [](CLI::App& cmd) -> app::Action {
   struct Options {
-    std::string job, scripts, run_dir, launcher = "srun";
+    std::string job, scripts, run_dir, executable, launcher = "srun";
   };
   auto o = std::make_shared<Options>();
   cmd.add_option("job", o->job, "Campaign file (jobs/*.yaml)")->required();
   cmd.add_option("-o,--scripts", o->scripts, "Folder for the scripts")->required();
   cmd.add_option("--run-dir", o->run_dir, "Run directory the jobs write into (default: <scripts>/run)");
+  cmd.add_option("--executable", o->executable,
+                 "graceloop executable the jobs run, as the compute nodes see it (default: this one)");
   cmd.add_option("--launcher", o->launcher, "MPI launcher inside the allocation")->check(CLI::IsMember({"srun", "mpirun"}));
   return [o](const parallel::Comm& world) {
     if (world.rank() != 0) return 0;
     auto c = campaign::read_campaign(o->job);
     auto scripts = std::filesystem::absolute(o->scripts);
     auto run_dir = o->run_dir.empty() ? scripts / "run" : std::filesystem::absolute(o->run_dir);
-    auto submit = campaign::write_slurm_scripts(
-        c, {std::filesystem::absolute(o->job), run_dir, own_executable(), o->launcher}, scripts);
+    const campaign::SlurmScriptOptions options{
+        std::filesystem::absolute(o->job), run_dir,
+        o->executable.empty() ? own_executable() : std::filesystem::absolute(o->executable), o->launcher};
+    campaign::slurm_scripts(c, options);  // every value and path checked before anything is written
+    const io::OutputClaim claim({{scripts, true}}, {o->job}, "-o", "graceloop slurm -o " + scripts.string());
+    auto submit = campaign::write_slurm_scripts(c, options, scripts);
     std::printf("%s\n", submit.c_str());
     return 0;
   };

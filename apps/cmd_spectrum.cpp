@@ -37,7 +37,7 @@ int run(const Options& o, const parallel::Comm& world) {
     throw InputError({"command line", 0, "input"}, "expected FILE:/dataset, got '" + o.input + "'");
   const std::string file = o.input.substr(0, colon), name = o.input.substr(colon + 1);
   if (world.rank() != 0) return 0;
-  io::check_output_file(o.output, "-o");
+  const io::OutputClaim claim({{o.output}}, {file}, "-o", "graceloop spectrum -o " + o.output);
   if (o.method == "lpsd" && o.lpsd.frequencies > max_frequencies)
     throw InputError({"command line", 0, "--frequencies"}, std::to_string(o.lpsd.frequencies) + " frequencies; at most " +
                                                                std::to_string(max_frequencies) + " are accepted (docs/faults.md)");

@@ -10,10 +10,19 @@ namespace graceloop::campaign {
 
 namespace {
 
+// What the Slurm keys accept: the forms sbatch documents, and nothing that could end a line
+// of a generated script or start a shell command there (docs/faults.md, "Generated scripts").
+const config::Check<std::string> slurm_time = config::matches(
+    "[0-9]{1,7}(:[0-9]{1,2}){0,2}|[0-9]{1,5}-[0-9]{1,2}(:[0-9]{1,2}){0,2}|UNLIMITED|INFINITE",
+    "a Slurm time: MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS");
+const config::Check<std::string> slurm_mem = config::matches("[0-9]{1,12}[KMGTkmgt]?", "a Slurm size: digits with an optional K, M, G or T");
+const config::Check<std::string> slurm_name_list = config::matches(
+    "([A-Za-z0-9._-]{1,64}(,[A-Za-z0-9._-]{1,64}){0,31})?", "empty, or names of A-Z a-z 0-9 . _ - separated by commas");
+
 Resources read_resources(const config::Node& n, const std::string& time, const std::string& mem, int ntasks) {
   Resources r;
-  r.time = n.get<std::string>("time", time, "", "wall-clock limit HH:MM:SS (sbatch --time)");
-  r.mem = n.get<std::string>("mem", mem, "", "memory per node (sbatch --mem)");
+  r.time = n.get<std::string>("time", time, "", "wall-clock limit HH:MM:SS (sbatch --time)", slurm_time);
+  r.mem = n.get<std::string>("mem", mem, "", "memory per node (sbatch --mem)", slurm_mem);
   r.cpus = n.get<int>("cpus", 1, "1", "cpus per task (sbatch --cpus-per-task)", config::positive_int);
   r.ntasks = n.get<int>("ntasks", ntasks, "1", "MPI ranks (sbatch --ntasks)", config::positive_int);
   n.finish();
@@ -52,13 +61,16 @@ bool Campaign::runs(const std::string& stage) const {
 
 Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_dir) {
   Campaign c;
-  c.name = n.require<std::string>("name", "", "campaign name (names the run directory's report)");
+  c.name = n.require<std::string>("name", "", "campaign name (names the run directory's report and the Slurm jobs)",
+                                  config::plain_name);
   auto files = n.require<std::vector<std::string>>("scenarios", "", "scenario files, relative to the campaign file");
   if (!n.documenting() && files.empty()) n.fail("scenarios", "the list is empty: name at least one scenario file");
   for (const auto& f : files) {
     Scenario s{std::filesystem::path(f).stem().string(), resolve(f, base_dir), "", ""};  // text: merge_overrides
     if (!n.documenting() && !std::filesystem::is_regular_file(s.file))
       n.fail("scenarios", "scenario file '" + f + "' not found (looked in " + base_dir.string() + " and the source tree)");
+    if (auto problem = config::plain_name(s.name); problem && !n.documenting())
+      n.fail("scenarios", "scenario file '" + f + "': its name '" + s.name + "' (the file's stem, which names its folder) " + *problem);
     for (const auto& other : c.scenarios)
       if (other.name == s.name) n.fail("scenarios", "two scenarios are named '" + s.name + "'");
     c.scenarios.push_back(s);
@@ -82,8 +94,9 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
                                    "all: each scenario's GFR in turn on all ranks; group: on its group's ranks",
                                    config::one_of({"all", "group"}));
   auto s = n.child_or_empty("slurm", "Slurm settings for `graceloop slurm`");
-  c.slurm.partition = s.get<std::string>("partition", "", "", "partition (sbatch --partition); empty: default");
-  c.slurm.account = s.get<std::string>("account", "", "", "account (sbatch --account); empty: none");
+  c.slurm.partition = s.get<std::string>("partition", "", "", "partition (sbatch --partition), or several separated by commas; empty: default",
+                                         slurm_name_list);
+  c.slurm.account = s.get<std::string>("account", "", "", "account (sbatch --account); empty: none", slurm_name_list);
   c.slurm.prepare = read_resources(s.child_or_empty("prepare", "lut + orbit + noise array task of one scenario"),
                                    "04:00:00", "4G", 1);
   c.slurm.gfr = read_resources(s.child_or_empty("gfr", "gravity recovery job of one scenario"), "04:00:00", "8G", 2);

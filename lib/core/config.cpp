@@ -4,6 +4,8 @@
 
 #include <fstream>
 #include <map>
+#include <memory>
+#include <regex>
 #include <sstream>
 
 namespace graceloop::config {
@@ -90,6 +92,19 @@ Check<std::string> one_of(std::vector<std::string> choices) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
     return "is not one of: " + list;
+  };
+}
+std::optional<std::string> plain_name(const std::string& v) {
+  static const std::regex name("[A-Za-z0-9_+][A-Za-z0-9._+-]{0,99}");
+  if (std::regex_match(v, name)) return std::nullopt;
+  return "is not a plain name: expected 1 to 100 characters of A-Z a-z 0-9 . _ + -, not starting with '.' or '-' "
+         "(no path separators, spaces or control characters)";
+}
+Check<std::string> matches(const std::string& regex, std::string expected) {
+  const auto pattern = std::make_shared<const std::regex>(regex);
+  return [pattern, expected](const std::string& v) -> std::optional<std::string> {
+    if (std::regex_match(v, *pattern)) return std::nullopt;
+    return "is not accepted: expected " + expected;
   };
 }
 

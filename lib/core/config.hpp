@@ -38,6 +38,13 @@ std::optional<std::string> positive_int(const int& v);
 std::optional<std::string> non_negative_int(const int& v);
 /// A check that the string is one of the choices.
 Check<std::string> one_of(std::vector<std::string> choices);
+/// A name that becomes part of a path, a job name or a script line: 1 to 100 characters of
+/// A-Z a-z 0-9 . _ + -, not starting with '.' or '-' (so never "..", a hidden file or an
+/// option): an output named by it stays inside the folder it is written into.
+std::optional<std::string> plain_name(const std::string& v);
+/// A check that the whole string matches `regex` (ECMAScript); `expected` says in words what
+/// is accepted ("a Slurm partition name: A-Z a-z 0-9 . _ - and commas").
+Check<std::string> matches(const std::string& regex, std::string expected);
 
 /// A YAML mapping being read.
 class Node {

@@ -193,7 +193,7 @@ Scenario read_scenario(const std::filesystem::path& file) { return read_scenario
 Scenario read_scenario(const config::Node& root) {
   Scenario sc;
   sc.file = root.file();
-  sc.name = root.require<std::string>("name", "", "scenario name (output and logs)");
+  sc.name = root.require<std::string>("name", "", "scenario name (output file names and logs)", config::plain_name);
   sc.epoch_location = root.location("epoch_utc");
   std::string epoch = root.get<std::string>("epoch_utc", "2008-01-08T00:00:00", "", "start epoch (UTC, ISO 8601)");
   sc.epoch_utc = root.documenting() ? time::TimeUTC() : time::parse_utc(epoch, sc.file.string() + ": epoch_utc");

@@ -161,4 +161,46 @@ void Lock::release() {
   fd_ = -1;
 }
 
+namespace {
+
+/// Whether two paths name one file: by inode when both exist (links), else by their
+/// normalised absolute form.
+bool same_place(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(fs::absolute(a), ec) == fs::weakly_canonical(fs::absolute(b), ec);
+}
+
+}  // namespace
+
+void check_outputs(const std::vector<Output>& outputs, const std::vector<fs::path>& inputs, const std::string& option) {
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const Output& out = outputs[k];
+    if (out.folder) check_output_directory(out.path, option);
+    else check_output_file(out.path, option);
+    for (const fs::path& in : inputs) {
+      if (in.empty()) continue;
+      if (same_place(out.path, in))
+        throw InputError({out.path.string(), 0, option}, "is also an input of this command (" + in.string() +
+                                                             "): writing it would replace what is being read; "
+                                                             "choose another output");
+    }
+    for (std::size_t j = 0; j < k; ++j)
+      if (same_place(out.path, outputs[j].path))
+        throw InputError({out.path.string(), 0, option}, "is written twice by this command (also as " +
+                                                             outputs[j].path.string() +
+                                                             "): the second result would replace the first");
+  }
+}
+
+OutputClaim::OutputClaim(const std::vector<Output>& outputs, const std::vector<fs::path>& inputs,
+                         const std::string& option, const std::string& purpose) {
+  check_outputs(outputs, inputs, option);
+  for (const Output& out : outputs) {
+    const fs::path folder = out.folder ? out.path : fs::absolute(out.path).parent_path();
+    fs::create_directories(folder);
+    locks_.emplace_back(out.folder ? folder / ".lock" : fs::path(out.path.string() + ".lock"), purpose);
+  }
+}
+
 }  // namespace graceloop::io

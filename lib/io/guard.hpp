@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace graceloop::io {
 
@@ -48,6 +49,33 @@ class Lock {
   void release();
   std::filesystem::path file_;
   int fd_ = -1;
+};
+
+/// One output of a command: a file, or a folder that will hold its files.
+struct Output {
+  std::filesystem::path path;
+  bool folder = false;
+};
+
+/// InputError (naming `option`) unless the outputs can be written (check_output_file or
+/// check_output_directory), none of them is one of `inputs` (the same file by path, or through
+/// a link by inode), and no two outputs are one. Checks
+/// only; nothing is created.
+void check_outputs(const std::vector<Output>& outputs, const std::vector<std::filesystem::path>& inputs,
+                   const std::string& option);
+
+/// What one command writes, claimed before any work and held while it works, as the stages
+/// hold theirs: check_outputs, then each output's folder created and each output locked
+/// (NAME.lock for a file, FOLDER/.lock for a folder; Lock above). On MPI runs the rank that
+/// writes claims (rank 0 for collective files), inside parallel::collective.
+class OutputClaim {
+ public:
+  OutputClaim() = default;
+  OutputClaim(const std::vector<Output>& outputs, const std::vector<std::filesystem::path>& inputs,
+              const std::string& option, const std::string& purpose);
+
+ private:
+  std::vector<Lock> locks_;
 };
 
 }  // namespace graceloop::io

@@ -2,6 +2,7 @@
 // ranks split into groups; Slurm scripts carry the array, dependencies and resources.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -104,7 +105,6 @@ TEST(Slurm, ScriptsCarryArrayDependenciesAndResources) {
   auto submit = write_slurm_scripts(c, {dir / "job.yaml", dir / "run", "/opt/graceloop", "srun"}, dir / "slurm");
   std::string prepare = read(dir / "slurm" / "prepare.sbatch"), gfr = read(dir / "slurm" / "gfr.sbatch");
   EXPECT_NE(prepare.find("#SBATCH --array=0-1"), std::string::npos) << prepare;
-  EXPECT_NE(prepare.find("prepare_%A_%a.log"), std::string::npos) << prepare;
   EXPECT_NE(prepare.find("--scenario-index \"$SLURM_ARRAY_TASK_ID\" --stages lut,orbit,noise"), std::string::npos);
   EXPECT_NE(prepare.find("#SBATCH --partition=short"), std::string::npos);
   EXPECT_NE(gfr.find("#SBATCH --ntasks=4"), std::string::npos) << gfr;
@@ -123,8 +123,40 @@ TEST(Slurm, ScriptsCarryArrayDependenciesAndResources) {
     }
   }
   std::string s = read(submit);
+  // The log files are given on sbatch's command line, shell-quoted (docs/faults.md).
+  EXPECT_NE(s.find("logs='" + (dir / "run" / "logs").string() + "'"), std::string::npos) << s;
+  EXPECT_NE(s.find("--output=\"$logs/prepare_%A_%a.log\" prepare.sbatch"), std::string::npos) << s;
   EXPECT_NE(s.find("--dependency=aftercorr:$prepare gfr.sbatch"), std::string::npos) << s;
   EXPECT_NE(s.find("--dependency=afterok:$gfr report.sbatch"), std::string::npos) << s;
+}
+
+// Issue 22, finding 1: every path reaches a script through shell_quote. Guards that bash
+// reads each quoted word of a hostile corpus back as exactly the original text (and runs
+// nothing: a payload would print or create a marker), and that control characters, which no
+// quoting keeps on one line, are refused naming the option.
+TEST(Slurm, ShellQuoteGivesBashTheTextBackForAHostileCorpus) {
+  const auto dir = test::temp_dir("shell_quote");
+  const std::string marker = (dir / "ran").string();
+  const std::vector<std::string> corpus = {
+      "plain", "with space", "it's", "'", "''", "\\'\\", "R'; touch " + marker + "; echo '", "$(touch " + marker + ")",
+      "`touch " + marker + "`", "\"; touch " + marker + "; \"", "$HOME ${HOME} $((1+1))", "a;b|c&d>e<f", "*?[a-z]~",
+      "#SBATCH --wrap=x", "100% %A %j", "-n", "!event", "\xc3\xa9t\xc3\xa9"};
+  for (const auto& text : corpus) {
+    const std::string script = (dir / "echo.sh").string();
+    write(script, "printf '%s' " + shell_quote(text, "--run-dir") + " > " + shell_quote((dir / "out").string(), "out") + "\n");
+    ASSERT_EQ(std::system(("bash " + script).c_str()), 0) << text;
+    EXPECT_EQ(read(dir / "out"), text);
+  }
+  EXPECT_FALSE(std::filesystem::exists(marker)) << "a payload ran";
+  for (const std::string& bad : std::vector<std::string>{"a\nb", "a\rb", std::string("a\0b", 3), "tab\there", "\x7f"}) {
+    try {
+      shell_quote(bad, "--run-dir");
+      ADD_FAILURE() << "accepted a control character";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--run-dir"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("control character"), std::string::npos) << e.what();
+    }
+  }
 }
 
 // Issue 16, finding 7: RUN/campaign.yaml (the campaign's resolved text) recorded

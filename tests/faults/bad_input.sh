@@ -315,6 +315,98 @@ case_lock_held_run() {
   return $rc
 }
 
+# ---------------------------------------------------------------- generated scripts (issue 22, finding 1)
+# Every value that reaches a Slurm script is checked when the campaign is read: a newline, a
+# '#SBATCH' line or a command in it is refused at its key, and no script is written.
+slurm_refused() { expect "$1" "$dir/S" -- "$exe" slurm "$2" -o "$dir/S" "${@:3}"; }
+slurm_campaign() {  # slurm_campaign 'YAML lines of the campaign after scenarios...'
+  { printf 'scenarios: [%s]\n' "$fix/S.yaml"; printf '%b\n' "$@"; } > "$dir/J.yaml"; echo "$dir/J.yaml"
+}
+case_slurm_partition_newline() { slurm_refused "J.yaml.*slurm.partition.*not accepted" "$(slurm_campaign 'name: c' 'slurm: {partition: "debug\\ntouch X"}')"; }
+case_slurm_account_sbatch_line() { slurm_refused "J.yaml.*slurm.account.*not accepted" "$(slurm_campaign 'name: c' 'slurm: {account: "x\\n#SBATCH --wrap=touch X"}')"; }
+case_slurm_time_command() { slurm_refused "J.yaml.*slurm.gfr.time.*Slurm time" "$(slurm_campaign 'name: c' 'slurm: {gfr: {time: "1:00:00; touch X"}}')"; }
+case_slurm_mem_newline() { slurm_refused "J.yaml.*slurm.prepare.mem.*Slurm size" "$(slurm_campaign 'name: c' 'slurm: {prepare: {mem: "4G\\ntouch X"}}')"; }
+case_slurm_campaign_name_newline() { slurm_refused "J.yaml.*'name'.*not a plain name" "$(slurm_campaign 'name: "c\\ntouch X"')"; }
+case_slurm_run_dir_newline() { slurm_refused "run-dir.*control character 0x0a" "$(slurm_campaign 'name: c')" --run-dir "$dir/R
+touch X"; }
+case_slurm_run_dir_backslash() { slurm_refused "run-dir.*backslash" "$(slurm_campaign 'name: c')" --run-dir "$dir/R\\x"; }
+case_campaign_name_newline() { run_refused "J.yaml.*'name'.*not a plain name" "$(sed -i 's/^name: .*/name: "c\\ntouch X"/' "$(campaign)"; echo "$dir/J.yaml")"; }
+case_campaign_scenario_name_not_plain() {
+  cp "$fix/S.yaml" "$dir/a b.yaml"
+  printf 'name: c\nscenarios: ["%s"]\n' "$dir/a b.yaml" > "$dir/J.yaml"
+  expect "J.yaml.*scenarios.*'a b'.*not a plain name" "$dir/R" -- "$exe" run "$dir/J.yaml" -o "$dir/R"
+}
+
+# ---------------------------------------------------------------- outputs stay in their place (issue 22, finding 2)
+case_scenario_name_escapes() {
+  # name: ../../escaped would put <name>.orbit.h5 two folders above -o.
+  mkdir -p "$dir/a/b"
+  expect "S.yaml.*'name'.*not a plain name" "$dir/escaped.orbit.h5" -- "$exe" orbit "$(scenario 's#^name: .*#name: ../../escaped#')" -o "$dir/a/b/out"
+}
+case_orbit_two_scenarios_one_h5() {
+  cp "$fix/S.yaml" "$dir/B.yaml"
+  expect "o.h5.*names a .h5 file.*2 scenarios.*folder" "$dir/o.h5" -- "$exe" orbit "$(scenario)" "$dir/B.yaml" -o "$dir/o.h5"
+}
+case_orbit_two_scenarios_one_name() {
+  cp "$fix/S.yaml" "$dir/B.yaml"
+  expect "standard.orbit.h5.*written twice" "$dir/out" -- "$exe" orbit "$(scenario)" "$dir/B.yaml" -o "$dir/out"
+}
+# An output that is also an input is refused before any work, and the input is left as it was.
+unchanged() {  # unchanged FILE ORIGINAL CASE_STATUS
+  cmp -s "$1" "$2" && echo "ok: $1 unchanged" || { echo "FAIL: $1 was changed"; return 1; }
+  return "$3"
+}
+case_gfr_output_is_orbit_input() {
+  local o; o=$(copy orbit.h5)
+  expect "o.*rbit.h5.*-o.*also an input" - -- "$exe" gfr "$(gfr_settings)" --orbit "$o" -o "$o"; unchanged "$o" "$fix/orbit.h5" $?
+}
+case_gfr_output_is_noise_input_by_link() {
+  local n; n=$(copy noise.h5); ln -s noise.h5 "$dir/link.h5"
+  expect "link.h5.*also an input" - -- "$exe" gfr "$(gfr_settings)" --orbit "$fix/orbit.h5" --noise "$n" -o "$dir/link.h5"; unchanged "$n" "$fix/noise.h5" $?
+}
+case_noise_output_is_orbit_input() {
+  local o; o=$(copy orbit.h5)
+  sed "s#^orbit: .*#orbit: $o#" "$fix/N.yaml" > "$dir/N.yaml"
+  expect "orbit.h5.*-o.*also an input" - -- "$exe" noise series "$dir/N.yaml" -o "$o"; unchanged "$o" "$fix/orbit.h5" $?
+}
+case_spectrum_output_is_input() {
+  local n; n=$(copy noise.h5)
+  expect "noise.h5.*also an input" - -- "$exe" spectrum "$n:/lri/range_acceleration_m_s2" -o "$n"; unchanged "$n" "$fix/noise.h5" $?
+}
+
+# ---------------------------------------------------------------- every writer takes the lock (issue 22, finding 3)
+# lock_held LOCKFILE PATTERN OUTPUT -- COMMAND...: with LOCKFILE held by flock(1), COMMAND is
+# refused naming the holder, and its output is not written.
+lock_held() {
+  local lockfile=$1 pattern=$2 output=$3
+  shift 3
+  mkdir -p "$(dirname "$lockfile")"
+  flock "$lockfile" sleep 20 &
+  local holder=$!
+  for _ in $(seq 50); do [ -e "$lockfile" ] && break; sleep 0.05; done
+  sleep 0.2
+  expect "$pattern" "$output" "$@"
+  local rc=$?
+  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  return $rc
+}
+case_lock_held_noise_series() { lock_held "$dir/n.h5.lock" "n.h5.lock.*in use by" "$dir/n.h5" -- "$exe" noise series "$fix/N.yaml" -o "$dir/n.h5"; }
+case_lock_held_noise_series_2ranks() {
+  lock_held "$dir/n.h5.lock" "n.h5.lock.*in use by" "$dir/n.h5" -- mpiexec -n 2 --oversubscribe --allow-run-as-root "$exe" noise series "$fix/N.yaml" -o "$dir/n.h5"
+}
+case_lock_held_noise_budget() {
+  lock_held "$dir/b.h5.lock" "b.h5.lock.*in use by" "$dir/b.h5" -- "$exe" noise budget "$src/configs/instruments/sgrs.yaml" --orbit "$fix/orbit.h5" --satellite A -o "$dir/b.h5"
+}
+case_lock_held_lut_build() { lock_held "$dir/t.h5.lock" "t.h5.lock.*in use by" "$dir/t.h5" -- "$exe" lut build "$src/configs/shapes/standard.yaml" -o "$dir/t.h5" --resolution-deg 30; }
+case_lock_held_spectrum() { lock_held "$dir/a.h5.lock" "a.h5.lock.*in use by" "$dir/a.h5" -- "$exe" spectrum "$fix/noise.h5:/lri/range_acceleration_m_s2" -o "$dir/a.h5"; }
+case_lock_held_report() { report_run; lock_held "$dir/rep/.lock" "rep/.lock.*in use by" "$dir/rep/index.html" -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_lock_held_slurm() { lock_held "$dir/S/.lock" "S/.lock.*in use by" "$dir/S/submit.sh" -- "$exe" slurm "$(slurm_campaign 'name: c')" -o "$dir/S"; }
+case_lock_held_montecarlo() {
+  printf 'orbit: %s\nrealisations: 1\nmodels: [welch]\nnoise:\n  scenario: corpus\n  seed: 1\n  sampling_s: 5\n  duration_s: 43205\n  accelerometer: %s\n  lri: %s\ngfr:\n  max_degree: 8\n  sampling_s: 5\n  arc_length_s: 1800\n  filter_order: 10\n  iterations: 2\n' \
+    "$fix/orbit.h5" "$src/configs/instruments/sgrs.yaml" "$src/configs/instruments/lri_2033.yaml" > "$dir/mc.yaml"
+  lock_held "$dir/mc/.lock" "mc/.lock.*in use by" "$dir/mc/montecarlo.h5" -- "$exe" montecarlo "$dir/mc.yaml" -o "$dir/mc"
+}
+
 if [ "$name" = --list ]; then cases; exit 0; fi
 if [ "$name" = fixture ]; then fixture; exit $?; fi
 declare -F "case_$name" >/dev/null || { echo "bad_input.sh: no case '$name' (see --list)"; exit 2; }
