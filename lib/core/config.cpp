@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -70,10 +71,12 @@ void reject_duplicate_keys(const std::string& text, const std::string& name) {
 }  // namespace
 
 std::optional<std::string> positive(const double& v) {
+  if (std::isinf(v)) return "is not finite: expected a finite number > 0";
   if (!(v > 0)) return "must be > 0";
   return std::nullopt;
 }
 std::optional<std::string> non_negative(const double& v) {
+  if (std::isinf(v)) return "is not finite: expected a finite number >= 0";
   if (!(v >= 0)) return "must be >= 0";
   return std::nullopt;
 }

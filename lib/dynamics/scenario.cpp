@@ -281,8 +281,8 @@ Scenario read_scenario(const config::Node& root) {
     double period = sc.attitude.enabled ? sc.attitude.controller_period_s : sc.output_step_s;
     auto multiple = [](double a, double b) { double r = a / b; return std::abs(r - std::round(r)) < 1e-9 && r >= 1 - 1e-9; };
     if (!multiple(sc.output_step_s, period))
-      root.fail("output_step_s", "value " + std::to_string(sc.output_step_s) + " must be a whole multiple of the controller period " +
-                                     std::to_string(period) + " s");
+      root.fail("output_step_s", fmt::format("value {:g} must be a whole multiple of the controller period {:g} s",
+                                             sc.output_step_s, period));
     if (!multiple(sc.span_s, sc.output_step_s)) root.fail("span_days", "the span must be a whole multiple of output_step_s");
     if (sc.checkpoint_interval_s > 0 && !multiple(sc.checkpoint_interval_s, sc.output_step_s))
       ck.fail("interval_h", "must be a whole multiple of output_step_s");

@@ -1,6 +1,8 @@
 // Config reading: declared keys, defaults, checks, unknown keys and error locations.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "core/config.hpp"
 
 using graceloop::InputError;
@@ -58,6 +60,20 @@ TEST(Config, BadValueNamesValueAndExpectation) {
   EXPECT_NE(e.find("'ninety' is not a valid integer"), std::string::npos) << e;
   e = error_of("degree: 3\nintegrator: rk4\n");
   EXPECT_NE(e.find("is not one of: adams, bdf"), std::string::npos) << e;
+}
+
+// Guards issue 22: `.inf` is a YAML number; a positive (or non-negative) key refuses it at
+// the key instead of passing it on (a controller rate of .inf gave a period of 0 s).
+TEST(Config, InfinityIsNotPositive) {
+  for (const char* value : {".inf", "-.inf", ".nan"}) {
+    const std::string e = error_of(std::string("degree: 90\nspan_days: ") + value + "\n");
+    EXPECT_NE(e.find("scenario.yaml:2"), std::string::npos) << e;
+    EXPECT_NE(e.find("span_days"), std::string::npos) << e;
+  }
+  EXPECT_NE(error_of("degree: 90\nspan_days: .inf\n").find("is not finite"), std::string::npos);
+  EXPECT_EQ(graceloop::config::non_negative(std::numeric_limits<double>::infinity()).value_or(""),
+            "is not finite: expected a finite number >= 0");
+  EXPECT_FALSE(graceloop::config::non_negative(0.0));
 }
 
 TEST(Config, MissingRequiredKey) {

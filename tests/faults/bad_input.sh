@@ -125,6 +125,7 @@ case_key_epoch_impossible() { expect "epoch_utc" "$dir/o.h5" -- "$exe" orbit "$(
 case_key_output_step_not_multiple() { expect "output_step_s" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^output_step_s: .*/output_step_s: 2.5/')" -o "$dir/o.h5"; }
 case_key_satellites_missing() { expect "satellites.*missing" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/^satellites:/satellitez:/')" -o "$dir/o.h5"; }
 case_key_degree_negative() { expect "degree.*must be" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/degree: 20}/degree: -3}/')" -o "$dir/o.h5"; }
+case_key_controller_rate_infinite() { expect "S.yaml.*controller.rate_hz.*is not finite" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/rate_hz: 1.0/rate_hz: .inf/')" -o "$dir/o.h5"; }
 case_key_density_model_unknown() { expect "density.*not one of" "$dir/o.h5" -- "$exe" orbit "$(scenario 's/density: nrlmsise00/density: msis90/')" -o "$dir/o.h5"; }
 
 # ---------------------------------------------------------------- initial states (finding 3)
