@@ -55,12 +55,17 @@ struct GfrInputs {
   int signal_year = 0;                   ///< the calendar year it is for
 };
 
+/// The reference field's file: reference_field as given when absolute, else in the data directory.
+fs::path reference_path(const gfr::Settings& settings) {
+  const fs::path ref(settings.reference_field);
+  return ref.is_absolute() ? ref : default_data_dir().file(settings.reference_field);
+}
+
 GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, const fs::path& noise,
                       const parallel::Comm& world) {
   GfrInputs in;
   parallel::collective(world, [&] {
-    fs::path ref(settings.reference_field);
-    in.reference_path = ref.is_absolute() ? ref.string() : default_data_dir().file(settings.reference_field).string();
+    in.reference_path = reference_path(settings).string();
     in.orbit = gfr::read_pair_orbit(orbit, settings.model == gfr::FunctionalModel::with_centrifugal);
     const gravity::IcgemModel model = gravity::IcgemModel::read(in.reference_path);
     gfr::Reference ref_field = gfr::reference_for_orbit(model, in.orbit);
@@ -177,22 +182,18 @@ int icgem_header_degree(const fs::path& file) {
   return 0;
 }
 
-/// The up-front check of the gfr stage: its keys, its sampling against the orbit's, and its
-/// degree against the reference field's (before lut, orbit and noise run).
+/// The up-front check of the gfr stage (before lut, orbit and noise run): its keys, and
+/// gfr::check_request (the stage's own checks of sampling, arcs, degree against the reference
+/// field's header and unknowns against observations) on the epochs the orbit stage will write.
 void gfr_check(const campaign::StageContext& c) {
-  const config::Node section = gfr_section(c);
-  const GfrJob job = gfr_job(section, "");
-  const double orbit_step_s = c.config.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
-  if (std::abs(job.settings.sampling_s - orbit_step_s) > 1e-9 * orbit_step_s)
-    throw InputError(job.settings.sampling_at, "sampling " + std::to_string(job.settings.sampling_s) +
-                                                   " s differs from the scenario's output_step_s " + std::to_string(orbit_step_s) + " s");
-  fs::path ref(job.settings.reference_field);
-  const fs::path ref_path = ref.is_absolute() ? ref : default_data_dir().file(job.settings.reference_field);
-  const int degree = icgem_header_degree(ref_path);
-  if (degree > 0 && job.settings.max_degree > degree)
-    throw InputError(job.settings.max_degree_at, "max_degree " + std::to_string(job.settings.max_degree) +
-                                                     " is above the reference field's degree " + std::to_string(degree) + " (" +
-                                                     ref_path.string() + ")");
+  const GfrJob job = gfr_job(gfr_section(c), "");
+  const fs::path ref = reference_path(job.settings);
+  const int degree = icgem_header_degree(ref);
+  const app::PlannedEpochs epochs = app::planned_epochs(c);
+  const gfr::ObservationPlan plan{epochs.count, epochs.step_s, "the scenario's output_step_s",
+                                  fmt::format("the scenario's span of {:g} d at {:g} s, both ends included", epochs.span_days,
+                                              epochs.step_s)};
+  gfr::check_request(job.settings, plan, degree > 0 ? degree : gfr::max_settable_degree, ref.string());
 }
 
 app::StageRegistration stage("gfr", gfr_stage, gfr_check);

@@ -185,10 +185,9 @@ config::Node noise_section(const campaign::StageContext& c, const std::filesyste
     derived["orbit"] = std::filesystem::absolute(orbit).string();
   } else {
     // One sample per orbit epoch, both ends of the span included.
-    const double step_s = c.config.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
-    derived["sampling_s"] = step_s;
-    if (c.config.has("span_days"))
-      derived["duration_s"] = c.config.get<double>("span_days", 30.0, "d", "simulated span", config::positive) * 86400.0 + step_s;
+    const app::PlannedEpochs epochs = app::planned_epochs(c);
+    derived["sampling_s"] = epochs.step_s;
+    derived["duration_s"] = static_cast<double>(epochs.count) * epochs.step_s;
   }
   return app::section_with(c, "noise", derived);
 }
@@ -211,8 +210,11 @@ const int schemas = (config::register_schema({"scenario.noise", "The noise secti
                                               [](const config::Node& n) { read_lri(n); }}),
                      0);
 
+/// The up-front check of the noise stage: its keys, and its satellites against the orbit's.
 app::StageRegistration stage("noise", noise_stage, [](const campaign::StageContext& c) {
-  noise_job(noise_section(c, c.directory / layout::run::orbit.path), "");
+  const NoiseJob job = noise_job(noise_section(c, c.directory / layout::run::orbit.path), "");
+  check_satellites(job.settings, {layout::orbit::satellites.begin(), layout::orbit::satellites.end()},
+                   "the scenario's orbit");
 });
 
 app::Registration reg("noise", "Instrument noise: SGRS/LRI budgets (budget) and noise time series (series)",

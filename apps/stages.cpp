@@ -1,6 +1,7 @@
 #include "stages.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "io/hdf5.hpp"
 
@@ -38,6 +39,15 @@ std::string input_identity(const std::vector<std::filesystem::path>& inputs) {
     out += "# input " + p.filename().string() + " config_sha256 " + r.attribute("/", "config_sha256") + "\n";
   }
   return out;
+}
+
+PlannedEpochs planned_epochs(const campaign::StageContext& context) {
+  const config::Node& n = context.config;
+  PlannedEpochs e;
+  e.step_s = n.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
+  e.span_days = n.get<double>("span_days", 30.0, "d", "simulated span", config::positive);
+  e.count = static_cast<std::size_t>(std::llround(e.span_days * 86400.0 / e.step_s)) + 1;
+  return e;
 }
 
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,

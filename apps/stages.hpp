@@ -41,6 +41,16 @@ config::Node section_with(const campaign::StageContext& context, const std::stri
 /// that its identity changes when an input does.
 std::string input_identity(const std::vector<std::filesystem::path>& inputs);
 
+/// The epochs the orbit stage will write for the context's scenario, from its keys span_days
+/// and output_step_s (both ends of the span: span / step + 1): what the noise and gfr checks
+/// compare with before the orbit file exists.
+struct PlannedEpochs {
+  std::size_t count = 0;  ///< [1]
+  double step_s = 0;      ///< output_step_s [s]
+  double span_days = 0;   ///< [d]
+};
+PlannedEpochs planned_epochs(const campaign::StageContext& context);
+
 /// Runs a serial stage's work on the group's first rank only; the others wait for it.
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
                                      const std::function<campaign::StageOutcome()>& work);

@@ -168,7 +168,7 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
   attr(L::time_scale, std::string("TT"));
   for (const layout::Dataset* d : {&L::t_tt_s, &L::mjd_tt, &L::mjd_utc}) w.create(layout::path(*d), {N}, d->units, d->description);
   attr(L::tai_minus_utc_s, info.tai_minus_utc_s);
-  const std::array<std::string, 2> names{"A", "B"};
+  const std::array<std::string, 2> names{L::satellites[0], L::satellites[1]};
   for (int k = 0; k < 2; ++k) {
     for (const auto* c : satellite_columns()) {
       std::vector<hsize_t> dims = c->width == 1 ? std::vector<hsize_t>{N} : std::vector<hsize_t>{N, hsize_t(c->width)};

@@ -256,29 +256,40 @@ PredictionErrorFilter budget_filter(const Settings& s, const NoisePsd& budget, i
 
 }  // namespace
 
+int highest_supported_degree(std::size_t epochs, int min_degree) {
+  int degree = min_degree - 1;
+  while (degree < max_settable_degree && static_cast<std::size_t>(parameter_count(min_degree, degree + 1)) < epochs) ++degree;
+  return degree;
+}
+
+void check_request(const Settings& s, const ObservationPlan& obs, int reference_degree, const std::string& reference_source) {
+  if (std::abs(obs.sampling_s - s.sampling_s) > 1e-9 * s.sampling_s)
+    throw InputError(s.sampling_at,
+                     fmt::format("sampling {:g} s differs from {} ({:g} s)", s.sampling_s, obs.sampling_name, obs.sampling_s));
+  const double arc_epochs = s.arc_length_s / s.sampling_s;
+  if (std::abs(arc_epochs - std::round(arc_epochs)) > 1e-9 || arc_epochs < 2)
+    throw InputError(s.arc_length_at, fmt::format("arc length {:g} s is not a multiple (>= 2) of the sampling {:g} s",
+                                                  s.arc_length_s, s.sampling_s));
+  if (s.max_degree > reference_degree)
+    throw InputError(s.max_degree_at, fmt::format("max_degree {} is above the reference field's degree {} ({})", s.max_degree,
+                                                  reference_degree, reference_source));
+  const long unknowns = parameter_count(s.min_degree, s.max_degree);
+  if (static_cast<long>(obs.epochs) <= unknowns)
+    throw InputError(s.max_degree_at,
+                     fmt::format("max_degree {}: {} observations ({}) for {} unknowns (degrees {}..{}): more observations "
+                                 "than unknowns are needed; these support max_degree {} at most",
+                                 s.max_degree, obs.epochs, obs.epochs_name, unknowns, s.min_degree, s.max_degree,
+                                 highest_supported_degree(obs.epochs, s.min_degree)));
+}
+
 void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degree, const std::string& reference_source,
                   int basis_degree) {
-  double dt = uniform_sampling_s(orbit.t_tt_s, orbit.source);
-  if (std::abs(dt - s.sampling_s) > 1e-9 * s.sampling_s)
-    throw InputError(s.sampling_at, "sampling " + std::to_string(s.sampling_s) + " s differs from the orbit's " +
-                                        std::to_string(dt) + " s in " + orbit.source);
-  if (s.max_degree > reference_degree)
-    throw InputError(s.max_degree_at, "max_degree " + std::to_string(s.max_degree) +
-                                          " is above the reference field's degree " + std::to_string(reference_degree) +
-                                          " (" + reference_source + ")");
+  const double dt = uniform_sampling_s(orbit.t_tt_s, orbit.source);
+  check_request(s, {orbit.size(), dt, "the orbit's sampling in " + orbit.source, orbit.source}, reference_degree,
+                reference_source);
   if (s.max_degree > basis_degree)
     throw InputError(s.max_degree_at, "max_degree " + std::to_string(s.max_degree) + " is above the gradient basis degree " +
                                           std::to_string(basis_degree));
-  double arc_epochs = s.arc_length_s / s.sampling_s;
-  if (std::abs(arc_epochs - std::round(arc_epochs)) > 1e-9 || arc_epochs < 2)
-    throw InputError(s.arc_length_at, "arc length " + std::to_string(s.arc_length_s) +
-                                          " s is not a multiple (>= 2) of the sampling " + std::to_string(s.sampling_s) + " s");
-  long unknowns = parameter_count(s.min_degree, s.max_degree);
-  if (static_cast<long>(orbit.size()) <= unknowns)
-    throw InputError({orbit.source, 0, layout::path(layout::orbit::t_tt_s)},
-                     std::to_string(orbit.size()) + " observations for " + std::to_string(unknowns) +
-                         " unknowns (degrees " + std::to_string(s.min_degree) + ".." + std::to_string(s.max_degree) +
-                         "): more observations than unknowns are needed");
 }
 
 Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& s, const GradientBasis& basis,

@@ -21,6 +21,7 @@
 // failing leading minor and the parameter there.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,10 +64,32 @@ struct Recovery {
   bool ok() const { return problem.empty(); }
 };
 
+/// The observations a recovery is asked for, before they exist (a campaign's scenario) or as
+/// an orbit file holds them: how many epochs, at which sampling, and how messages name them.
+struct ObservationPlan {
+  std::size_t epochs = 0;     ///< observations (one per epoch) [1]
+  double sampling_s = 0;      ///< their sampling [s]
+  std::string sampling_name;  ///< e.g. "the orbit's sampling in orbit.h5", "the scenario's output_step_s"
+  std::string epochs_name;    ///< e.g. "orbit.h5", "the scenario's span (0.5 d at 5 s, both ends)"
+};
+
+/// The checks of a recovery request that need no orbit or field data, each InputError naming
+/// its key: the observations' sampling equals sampling_s; arc_length_s is a whole multiple
+/// (>= 2) of it; max_degree is within the reference field's degree; and there are more
+/// observations than unknowns ((max_degree + 1)^2 - min_degree^2: the normal equations of
+/// fewer are singular), the message naming the highest degree the epochs support. The
+/// campaign runs it on a scenario's planned epochs before any stage runs, check_inputs on the
+/// orbit's.
+void check_request(const Settings& settings, const ObservationPlan& observations, int reference_degree,
+                   const std::string& reference_source);
+
+/// The highest max_degree whose unknowns (from min_degree) are fewer than `epochs`; below
+/// min_degree when none is.
+int highest_supported_degree(std::size_t epochs, int min_degree);
+
 /// Checks, before any heavy work, that the inputs can give a solution: the orbit's
-/// sampling is even and equals sampling_s, the degree is within the reference's and the
-/// basis's, and there are more observations than unknowns. Throws InputError naming the key
-/// or file.
+/// sampling is even, check_request on its epochs, and the degree within the basis's.
+/// Throws InputError naming the key or file.
 void check_inputs(const Settings& settings, const PairOrbit& orbit, int reference_degree,
                   const std::string& reference_source, int basis_degree);
 

@@ -5,7 +5,7 @@ namespace graceloop::gfr {
 Settings Settings::read(const config::Node& n) {
   Settings s;
   auto degree_ok = [](const int& v) -> std::optional<std::string> {
-    if (v < 0 || v > 2000) return "must be within 0..2000";
+    if (v < 0 || v > max_settable_degree) return "must be within 0.." + std::to_string(max_settable_degree);
     return std::nullopt;
   };
   s.max_degree = n.get<int>("max_degree", s.max_degree, "1", "highest estimated degree L", config::positive_int);
@@ -28,8 +28,8 @@ Settings Settings::read(const config::Node& n) {
   if (!n.documenting() && s.filter_order >= s.arc_length_s / s.sampling_s)
     n.fail("filter_order", "value " + std::to_string(s.filter_order) + " must be below the epochs per arc (arc_length_s / sampling_s = " +
                                std::to_string(s.arc_length_s / s.sampling_s) + ")");
-  if (!n.documenting() && s.max_degree > 2000)
-    n.fail("max_degree", "value " + std::to_string(s.max_degree) + " must be within 1..2000");
+  if (!n.documenting() && s.max_degree > max_settable_degree)
+    n.fail("max_degree", "value " + std::to_string(s.max_degree) + " must be within 1.." + std::to_string(max_settable_degree));
   s.iterations = n.get<int>("iterations", s.iterations, "1",
                             "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; Leipner et al. used 3; budget computes one)",
                             config::positive_int);

@@ -10,6 +10,9 @@
 
 namespace graceloop::gfr {
 
+/// The highest degree a setting may ask for (max_degree, model_degree; docs/faults.md).
+inline constexpr int max_settable_degree = 2000;
+
 struct Settings {
   int max_degree = 90;             ///< highest estimated degree L [1]
   int min_degree = 2;              ///< lowest estimated degree (0, 1 or 2) [1]

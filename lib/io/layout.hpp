@@ -8,6 +8,7 @@
 // A path with `{sat}` repeats per satellite (A, B): layout::at(entry, "A") gives the path.
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -101,6 +102,8 @@ inline constexpr Attribute wall_time_s{"wall_time_s", "/", "wall_time_s", "s", "
 
 /// The orbit file (`graceloop orbit`, lib/dynamics/output.cpp).
 namespace orbit {
+/// The satellites of an orbit file, the values of `{sat}`: the leading A and the trailing B.
+inline constexpr std::array<const char*, 2> satellites{"A", "B"};
 inline constexpr Dataset t_tt_s{"t_tt_s", "/time/t_tt_s", "s", "N", "TT seconds since the epoch (the integrator's time variable)"};
 inline constexpr Dataset mjd_tt{"mjd_tt", "/time/mjd_tt", "d", "N", "Modified Julian Date, TT"};
 inline constexpr Dataset mjd_utc{"mjd_utc", "/time/mjd_utc", "d", "N", "Modified Julian Date, UTC (TAI-UTC constant over the run, see attribute)"};

@@ -1,5 +1,6 @@
 #include "sensors/settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,6 +30,7 @@ NoiseSettings read_noise_settings(const config::Node& n) {
   s.f_floor_hz = n.get<double>("f_floor_hz", 1e-5, "Hz", "the target ASD is held flat below this frequency",
                                config::positive);
   s.satellites = n.get<std::vector<std::string>>("satellites", {"A", "B"}, "", "satellite names");
+  s.satellites_at = n.location("satellites");
   s.accelerometer = relative_to(n, n.get<std::string>("accelerometer", "../instruments/sgrs.yaml", "",
                                                       "SGRS instrument YAML (relative to this file)"));
   s.lri = relative_to(n, n.get<std::string>("lri", "../instruments/lri_2033.yaml", "",
@@ -48,6 +50,14 @@ NoiseSettings read_noise_settings(const config::Node& n) {
     if (s.satellites.empty()) n.fail("satellites", "needs at least one satellite");
   }
   return s;
+}
+
+void check_satellites(const NoiseSettings& s, const std::vector<std::string>& known, const std::string& orbit_name) {
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  for (const auto& sat : s.satellites)
+    if (std::find(known.begin(), known.end(), sat) == known.end())
+      throw InputError(s.satellites_at, "satellite '" + sat + "' is not one of " + orbit_name + " (" + list + ")");
 }
 
 }  // namespace graceloop::sensors

@@ -27,6 +27,7 @@ struct NoiseSettings {
   double duration_s = 30.0 * 86400.0;       ///< span of the series [s]
   double f_floor_hz = 1e-5;                 ///< target ASD held flat below this [Hz]
   std::vector<std::string> satellites;      ///< satellite names (orbit file groups), e.g. A, B
+  InputLocation satellites_at;              ///< where the key was (for errors)
   std::filesystem::path accelerometer;      ///< SGRS instrument YAML
   std::filesystem::path lri;                ///< LRI instrument YAML
   std::optional<std::filesystem::path> orbit;  ///< orbit HDF5 with the mean conditions, if any
@@ -35,5 +36,9 @@ struct NoiseSettings {
 };
 
 NoiseSettings read_noise_settings(const config::Node& n);
+
+/// InputError at the key `satellites` unless each satellite named there is one of `known`, the
+/// satellites of the orbit the series is made for (`orbit_name` in the message).
+void check_satellites(const NoiseSettings& settings, const std::vector<std::string>& known, const std::string& orbit_name);
 
 }  // namespace graceloop::sensors

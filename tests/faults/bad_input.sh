@@ -219,6 +219,11 @@ case_campaign_filter_order_huge() { run_refused "filter_order.*epochs per arc" "
 case_campaign_noise_key_unknown() { run_refused "section noise.*sed.*unknown key" "$(campaign 'span_days: 0.5' 'noise: {sed: 3}')"; }
 case_campaign_noise_duration_huge() { run_refused "duration_s.*at most" "$(campaign 'span_days: 0.5' 'noise: {duration_s: 1e12}')"; }
 case_campaign_lut_resolution_tiny() { run_refused "resolution_deg.*0.25" "$(campaign 'span_days: 0.5' 'lut: {resolution_deg: 0.0001}')"; }
+# Issue 22: what the gfr and noise stages refuse is refused before the lut stage runs.
+case_campaign_gfr_arc_not_multiple() { run_refused "section gfr.*arc_length_s.*1801.* is not a multiple" "$(campaign 'span_days: 0.5' 'gfr: {max_degree: 8, arc_length_s: 1801}')"; }
+# 0.5 d at 5 s: 8641 epochs; d/o 100 has 10197 unknowns (degrees 2..100), d/o 91 is the most they support.
+case_campaign_gfr_degree_beyond_span() { run_refused "section gfr.*max_degree.*8641 observations.*10197 unknowns.*support max_degree 91" "$(campaign 'span_days: 0.5' 'gfr: {max_degree: 100}')"; }
+case_campaign_noise_satellite_unknown() { run_refused "section noise.*satellites.*'C' is not one of the scenario's orbit \\(A, B\\)" "$(campaign 'span_days: 0.5' 'noise: {satellites: [A, B, C]}')"; }
 case_campaign_gfr_without_noise_output() {
   # --stages gfr of a campaign that lists the noise stage, before noise.h5 exists: refused
   # (not a silent noise-free recovery).

@@ -249,6 +249,38 @@ TEST(Inputs, ChecksBeforeHeavyWork) {
   }
 }
 
+// Guards issue 22: the checks a campaign runs before any stage (check_request, on the
+// scenario's planned epochs) refuse an arc length that is not a multiple of the sampling and a
+// degree whose unknowns the span's observations cannot determine, at the key and naming the
+// highest degree they support: 0.5 d at 5 s is 8641 epochs, (91 + 1)^2 - 4 = 8460 unknowns
+// fit, (92 + 1)^2 - 4 = 8645 do not.
+TEST(Inputs, RequestCheckedBeforeTheOrbitExists) {
+  EXPECT_EQ(highest_supported_degree(8641, 2), 91);
+  EXPECT_EQ(highest_supported_degree(8461, 2), 91);
+  EXPECT_EQ(highest_supported_degree(8460, 2), 90);
+  const ObservationPlan plan{8641, 5.0, "the scenario's output_step_s", "the scenario's span"};
+  auto message = [&plan](const std::string& yaml) {
+    try {
+      check_request(Settings::read(config::Node::from_string(yaml, "gfr.yaml")), plan, 240, "ref.gfc");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(message("max_degree: 91\narc_length_s: 1800\nfilter_order: 10\n"), "");
+  const std::string degree = message("max_degree: 92\narc_length_s: 1800\nfilter_order: 10\n");
+  EXPECT_NE(degree.find("gfr.yaml:1"), std::string::npos) << degree;
+  EXPECT_NE(degree.find("max_degree"), std::string::npos) << degree;
+  EXPECT_NE(degree.find("8641 observations"), std::string::npos) << degree;
+  EXPECT_NE(degree.find("support max_degree 91 at most"), std::string::npos) << degree;
+  const std::string arc = message("max_degree: 8\narc_length_s: 1801\nfilter_order: 10\n");
+  EXPECT_NE(arc.find("gfr.yaml:2"), std::string::npos) << arc;
+  EXPECT_NE(arc.find("arc_length_s"), std::string::npos) << arc;
+  EXPECT_NE(arc.find("not a multiple"), std::string::npos) << arc;
+  EXPECT_NE(message("max_degree: 8\nsampling_s: 10\narc_length_s: 1800\nfilter_order: 10\n").find("output_step_s"),
+            std::string::npos);
+}
+
 // Guards: a month of 5 s epochs sampled at both ends (the orbit stage's 30 d / 5 s + 1 epochs)
 // gives 30 arcs of a day, not a 31st arc of one epoch that would cap the decorrelation filter
 // at order 0; a remainder of half an arc or more stays an arc of its own.
