@@ -25,13 +25,16 @@ struct FftwFree {
   void operator()(void* p) const { fftw_free(p); }
 };
 
-long next_pow2(double v) {
-  long n = 1;
-  while (static_cast<double>(n) < v) n *= 2;
+}  // namespace
+
+long filter_taps(double dt, double f_floor) {
+  const double need = 4.0 / (f_floor * dt);
+  long n = 64;
+  while (static_cast<double>(n) < need && n <= max_filter_taps) n *= 2;
   return n;
 }
 
-}  // namespace
+double shortest_sampling_s(double f_floor) { return 4.0 / (f_floor * static_cast<double>(max_filter_taps)); }
 
 GaussianStream::GaussianStream(const StreamKey& key) : key0_(key.seed), key1_(stream_hash(key)) {}
 
@@ -59,7 +62,7 @@ ShapingFilter design_filter(const std::function<double(double)>& asd, double dt,
   ShapingFilter f;
   f.sampling_s = dt;
   f.f_floor_hz = f_floor;
-  f.taps = std::max(64L, next_pow2(4.0 / (f_floor * dt)));
+  f.taps = filter_taps(dt, f_floor);
   GRACELOOP_REQUIRE(f.taps <= max_taps, "shaping filter would need more than max_taps taps: raise f_floor");
   const long L = f.taps, bins = L / 2 + 1;
 

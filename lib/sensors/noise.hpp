@@ -50,10 +50,21 @@ struct ShapingFilter {
   std::vector<double> impulse;                 ///< h_m, output per unit-variance input sample [unit]
 };
 
+/// Most taps L a shaping filter may have: 2^24 (its overlap-save FFTs of 2L points take
+/// 0.5 GB per series).
+inline constexpr long max_filter_taps = 1L << 24;
+/// The taps L of the shaping filter at sampling dt and floor f_floor: the power of two at or
+/// above 4 / (f_floor dt), at least 64; 2 max_filter_taps stands for any count above the limit.
+long filter_taps(double sampling_s, double f_floor_hz);
+/// The shortest sampling whose filter fits max_filter_taps at f_floor: 4 / (f_floor_hz
+/// max_filter_taps) [s] (0.024 s at the default 1e-5 Hz).
+double shortest_sampling_s(double f_floor_hz);
+
 /// Designs the filter for the one-sided ASD `asd(f)` [unit/sqrt(Hz)] at sampling dt (PreconditionError
-/// unless dt > 0, 0 < f_floor < 1/(2 dt), and the ASD is finite and >= 0 on the grid).
+/// unless dt > 0, 0 < f_floor < 1/(2 dt), filter_taps <= max_taps, and the ASD is finite and
+/// >= 0 on the grid; read_noise_settings refuses settings that break them).
 ShapingFilter design_filter(const std::function<double(double)>& asd, double sampling_s, double f_floor_hz,
-                            long max_taps = 1L << 24);
+                            long max_taps = max_filter_taps);
 
 /// Produces blocks of one noise series.
 class NoiseGenerator {

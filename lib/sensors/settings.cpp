@@ -1,8 +1,12 @@
 #include "sensors/settings.hpp"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "sensors/noise.hpp"
 
 namespace graceloop::sensors {
 
@@ -40,6 +44,10 @@ NoiseSettings read_noise_settings(const config::Node& n) {
   s.separation_m = n.get<double>("separation_m", 0.0, "m", "mean separation for the LRI (0: the LRI file's)",
                                  config::non_negative);
   if (!n.documenting()) {
+    if (filter_taps(s.sampling_s, s.f_floor_hz) > max_filter_taps)
+      n.fail("sampling_s", fmt::format("value {:g} s would need a shaping filter of more than {} taps (4 / (f_floor_hz "
+                                       "sampling_s) at f_floor_hz {:g} Hz): expected sampling_s >= {:g} s, or a higher f_floor_hz",
+                                       s.sampling_s, max_filter_taps, s.f_floor_hz, shortest_sampling_s(s.f_floor_hz)));
     if (s.sampling_s * 2 > s.duration_s) n.fail("duration_s", "must hold at least two samples");
     if (s.duration_s / s.sampling_s > max_noise_samples)
       n.fail("duration_s", "value " + config::flow_text(n.yaml()["duration_s"]) + " s at " + std::to_string(s.sampling_s) +

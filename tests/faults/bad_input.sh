@@ -202,6 +202,11 @@ case_output_run_dir_is_file() { : > "$dir/R"; expect "R.*not a directory" - -- "
 # ---------------------------------------------------------------- huge requests (finding 10)
 case_noise_duration_huge() { sed 's/^duration_s: .*/duration_s: 1e12/' "$fix/N.yaml" > "$dir/N.yaml"; expect "N.yaml.*duration_s.*at most" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"; }
 case_spectrum_frequencies_huge() { expect "frequencies.*at most" "$dir/a.h5" -- "$exe" spectrum "$fix/noise.h5:/lri/range_acceleration_m_s2" --frequencies 100000000 -o "$dir/a.h5"; }
+# 1e-9 s would need a shaping filter of 4e14 taps at f_floor_hz 1e-5 Hz: refused at sampling_s with its bound.
+case_noise_sampling_tiny() {
+  sed -e 's/^sampling_s: .*/sampling_s: 1e-9/' -e 's/^duration_s: .*/duration_s: 1e-6/' "$fix/N.yaml" > "$dir/N.yaml"
+  expect "N.yaml:3: key 'sampling_s'.*1e-09 s.*expected sampling_s >= 0.0238" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"
+}
 case_noise_no_seed() { grep -v '^seed' "$fix/N.yaml" > "$dir/N.yaml"; expect "N.yaml.*seed" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"; }
 
 # ---------------------------------------------------------------- campaigns: checked before any stage (findings 8, 11)
