@@ -389,25 +389,43 @@ void check_leap_seconds(const std::filesystem::path& file, const time::TimeUTC& 
   }
 }
 
+/// The forces are evaluated from this long before the epoch to this long after the span's
+/// end (integrator start-up and overshoot) [s].
+constexpr double force_margin_s = 600.0;
+
+/// InputError at epoch_utc unless the EOP series can be interpolated over [first, last], the
+/// span with the force model's margins; the message names the span, the margin, the days the
+/// interpolation needs and those the file has.
+void check_eop_coverage(const frames::EopSeries& eop, const Scenario& sc, const time::TimeUTC& first,
+                        const time::TimeUTC& last) {
+  if (eop.covers(first) && eop.covers(last)) return;
+  const frames::EopSeries::Days need = frames::EopSeries::days_needed(first, last);
+  const auto mjd = [](double d) { return std::to_string(std::lround(d)); };
+  throw InputError(sc.epoch_location,
+                   "the span " + time::iso(sc.epoch_utc) + " to " + time::iso(Epoch(sc.epoch_utc).utc_at(sc.span_s)) +
+                       " needs Earth orientation parameters (EOP) from " + time::iso(first) + " to " + time::iso(last) + " (" +
+                       std::to_string(std::lround(force_margin_s)) + " s of force evaluations beyond either end), and its "
+                       "4-point interpolation the daily values of MJD " + mjd(need.first_mjd) + " to " + mjd(need.last_mjd) +
+                       " (one day beyond either end); " + eop.source().string() + " has MJD " + mjd(eop.first_mjd()) + " to " +
+                       mjd(eop.last_mjd()));
+}
+
 }  // namespace
 
 ForceModel prepare_models(const Scenario& sc) {
   Epoch epoch(sc.epoch_utc);
+  const double t_begin_s = -force_margin_s, t_end_s = sc.span_s + force_margin_s;
   EarthRotationModel rotation = EarthRotationModel::uniform(sc.rotation.omega_rad_s, sc.rotation.theta0_rad);
   if (sc.rotation.model == "iers") {
     auto eop = frames::EopSeries::read_finals2000a(data_file(sc.rotation.eop_file));
-    time::TimeUTC end = epoch.utc_at(sc.span_s);
-    if (!eop.covers(sc.epoch_utc) || !eop.covers(end))
-      throw InputError(sc.epoch_location, "epoch " + time::iso(sc.epoch_utc) + " to " + time::iso(end) +
-                                              " is outside the EOP data of " + eop.source().string() + " (MJD " +
-                                              std::to_string(eop.first_mjd()) + " to " + std::to_string(eop.last_mjd()) + ")");
+    check_eop_coverage(eop, sc, epoch.utc_at(t_begin_s), epoch.utc_at(t_end_s));
+    const time::TimeUTC end = epoch.utc_at(sc.span_s);
     check_leap_seconds(data_file(sc.rotation.leap_second_file), sc.epoch_utc, end);
     auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0),
                                                                sc.rotation.subdaily_eop);
     rotation = EarthRotationModel::iers(eo, epoch);
   }
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
-  const double t_begin_s = -600.0, t_end_s = sc.span_s + 600.0;
   return ForceModel(epoch, sc.forces, rotation, make_gravity(sc, epoch, t_begin_s, t_end_s), make_density(sc, epoch), bodies,
                     t_begin_s, t_end_s);
 }

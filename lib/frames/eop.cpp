@@ -114,6 +114,10 @@ bool EopSeries::covers(const time::TimeUTC& t) const {
   return m >= nodes_[1].mjd && m <= nodes_[nodes_.size() - 2].mjd;
 }
 
+EopSeries::Days EopSeries::days_needed(const time::TimeUTC& first, const time::TimeUTC& last) {
+  return {std::floor(first.mjd()) - 1.0, std::ceil(last.mjd()) + 1.0};
+}
+
 EopValues EopSeries::at(const time::TimeUTC& t) const {
   if (zero_) return {};
   double m = t.mjd();

@@ -44,7 +44,15 @@ class EopSeries {
   EopValues at(const time::TimeUTC& t) const;
   double first_mjd() const;  ///< days (UTC)
   double last_mjd() const;   ///< days (UTC)
+  /// True when `at(t)` can interpolate: one daily value before t's day and one after it.
   bool covers(const time::TimeUTC& t) const;
+  /// Whole days (MJD, UTC) of daily values.
+  struct Days {
+    double first_mjd, last_mjd;
+  };
+  /// The daily values the 4-point interpolation needs for instants from `first` to `last`:
+  /// MJD floor(first) - 1 to ceil(last) + 1.
+  static Days days_needed(const time::TimeUTC& first, const time::TimeUTC& last);
   const std::filesystem::path& source() const { return source_; }
 
  private:

@@ -157,6 +157,12 @@ case_spaceweather_ap_huge() {
   local d; d=$(data_with spaceweather/SpaceWeather-All-v1.2.txt "$(sw_line_2008_01_08)s/^\(.\{46\}\).\{4\}/\1 999/")
   expect "SpaceWeather.*ap.*0..400" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
 }
+case_eop_ends_at_span_end() {
+  # The file's last day is 2008-01-09, the span 2008-01-08T00:00 to 12:00 (+ 600 s of force
+  # evaluations): the 4-point interpolation needs the days 2008-01-07 to 2008-01-10.
+  local d; d=$(data_with eop/finals2000A.all '/^ 8 110/,$d')
+  expect "epoch_utc.*span 2008-01-08T00:00:00.000Z to 2008-01-08T12:00:00.000Z.*600 s.*MJD 54471 to 54475.*finals2000A.all has MJD [0-9]+ to 54474" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
 case_leap_seconds_disagree() {
   local d; d=$(data_with eop/tai-utc.dat 's/TAI-UTC=  33.0 /TAI-UTC=  34.0 /')
   expect "tai-utc.dat.*TAI-UTC at 2008-01-08.*ERFA" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
