@@ -79,8 +79,15 @@ campaign::StageOutcome orbit_stage(const campaign::StageContext& c) {
   opt.output = c.directory / layout::run::orbit.path;
   if (io::is_complete_output(opt.output, sc.config_hash)) return {opt.output, true};
   std::filesystem::create_directories(c.directory);
-  opt.resume = dynamics::checkpoint_matches(dynamics::checkpoint_path(opt.output), sc.config_hash);
-  if (opt.resume) spdlog::info("orbit {}: resuming from {}", sc.name, dynamics::checkpoint_path(opt.output).string());
+  // A sound checkpoint of this configuration is resumed, one of another configuration (the
+  // scenario changed) is replaced, anything else is refused naming it.
+  const std::filesystem::path checkpoint = dynamics::checkpoint_path(opt.output);
+  const dynamics::CheckpointUse use = dynamics::checkpoint_use(checkpoint, sc.config_hash);
+  opt.resume = use == dynamics::CheckpointUse::resume;
+  if (opt.resume) spdlog::info("orbit {}: resuming from {}", sc.name, checkpoint.string());
+  if (use == dynamics::CheckpointUse::other_configuration)
+    spdlog::warn("orbit {}: {} is of another configuration of the scenario: starting the orbit over", sc.name,
+                 checkpoint.string());
   dynamics::ForceModel forces = dynamics::prepare_models(sc);
   log_summary(sc, dynamics::run_simulation(sc, forces, opt));
   return {opt.output, false};

@@ -91,42 +91,49 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& hash
   std::filesystem::rename(tmp, path);
 }
 
+constexpr std::size_t kStates = 12 + 2 * 13;  // orbit states, then per satellite q, omega, wheel momentum, PID integral
+constexpr std::size_t kSize = 8 + 64 + 8 * 8 + kStates * 8 + 8 + kWriterBytes + 64;
+
+/// The bytes of a sound checkpoint file: its magic, size and SHA-256 checked (InputError
+/// naming the file otherwise).
+std::string sound_checkpoint(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path.string()}, "cannot read the checkpoint file");
+  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (all.size() < 8 || std::memcmp(all.data(), kMagic, 8) != 0)
+    throw InputError({path.string()}, "not a graceloop orbit checkpoint of this format (delete it to start the orbit over)");
+  if (all.size() != kSize)
+    throw InputError({path.string()}, "checkpoint has " + std::to_string(all.size()) + " bytes, expected " +
+                                          std::to_string(kSize) + " (truncated? delete it to start the orbit over)");
+  if (sha256_hex(std::string_view(all).substr(0, kSize - 64)) != all.substr(kSize - 64))
+    throw InputError({path.string()}, "the checkpoint's SHA-256 does not match its contents (corrupted or edited; "
+                                      "delete it to start the orbit over)");
+  return all;
+}
+
 }  // namespace
 
-bool checkpoint_matches(const std::filesystem::path& path, const std::string& hash) {
-  std::ifstream in(path, std::ios::binary);
-  char magic[8], h[64];
-  in.read(magic, 8);
-  in.read(h, 64);
-  return in && std::memcmp(magic, kMagic, 8) == 0 && std::string(h, 64) == hash;
+CheckpointUse checkpoint_use(const std::filesystem::path& path, const std::string& hash) {
+  if (!std::filesystem::exists(path)) return CheckpointUse::none;
+  return sound_checkpoint(path).substr(8, 64) == hash ? CheckpointUse::resume : CheckpointUse::other_configuration;
 }
 
 namespace {
 
 Checkpoint read_checkpoint(const std::filesystem::path& path, const std::string& hash) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path.string()}, "--resume: no checkpoint file here (the run has not written one yet)");
-  const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  constexpr std::size_t n_states = 12 + 2 * 13;
-  constexpr std::size_t size = 8 + 64 + 8 * 8 + n_states * 8 + 8 + kWriterBytes + 64;
-  if (all.size() < 8 || std::memcmp(all.data(), kMagic, 8) != 0)
-    throw InputError({path.string()}, "--resume: not a graceloop orbit checkpoint of this format (delete it to start over)");
-  if (all.size() != size)
-    throw InputError({path.string()}, "--resume: checkpoint has " + std::to_string(all.size()) + " bytes, expected " +
-                                          std::to_string(size) + " (truncated?)");
-  if (sha256_hex(std::string_view(all).substr(0, size - 64)) != all.substr(size - 64))
-    throw InputError({path.string()}, "--resume: the checkpoint's SHA-256 does not match its contents (corrupted or edited; "
-                                      "delete it to start the orbit over)");
+  if (!std::filesystem::exists(path))
+    throw InputError({path.string()}, "--resume: no checkpoint file here (the run has not written one yet)");
+  const std::string all = sound_checkpoint(path);
   if (all.substr(8, 64) != hash)
     throw InputError({path.string()}, "--resume: the checkpoint belongs to a different scenario configuration (config hash differs)");
   std::int64_t head[8];
   std::memcpy(head, all.data() + 72, sizeof head);
-  if (head[5] != static_cast<std::int64_t>(n_states)) throw InputError({path.string()}, "--resume: unexpected state count");
-  std::vector<double> d(n_states);
-  std::memcpy(d.data(), all.data() + 72 + sizeof head, n_states * 8);
+  if (head[5] != static_cast<std::int64_t>(kStates)) throw InputError({path.string()}, "--resume: unexpected state count");
+  std::vector<double> d(kStates);
+  std::memcpy(d.data(), all.data() + 72 + sizeof head, kStates * 8);
   Checkpoint c;
-  std::memcpy(&c.rows_checksum, all.data() + 72 + sizeof head + n_states * 8, 8);
-  c.writer = all.substr(72 + sizeof head + n_states * 8 + 8, kWriterBytes);
+  std::memcpy(&c.rows_checksum, all.data() + 72 + sizeof head + kStates * 8, 8);
+  c.writer = all.substr(72 + sizeof head + kStates * 8 + 8, kWriterBytes);
   while (!c.writer.empty() && c.writer.back() == ' ') c.writer.pop_back();
   c.tick = head[0];
   c.rows = head[1];

@@ -51,7 +51,14 @@ RunSummary run_simulation(const Scenario& scenario, const ForceModel& forces, co
 /// Paths of the run's side files (row log and checkpoint), next to the output.
 std::filesystem::path rows_path(const std::filesystem::path& output);
 std::filesystem::path checkpoint_path(const std::filesystem::path& output);
-/// True when `path` is a checkpoint written by a run of the configuration with this hash.
-bool checkpoint_matches(const std::filesystem::path& path, const std::string& hash);
+/// What the checkpoint file `path` offers a run of the configuration with `hash`.
+enum class CheckpointUse {
+  none,                 ///< there is no file
+  resume,               ///< a sound checkpoint of this configuration
+  other_configuration,  ///< a sound checkpoint of another configuration (a campaign starts over)
+};
+/// Checks the file as --resume does: InputError naming it when it is not a graceloop orbit
+/// checkpoint of this format, truncated, or its SHA-256 does not match its contents.
+CheckpointUse checkpoint_use(const std::filesystem::path& path, const std::string& hash);
 
 }  // namespace graceloop::dynamics

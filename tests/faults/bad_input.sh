@@ -310,6 +310,14 @@ EOF
 case_checkpoint_truncated() { stopped_orbit || return 1; truncate -s 100 "$dir/o.h5.ckpt"; expect "o.h5.ckpt.*truncated" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" --resume; }
 case_checkpoint_other_scenario() { stopped_orbit || return 1; sed -i 's/c_d: 2.25$/c_d: 2.3/' "$dir/S.yaml"; expect "o.h5.ckpt.*different scenario" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" --resume; }
 
+case_checkpoint_random_bytes() {
+  # The campaign's automatic resume finds a checkpoint of random bytes: refused naming it (it
+  # used to start the orbit over silently).
+  mkdir -p "$dir/R/S"
+  $py -c 'import random, sys; random.seed(22); sys.stdout.buffer.write(bytes(random.randrange(256) for _ in range(1000)))' > "$dir/R/S/orbit.h5.ckpt"
+  expect "R/S/orbit.h5.ckpt.*not a graceloop orbit checkpoint" "$dir/R/S/orbit.h5" -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R" --stages orbit
+}
+
 # ---------------------------------------------------------------- locks (finding 9)
 case_lock_held_orbit() {
   # Another process holds the output's lock (flock(1) takes the same kind of lock).
