@@ -25,6 +25,7 @@
 #include "graceloop_version.hpp"
 #include "io/hdf5.hpp"
 #include "io/provenance.hpp"
+#include "io/signal_cleanup.hpp"
 #include "campaign/lut_tables.hpp"
 #include "stages.hpp"
 
@@ -221,8 +222,10 @@ campaign::StageOutcome lut_stage(const campaign::StageContext& c) {
     fs::create_directories(out.parent_path());
     if (auto twin = complete_twin(c.directory.parent_path(), out.filename(), hash)) {
       // The same shape and options in another scenario of the run: the same table.
-      fs::copy_file(*twin, out.string() + ".tmp", fs::copy_options::overwrite_existing);
-      fs::rename(out.string() + ".tmp", out);
+      const fs::path tmp = out.string() + ".tmp";
+      const io::RemovedOnSignal removal(tmp);
+      fs::copy_file(*twin, tmp, fs::copy_options::overwrite_existing);
+      fs::rename(tmp, out);
       spdlog::info("lut: {} is the table of {}, copied", out.string(), twin->string());
       continue;
     }

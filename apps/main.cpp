@@ -10,6 +10,7 @@
 #include "core/datadir.hpp"
 #include "core/log.hpp"
 #include "graceloop_version.hpp"
+#include "io/signal_cleanup.hpp"
 #include "parallel/mpi.hpp"
 
 using namespace graceloop;
@@ -67,6 +68,8 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : 1;
   }
   setup_logging(log_level, world.rank(), world.size());
+  // SIGTERM (Slurm's scancel, a time limit) and SIGINT remove lock and temporary files.
+  io::remove_registered_files_on_signals();
   set_default_data_dir(DataDir::resolve(data_dir.empty() ? std::nullopt : std::optional<std::string>(data_dir)));
   for (auto& [sub, named] : actions)
     if (sub->parsed()) return run_action(named.second, world, named.first);

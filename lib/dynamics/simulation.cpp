@@ -19,6 +19,7 @@
 #include "ephemeris/sun_moon.hpp"
 #include "io/guard.hpp"
 #include "io/provenance.hpp"
+#include "io/signal_cleanup.hpp"
 
 namespace graceloop::dynamics {
 
@@ -81,7 +82,8 @@ void write_checkpoint(const std::filesystem::path& path, const std::string& hash
   put(body, &c.rows_checksum, 1);
   body += writer_identity();
   body += sha256_hex(body);
-  std::filesystem::path tmp = path.string() + ".tmp";
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  const io::RemovedOnSignal removal(tmp);
   {
     std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
     o.write(body.data(), static_cast<std::streamsize>(body.size()));

@@ -124,6 +124,7 @@ Lock::Lock(const fs::path& file, const std::string& purpose) : file_(file) {
       ::close(fd);
       continue;
     }
+    removal_ = RemovedOnSignal(file);
     char host[256] = {0};
     ::gethostname(host, sizeof host - 1);
     const std::time_t now = std::time(nullptr);
@@ -131,6 +132,7 @@ Lock::Lock(const fs::path& file, const std::string& purpose) : file_(file) {
     std::strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     const std::string text = "pid " + std::to_string(::getpid()) + " on host " + host + " since " + when + " (" + purpose + ")\n";
     if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
+      removal_.release();
       ::close(fd);
       throw InputError({file.string()}, std::string("cannot write the lock file: ") + std::strerror(errno));
     }
@@ -140,13 +142,14 @@ Lock::Lock(const fs::path& file, const std::string& purpose) : file_(file) {
   throw InputError({file.string()}, "cannot take the lock: the lock file keeps being replaced");
 }
 
-Lock::Lock(Lock&& o) noexcept : file_(std::move(o.file_)), fd_(o.fd_) { o.fd_ = -1; }
+Lock::Lock(Lock&& o) noexcept : file_(std::move(o.file_)), fd_(o.fd_), removal_(std::move(o.removal_)) { o.fd_ = -1; }
 
 Lock& Lock::operator=(Lock&& o) noexcept {
   if (this != &o) {
     release();
     file_ = std::move(o.file_);
     fd_ = o.fd_;
+    removal_ = std::move(o.removal_);
     o.fd_ = -1;
   }
   return *this;
@@ -156,6 +159,7 @@ Lock::~Lock() { release(); }
 
 void Lock::release() {
   if (fd_ < 0) return;
+  removal_.release();  // first: a signal from here on must not remove another holder's new lock file
   ::unlink(file_.c_str());  // still holding the lock: nobody else can hold this file now
   ::close(fd_);
   fd_ = -1;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "io/signal_cleanup.hpp"
+
 namespace graceloop::io {
 
 /// Longest output file name graceloop accepts [characters]: NAME_MAX (255) less room for the
@@ -32,7 +34,8 @@ std::string bytes_text(double bytes);
 
 /// An exclusive lock on `file` (created if absent; flock, so that it ends with the process,
 /// even after kill -9) that records its holder (pid, host, time, what). A second process gets
-/// an InputError naming the holder. The lock file is removed when the lock is released.
+/// an InputError naming the holder. The lock file is removed when the lock is released, and
+/// when SIGTERM or SIGINT ends the process (io/signal_cleanup.hpp).
 class Lock {
  public:
   Lock() = default;
@@ -49,6 +52,7 @@ class Lock {
   void release();
   std::filesystem::path file_;
   int fd_ = -1;
+  RemovedOnSignal removal_;
 };
 
 /// One output of a command: a file, or a folder that will hold its files.

@@ -90,12 +90,12 @@ void Handle::close() {
 // ---------------- Writer ----------------
 
 Writer::Writer(std::filesystem::path path, const Provenance& provenance)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
+    : path_(std::move(path)), tmp_(path_.string() + ".tmp"), tmp_removal_(tmp_) {
   open(provenance);
 }
 
 Writer::Writer(std::filesystem::path path, const Provenance& provenance, const parallel::Comm& comm)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp"), comm_(&comm) {
+    : path_(std::move(path)), tmp_(path_.string() + ".tmp"), tmp_removal_(tmp_), comm_(&comm) {
   open(provenance);
 }
 
@@ -264,6 +264,7 @@ void Writer::commit() {
   file_.close();
   if (comm_) comm_->barrier();
   if (!comm_ || comm_->rank() == 0) std::filesystem::rename(tmp_, path_);
+  tmp_removal_.release();
   if (comm_) comm_->barrier();
   committed_ = true;
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "io/provenance.hpp"
+#include "io/signal_cleanup.hpp"
 #include "parallel/mpi.hpp"
 
 namespace graceloop::io {
@@ -97,6 +98,7 @@ class Writer {
   bool writes_whole() const { return !comm_ || comm_->rank() == 0; }
 
   std::filesystem::path path_, tmp_;
+  RemovedOnSignal tmp_removal_;  ///< the temporary file is removed if SIGTERM or SIGINT ends the process
   const parallel::Comm* comm_ = nullptr;
   Handle file_;
   bool committed_ = false;

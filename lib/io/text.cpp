@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "io/signal_cleanup.hpp"
 
 namespace graceloop::io {
 
@@ -12,6 +13,7 @@ void write_text_file(const std::filesystem::path& path, const std::string& text,
   namespace fs = std::filesystem;
   // A name of this process: array tasks may write the same file at once.
   const fs::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+  const RemovedOnSignal removal(tmp);
   {
     std::ofstream out(tmp);
     if (!out) throw InputError({path.string()}, "cannot write this file (check the directory exists and is writable)");

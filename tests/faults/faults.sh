@@ -10,6 +10,8 @@
 #   killed_rank        kill -9 of one of 2 ranks: the job ends within 10 s
 #   stopped_rank       SIGSTOP of one of 2 ranks: the other waits idle (not at 99 % CPU) and
 #                      ends the job after GRACELOOP_WAIT_TIMEOUT_S
+#   signal_orbit       SIGTERM to a running `orbit -o`: exit 143, no .lock, no .tmp
+#   signal_run         SIGINT to a running `run -o DIR`: exit 130, no .lock, no .tmp
 # The disk cases mount a tmpfs (root only): without root they exit 77 (CTest: skipped).
 # Usage: faults.sh GRACELOOP DISK_FULL_WRITER MPIEXEC SRCDIR WORKDIR CASE
 set -uo pipefail
@@ -150,6 +152,38 @@ case_stopped_rank() {
   wait $job 2>/dev/null
   tail -5 "$dir/log"
   grep -q "GRACELOOP_WAIT_TIMEOUT_S" "$dir/log" && ok "the waiting rank ended the job, naming the limit" || bad "no wait-limit message"
+}
+
+# signal_case SIGNAL CODE LOCK LOG COMMAND...: starts COMMAND, sends SIGNAL half a second after
+# LOCK appeared, and checks: exit code CODE (128 + signal: killed by it), LOCK removed, no
+# temporary file in the case's folder.
+signal_case() {
+  local sig=$1 code=$2 lock=$3 log=$4
+  shift 4
+  set -m  # its own process group: without job control bash starts background jobs with SIGINT ignored
+  "$@" > "$log" 2>&1 &
+  local pid=$!
+  set +m
+  for _ in $(seq 400); do [ -e "$lock" ] && break; sleep 0.05; done
+  [ -e "$lock" ] || { cat "$log"; bad "no lock file $lock"; kill -9 $pid; return; }
+  sleep 0.5
+  kill -"$sig" $pid
+  wait $pid; local rc=$?
+  tail -3 "$log"
+  [ $rc -eq "$code" ] && ok "SIG$sig: exit code $rc" || bad "SIG$sig: exit code $rc, expected $code"
+  [ ! -e "$lock" ] && ok "the lock file is removed" || bad "$lock left behind"
+  no_tmp "$dir"
+}
+
+case_signal_orbit() {
+  sed 's/^span_days: .*/span_days: 2/' "$fix/S.yaml" > "$dir/S.yaml"
+  signal_case TERM 143 "$dir/o.h5.lock" "$dir/orbit.log" "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5"
+  [ ! -e "$dir/o.h5" ] && ok "no orbit.h5" || bad "orbit.h5 written"
+}
+
+case_signal_run() {
+  printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 2}\n' "$fix/S.yaml" > "$dir/J.yaml"
+  signal_case INT 130 "$dir/R/S/.lock" "$dir/run.log" "$exe" run "$dir/J.yaml" -o "$dir/R"
 }
 
 declare -F "case_$name" >/dev/null || { echo "faults.sh: no case '$name'"; exit 2; }
