@@ -52,6 +52,21 @@ void pack(const SatelliteSample& s, double* o) {
   *o++ = s.sunlight_fraction < 1.0 ? 1.0 : 0.0;
 }
 
+TimeAxis time_axis(const time::TimeTT& epoch, const std::vector<double>& t_tt_s) {
+  TimeAxis a;
+  a.mjd_tt.reserve(t_tt_s.size());
+  a.mjd_utc.reserve(t_tt_s.size());
+  a.tai_minus_utc_s.reserve(t_tt_s.size());
+  for (double t : t_tt_s) {
+    const time::TimeTT tt = epoch.plus_seconds(t);
+    const time::TimeUTC utc = time::to_utc(tt);
+    a.mjd_tt.push_back(tt.mjd());
+    a.mjd_utc.push_back(utc.mjd());
+    a.tai_minus_utc_s.push_back(time::tai_minus_utc_s(utc));
+  }
+  return a;
+}
+
 namespace {
 /// FNV-1a 64-bit: prime 2^40 + 2^8 + 0xb3 (Fowler, Noll, Vo; IETF draft-eastlake-fnv).
 std::uint64_t fnv1a(std::uint64_t h, const char* p, std::size_t n) {
@@ -162,12 +177,13 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
   attr(L::gravity_time_variable, info.gravity_time_variable);
   attr(L::gravity_time_variable_step_s, info.gravity_time_variable_step_s);
   w.group(L::epoch_utc.object);
-  attr(L::epoch_utc, info.epoch_utc_iso);
-  attr(L::epoch_mjd_tt, info.epoch_mjd_tt);
-  attr(L::epoch_mjd_utc, info.epoch_mjd_utc);
+  attr(L::epoch_utc, time::iso(info.epoch_utc, 6));
+  attr(L::epoch_mjd_tt, info.epoch_tt.mjd());
+  attr(L::epoch_mjd_utc, info.epoch_utc.mjd());
   attr(L::time_scale, std::string("TT"));
-  for (const layout::Dataset* d : {&L::t_tt_s, &L::mjd_tt, &L::mjd_utc}) w.create(layout::path(*d), {N}, d->units, d->description);
-  attr(L::tai_minus_utc_s, info.tai_minus_utc_s);
+  for (const layout::Dataset* d : {&L::t_tt_s, &L::mjd_tt, &L::mjd_utc, &L::tai_minus_utc_s})
+    w.create(layout::path(*d), {N}, d->units, d->description);
+  attr(L::epoch_tai_minus_utc_s, time::tai_minus_utc_s(info.epoch_utc));
   const std::array<std::string, 2> names{L::satellites[0], L::satellites[1]};
   for (int k = 0; k < 2; ++k) {
     for (const auto* c : satellite_columns()) {
@@ -194,10 +210,10 @@ OrbitSummary write_orbit_file(const std::filesystem::path& output, const std::fi
     col.resize(n);
     for (long i = 0; i < n; ++i) col[i] = buf[i * W];
     w.write_slab(layout::path(L::t_tt_s), {hsize_t(start)}, {hsize_t(n)}, col.data());
-    for (long i = 0; i < n; ++i) col[i] = info.epoch_mjd_tt + buf[i * W] / 86400.0;
-    w.write_slab(layout::path(L::mjd_tt), {hsize_t(start)}, {hsize_t(n)}, col.data());
-    for (long i = 0; i < n; ++i) col[i] = info.epoch_mjd_utc + buf[i * W] / 86400.0;
-    w.write_slab(layout::path(L::mjd_utc), {hsize_t(start)}, {hsize_t(n)}, col.data());
+    const TimeAxis axis = time_axis(info.epoch_tt, col);
+    w.write_slab(layout::path(L::mjd_tt), {hsize_t(start)}, {hsize_t(n)}, axis.mjd_tt.data());
+    w.write_slab(layout::path(L::mjd_utc), {hsize_t(start)}, {hsize_t(n)}, axis.mjd_utc.data());
+    w.write_slab(layout::path(L::tai_minus_utc_s), {hsize_t(start)}, {hsize_t(n)}, axis.tai_minus_utc_s.data());
     for (int k = 0; k < 2; ++k) {
       int off = 1 + k * S;
       for (const auto* c : satellite_columns()) {

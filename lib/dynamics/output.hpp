@@ -18,6 +18,7 @@
 #include "dynamics/integrator.hpp"
 #include "io/layout.hpp"
 #include "io/provenance.hpp"
+#include "time/time.hpp"
 
 namespace graceloop::dynamics {
 
@@ -63,11 +64,22 @@ class RowLog {
   std::uint64_t fnv_ = 0xcbf29ce484222325ULL;  // FNV-1a 64-bit offset basis
 };
 
+/// The orbit file's time axis at epochs t_tt_s (TT seconds since `epoch`): MJD TT, MJD UTC and
+/// TAI-UTC of each epoch, UTC from TAI-UTC of that epoch (ERFA's leap-second table: an axis
+/// across a leap second steps by it). In the leap second itself (23:59:60) the UTC MJD is ERFA's
+/// quasi-MJD, whose day of 86401 s runs from the day's MJD to the next.
+struct TimeAxis {
+  std::vector<double> mjd_tt;           ///< [d]
+  std::vector<double> mjd_utc;          ///< [d]
+  std::vector<double> tai_minus_utc_s;  ///< [s]
+};
+TimeAxis time_axis(const time::TimeTT& epoch, const std::vector<double>& t_tt_s);
+
 /// What the file records about the run besides the series.
 struct RunInfo {
   std::string scenario_name;
-  std::string epoch_utc_iso;
-  double epoch_mjd_tt = 0, epoch_mjd_utc = 0, tai_minus_utc_s = 0;
+  time::TimeUTC epoch_utc;  ///< the scenario epoch
+  time::TimeTT epoch_tt;    ///< the same instant in TT (t_tt_s counts from it)
   std::string gravity_time_variable = "none";  ///< GravityModel::time_variable
   double gravity_time_variable_step_s = 0;     ///< its node spacing [s] ("interpolated")
   std::array<SatelliteBody, 2> bodies;

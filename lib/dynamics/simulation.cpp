@@ -313,12 +313,10 @@ class Loop {
 
     RunInfo info;
     info.scenario_name = sc_.name;
-    info.epoch_utc_iso = time::iso(sc_.epoch_utc, 6);
-    info.epoch_mjd_tt = f_.epoch().tt.mjd();
-    info.epoch_mjd_utc = sc_.epoch_utc.mjd();
+    info.epoch_utc = sc_.epoch_utc;
+    info.epoch_tt = f_.epoch().tt;
     info.gravity_time_variable = f_.gravity().time_variable;
     info.gravity_time_variable_step_s = f_.gravity().time_variable_step_s;
-    info.tai_minus_utc_s = time::tai_minus_utc_s(sc_.epoch_utc);
     info.bodies = f_.bodies();
     info.surface_sources = {sc_.satellites[0].surface_source, sc_.satellites[1].surface_source};
     info.stats = sum.integrator;

@@ -67,7 +67,7 @@ const std::vector<FileKind>& kinds() {
                   &lut::grid, &lut::resolution_deg, &lut::sample_spacing_m, &lut::wall_time_s}});
     {
       FileKind f{"orbit", "graceloop orbit", "the two satellites' states, attitude, forces and per-revolution diagnostics at the output times",
-                 {&orbit::t_tt_s, &orbit::mjd_tt, &orbit::mjd_utc}, {}};
+                 {&orbit::t_tt_s, &orbit::mjd_tt, &orbit::mjd_utc, &orbit::tai_minus_utc_s}, {}};
       for (const Dataset* c : orbit::row_columns()) f.datasets.push_back(c);
       for (const Dataset* d : {&orbit::mass_kg, &orbit::c_d, &orbit::inertia_kg_m2, &orbit::revolution_start_t_s,
                                &orbit::revolution_end_t_s, &orbit::max_height_m, &orbit::max_height_t_s,
@@ -77,7 +77,7 @@ const std::vector<FileKind>& kinds() {
         f.datasets.push_back(d);
       f.attributes = {&orbit::scenario, &orbit::gravity_time_variable, &orbit::gravity_time_variable_step_s,
                       &orbit::epoch_utc, &orbit::epoch_mjd_tt, &orbit::epoch_mjd_utc, &orbit::time_scale,
-                      &orbit::tai_minus_utc_s, &orbit::surface, &orbit::steps, &orbit::rhs_evaluations,
+                      &orbit::epoch_tai_minus_utc_s, &orbit::surface, &orbit::steps, &orbit::rhs_evaluations,
                       &orbit::error_test_failures, &orbit::integrator_wall_time_s, &orbit::wall_time_s};
       k.push_back(std::move(f));
     }

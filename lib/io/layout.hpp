@@ -20,7 +20,9 @@ namespace graceloop::layout {
 /// stage's complete output (io::is_complete_output): the stage writes it anew.
 /// 2: rotations named to-from like their matrices (q_srf_gcrf, was q_gcrf_to_srf); the lut
 ///    datasets carry their units in their names (projected_area_m2, shape/mass_kg, ...).
-inline constexpr int version = 2;
+/// 3: the orbit's TAI-UTC per epoch (/time/tai_minus_utc_s; the attribute, TAI-UTC at the
+///    epoch, is epoch_tai_minus_utc_s) and /time/mjd_utc from it, right across leap seconds.
+inline constexpr int version = 3;
 inline constexpr const char* version_attribute = "layout_version";
 
 /// A dataset: `key` names it for the Python tools (tools/layout.json), `width` is the number
@@ -106,7 +108,8 @@ namespace orbit {
 inline constexpr std::array<const char*, 2> satellites{"A", "B"};
 inline constexpr Dataset t_tt_s{"t_tt_s", "/time/t_tt_s", "s", "N", "TT seconds since the epoch (the integrator's time variable)"};
 inline constexpr Dataset mjd_tt{"mjd_tt", "/time/mjd_tt", "d", "N", "Modified Julian Date, TT"};
-inline constexpr Dataset mjd_utc{"mjd_utc", "/time/mjd_utc", "d", "N", "Modified Julian Date, UTC (TAI-UTC constant over the run, see attribute)"};
+inline constexpr Dataset mjd_utc{"mjd_utc", "/time/mjd_utc", "d", "N", "Modified Julian Date, UTC, with each epoch's TAI-UTC (on a day with a leap second ERFA's quasi-MJD: its 86401 s span one day)"};
+inline constexpr Dataset tai_minus_utc_s{"tai_minus_utc_s", "/time/tai_minus_utc_s", "s", "N", "TAI-UTC at each epoch (leap seconds: ERFA's table)"};
 
 // Per-satellite series, in the order of the orbit stage's rows (dynamics/output.hpp pack()).
 inline constexpr Dataset r_gcrf_m{"r_gcrf_m", "/satellites/{sat}/r_gcrf_m", "m", "N x 3", "position, GCRF", 3};
@@ -158,7 +161,7 @@ inline constexpr Attribute epoch_utc{"epoch_utc", "/time", "epoch_utc", "", "sce
 inline constexpr Attribute epoch_mjd_tt{"epoch_mjd_tt", "/time", "epoch_mjd_tt", "d", "scenario epoch, MJD TT"};
 inline constexpr Attribute epoch_mjd_utc{"epoch_mjd_utc", "/time", "epoch_mjd_utc", "d", "scenario epoch, MJD UTC"};
 inline constexpr Attribute time_scale{"time_scale", "/time", "scale", "", "time scale of /time/t_tt_s (TT)"};
-inline constexpr Attribute tai_minus_utc_s{"tai_minus_utc_s", "/time", "tai_minus_utc_s", "s", "TAI-UTC over the run"};
+inline constexpr Attribute epoch_tai_minus_utc_s{"epoch_tai_minus_utc_s", "/time", "epoch_tai_minus_utc_s", "s", "TAI-UTC at the epoch (per epoch: /time/tai_minus_utc_s)"};
 inline constexpr Attribute surface{"surface", "/satellites/{sat}", "surface", "", "source of the satellite's surface model"};
 inline constexpr Attribute steps{"steps", "/integrator", "steps", "1", "integrator steps"};
 inline constexpr Attribute rhs_evaluations{"rhs_evaluations", "/integrator", "rhs_evaluations", "1", "force-model evaluations"};

@@ -172,6 +172,61 @@ TEST(Orbit, FileFollowsTheDeclaredLayout) {
   EXPECT_GT(checked, 60);
 }
 
+namespace {
+
+/// ERFA's UTC of the instant `t_s` TT seconds after the UTC instant (jd1, jd2): MJD (ERFA's
+/// quasi-MJD in a leap second) and TAI-UTC from eraDat on its calendar date.
+std::pair<double, double> erfa_utc(double jd1, double jd2, double t_s) {
+  double tai1 = 0, tai2 = 0, u1 = 0, u2 = 0, dat = 0;
+  eraUtctai(jd1, jd2, &tai1, &tai2);
+  eraTaiutc(tai1, tai2 + t_s / 86400.0, &u1, &u2);
+  int y = 0, mo = 0, d = 0, hmsf[4] = {0, 0, 0, 0};
+  eraD2dtf("UTC", 6, u1, u2, &y, &mo, &d, hmsf);
+  eraDat(y, mo, d, 0.0, &dat);  // the fraction of the day only matters before 1972
+  return {(u1 - 2400000.5) + u2, dat};
+}
+
+}  // namespace
+
+// Guards issue 22's leap-second finding: the orbit file's UTC time axis takes TAI-UTC per
+// epoch. A 10-minute orbit from 2008-12-31T23:55:00 UTC crosses the leap second
+// 2008-12-31T23:59:60 (epoch 60 lies on it): /time/mjd_utc and /time/tai_minus_utc_s of every
+// epoch equal ERFA's (eraUtctai, eraTaiutc, eraDat), TAI-UTC is 33 s up to and in the leap
+// second and 34 s after it; so does the time-axis function at quarter seconds around it. The
+// old axis (TAI-UTC of the epoch for the whole run) is 1 s off after the leap second.
+TEST(Orbit, UtcTimeAxisAcrossLeapSecond) {
+  double jd1 = 0, jd2 = 0;  // 2008-12-31T23:55:00 UTC as ERFA's quasi-JD (this day has 86401 s)
+  ASSERT_EQ(eraDtf2d("UTC", 2008, 12, 31, 23, 55, 0.0, &jd1, &jd2), 0);
+  RunOptions opt;
+  opt.output = test::temp_dir("leap_second") / "orbit.h5";
+  const Output o = run(scenario_text("epoch_utc: '2008-12-31T23:55:00'\nspan_days: 0.006944444444444444\noutput_step_s: 5\n",
+                                     std::string(kKeplerForces) + "attitude: {enabled: false}\n"),
+                       "leap_second", &opt);
+  io::Reader rd(opt.output);
+  const std::vector<double> mjd_utc = rd.read(layout::path(layout::orbit::mjd_utc)).values;
+  const std::vector<double> tai_utc = rd.read(layout::path(layout::orbit::tai_minus_utc_s)).values;
+  ASSERT_EQ(o.t.size(), 121u);
+  ASSERT_EQ(mjd_utc.size(), o.t.size());
+  ASSERT_EQ(tai_utc.size(), o.t.size());
+  for (std::size_t i = 0; i < o.t.size(); ++i) {
+    const auto [mjd, dat] = erfa_utc(jd1, jd2, o.t[i]);
+    EXPECT_NEAR(mjd_utc[i], mjd, 1e-10) << "epoch " << i << " (t = " << o.t[i] << " s)";  // 1e-10 d = 9 us
+    EXPECT_EQ(tai_utc[i], dat) << "epoch " << i;
+    EXPECT_EQ(tai_utc[i], i <= 60 ? 33.0 : 34.0) << "epoch " << i;
+  }
+  EXPECT_EQ(rd.attribute_number(layout::orbit::epoch_tai_minus_utc_s.object, layout::orbit::epoch_tai_minus_utc_s.name), 33.0);
+
+  std::vector<double> t_s;
+  for (double t = 295.0; t <= 306.0; t += 0.25) t_s.push_back(t);
+  const TimeAxis axis = time_axis(time::to_tt(time::TimeUTC(jd1, jd2)), t_s);
+  for (std::size_t i = 0; i < t_s.size(); ++i) {
+    const auto [mjd, dat] = erfa_utc(jd1, jd2, t_s[i]);
+    EXPECT_NEAR(axis.mjd_utc[i], mjd, 1e-10) << "t = " << t_s[i] << " s";
+    EXPECT_EQ(axis.tai_minus_utc_s[i], dat) << "t = " << t_s[i] << " s";
+    EXPECT_EQ(axis.tai_minus_utc_s[i], t_s[i] < 301.0 ? 33.0 : 34.0) << "t = " << t_s[i] << " s";
+  }
+}
+
 TEST(Orbit, KeplerOneDayCvodeWithinOneMillimetre) {
   Output o = run(scenario_text("span_days: 1\noutput_step_s: 5\n", std::string(kKeplerForces) + "attitude: {enabled: false}\n" +
                                    "integrator: {method: cvode}\n"), "kepler_cvode");
