@@ -321,22 +321,22 @@ case_checkpoint_random_bytes() {
 # ---------------------------------------------------------------- locks (finding 9)
 case_lock_held_orbit() {
   # Another process holds the output's lock (flock(1) takes the same kind of lock).
-  flock "$dir/o.h5.lock" sleep 20 &
+  flock "$dir/o.h5.lock" sleep 20 >/dev/null 2>&1 &
   local holder=$!
   sleep 0.3
   expect "o.h5.lock.*in use by" "$dir/o.h5" -- "$exe" orbit "$(scenario)" -o "$dir/o.h5"
   local rc=$?
-  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  kill $(pgrep -P $holder) $holder 2>/dev/null; wait $holder 2>/dev/null  # the holder and its sleep
   return $rc
 }
 case_lock_held_run() {
   mkdir -p "$dir/R/S"
-  flock "$dir/R/S/.lock" sleep 20 &
+  flock "$dir/R/S/.lock" sleep 20 >/dev/null 2>&1 &
   local holder=$!
   sleep 0.3
   expect "R/S/.lock.*in use by" "$dir/R/S/lut" -- "$exe" run "$(campaign 'span_days: 0.5')" -o "$dir/R"
   local rc=$?
-  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  kill $(pgrep -P $holder) $holder 2>/dev/null; wait $holder 2>/dev/null  # the holder and its sleep
   return $rc
 }
 
@@ -406,13 +406,13 @@ lock_held() {
   local lockfile=$1 pattern=$2 output=$3
   shift 3
   mkdir -p "$(dirname "$lockfile")"
-  flock "$lockfile" sleep 20 &
+  flock "$lockfile" sleep 20 >/dev/null 2>&1 &
   local holder=$!
   for _ in $(seq 50); do [ -e "$lockfile" ] && break; sleep 0.05; done
   sleep 0.2
   expect "$pattern" "$output" "$@"
   local rc=$?
-  kill $holder 2>/dev/null; wait $holder 2>/dev/null
+  kill $(pgrep -P $holder) $holder 2>/dev/null; wait $holder 2>/dev/null  # the holder and its sleep
   return $rc
 }
 case_lock_held_noise_series() { lock_held "$dir/n.h5.lock" "n.h5.lock.*in use by" "$dir/n.h5" -- "$exe" noise series "$fix/N.yaml" -o "$dir/n.h5"; }
