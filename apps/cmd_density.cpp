@@ -28,6 +28,7 @@
 #include "command.hpp"
 #include "core/datadir.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "ephemeris/sun_moon.hpp"
 #include "frames/earth_rotation.hpp"
 #include "frames/geodetic.hpp"
@@ -179,6 +180,7 @@ BatchPoint parse_batch_line(const InputLocation& where, const std::string& line,
 }
 
 int run_batch(const Options& o, const Nrlmsise00& model, const Nrlmsise00Switches& sw) {
+  require_regular_input(o.batch, "a batch file of density points", input_limit::text_table);
   std::ifstream in(o.batch);
   if (!in) throw InputError({o.batch}, "cannot open the batch file");
   std::string line;

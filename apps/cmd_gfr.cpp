@@ -16,6 +16,7 @@
 #include "core/config.hpp"
 #include "core/datadir.hpp"
 #include "core/hash.hpp"
+#include "core/input_file.hpp"
 #include "gfr/recovery.hpp"
 #include "gravity/icgem.hpp"
 #include "gravity/signal.hpp"
@@ -164,6 +165,7 @@ const int schema = (config::register_schema({"scenario.gfr", "The gfr section of
 /// The max_degree of an ICGEM file's header (0 when the header does not say): enough for the
 /// up-front check; the stage reads and checks the whole file.
 int icgem_header_degree(const fs::path& file) {
+  require_regular_input(file, "an ICGEM .gfc gravity field", input_limit::gravity_field);
   std::ifstream in(file);
   std::string line;
   for (int n = 0; n < 10000 && std::getline(in, line); ++n) {

@@ -11,6 +11,7 @@
 #include "command.hpp"
 #include "core/datadir.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "gravity/field.hpp"
 #include "time/time.hpp"
 
@@ -34,6 +35,7 @@ struct Point {
 };
 
 std::vector<Point> read_points(const std::string& file) {
+  require_regular_input(file, "a points file", input_limit::text_table);
   std::ifstream in(file);
   if (!in) throw InputError({file}, "cannot open the points file");
   std::vector<Point> out;

@@ -25,6 +25,7 @@
 
 #include "core/datadir.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace graceloop::atmosphere {
 
@@ -69,6 +70,7 @@ std::vector<std::pair<std::string, int>> expected_tables() {
 }
 
 std::map<std::string, Table> read_tables(const std::filesystem::path& file) {
+  require_regular_input(file, "the NRLMSISE-00 coefficient file", input_limit::msis_coefficients);
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the NRLMSISE-00 coefficient file");
   std::map<std::string, Table> tables;

@@ -10,6 +10,7 @@
 
 #include "core/datadir.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "time/time.hpp"
 
 namespace graceloop::atmosphere {
@@ -91,6 +92,7 @@ std::string date_of(double mjd) {
 }  // namespace
 
 SpaceWeather SpaceWeather::load(const std::filesystem::path& file) {
+  require_regular_input(file, "a CelesTrak space weather file", input_limit::space_weather);
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the space weather file");
   SpaceWeather sw;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace graceloop::campaign {
 
@@ -29,6 +30,7 @@ std::filesystem::path resolve(const std::string& rel, const std::filesystem::pat
 
 /// Reads the scenario file (it must parse) and merges the overrides into it.
 void merge_overrides(Scenario& s, const YAML::Node& overrides) {
+  require_regular_input(s.file, "a scenario YAML file", input_limit::config);
   std::ifstream in(s.file);
   if (!in) throw InputError({s.file.string()}, "cannot open the scenario file");
   std::stringstream ss;

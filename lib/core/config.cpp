@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include "core/input_file.hpp"
+
 namespace graceloop::config {
 
 namespace {
@@ -112,6 +114,7 @@ Node::Node(YAML::Node node, std::shared_ptr<State> state, std::string path, YAML
     : node_(std::move(node)), state_(std::move(state)), path_(std::move(path)), resolved_(std::move(resolved)) {}
 
 Node Node::load_file(const std::string& path) {
+  require_regular_input(path, "a YAML config file", input_limit::config);
   std::ifstream in(path);
   if (!in) throw InputError({path}, "cannot open the config file");
   std::stringstream ss;

@@ -24,7 +24,8 @@ bool DataDir::has(const std::string& relative) const { return std::filesystem::i
 
 std::filesystem::path DataDir::file(const std::string& relative) const {
   auto p = root_ / relative;
-  if (!std::filesystem::is_regular_file(p))
+  std::error_code ec;
+  if (!std::filesystem::exists(p, ec))  // a file of the wrong kind is named by its reader
     throw InputError({p.string()}, "data file '" + relative + "' not found in the data directory " +
                                        root_.string() + " (chosen by " + origin_ +
                                        "); tools/fetch-data downloads it, or set --data-dir / GRACELOOP_DATA");

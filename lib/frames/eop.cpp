@@ -11,6 +11,7 @@
 #include <mutex>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "core/lagrange.hpp"
 
 namespace graceloop::frames {
@@ -60,6 +61,7 @@ void check_range(const std::filesystem::path& file, int line, const EopValues& v
 }  // namespace
 
 EopSeries EopSeries::read_finals2000a(const std::filesystem::path& file, Bulletin bulletin, OutsideSpan outside) {
+  require_regular_input(file, "an IERS finals2000A EOP file", input_limit::eop);
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the EOP file");
   EopSeries s;

@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace graceloop::geometry {
 
@@ -88,6 +89,7 @@ Polygons read_stl_ascii(const std::string& text, const std::filesystem::path& pa
 }  // namespace
 
 Polygons read_obj(const std::filesystem::path& path, double scale_m) {
+  require_regular_input(path, "an OBJ mesh", input_limit::mesh);
   std::ifstream in(path);
   if (!in) throw InputError({path.string()}, "cannot open the OBJ mesh file");
   std::vector<Eigen::Vector3d> vertices;
@@ -123,6 +125,7 @@ Polygons read_obj(const std::filesystem::path& path, double scale_m) {
 }
 
 Polygons read_stl(const std::filesystem::path& path, double scale_m) {
+  require_regular_input(path, "an STL mesh", input_limit::mesh);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path.string()}, "cannot open the STL mesh file");
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "gravity/basis.hpp"
 
 namespace graceloop::gravity {
@@ -91,7 +92,7 @@ double log_pi(int n, int m) {
 }  // namespace
 
 IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
-  if (std::filesystem::is_directory(file)) throw InputError({file.string()}, "is a directory, expected an ICGEM .gfc file");
+  require_regular_input(file, "an ICGEM .gfc gravity field", input_limit::gravity_field);
   Parser p(file);
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the gravity field file");

@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "io/layout.hpp"
 
 namespace graceloop::io {
@@ -272,7 +273,7 @@ void Writer::commit() {
 
 Reader::Reader(std::filesystem::path path) : path_(std::move(path)) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  if (!std::filesystem::is_regular_file(path_)) throw InputError({path_.string()}, "HDF5 file not found");
+  require_regular_input(path_, "an HDF5 file", input_limit::hdf5);
   hid_t f = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) throw InputError({path_.string()}, "not a readable HDF5 file");
   file_ = Handle(f);

@@ -4,10 +4,12 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace graceloop::time {
 
 std::vector<LeapStep> read_tai_utc(const std::filesystem::path& file) {
+  require_regular_input(file, "a USNO tai-utc.dat leap-second file", input_limit::leap_seconds);
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the leap-second file");
   static const std::regex re(

@@ -315,6 +315,21 @@ case_lock_held_run() {
   return $rc
 }
 
+# ---------------------------------------------------------------- inputs that never end (issue 22, finding 1)
+# Every reader refuses a path that is no regular file (found by stat, before open: a FIFO
+# blocks open() and /dev/zero reads forever) and a file above its kind's size limit.
+case_input_gravity_is_device() { expect "/dev/zero.*character device" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: /dev/zero#")" -o "$dir/o.h5"; }
+case_input_eop_is_fifo() {
+  mkfifo "$dir/finals.fifo"
+  expect "finals.fifo.*FIFO" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#earth_rotation: {model: iers}#earth_rotation: {model: iers, eop_file: $dir/finals.fifo}#")" -o "$dir/o.h5"
+}
+case_input_scenario_is_fifo() { mkfifo "$dir/S.yaml"; expect "S.yaml.*FIFO" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5"; }
+case_input_leap_seconds_too_large() {
+  local d; d=$(data_with eop/tai-utc.dat 's/^//')
+  truncate -s 2000000 "$d/eop/tai-utc.dat"  # 2 MB (NUL bytes appended): over the 1 MB limit
+  expect "tai-utc.dat.*at most 1000000 bytes" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+
 if [ "$name" = --list ]; then cases; exit 0; fi
 if [ "$name" = fixture ]; then fixture; exit $?; fi
 declare -F "case_$name" >/dev/null || { echo "bad_input.sh: no case '$name' (see --list)"; exit 2; }
