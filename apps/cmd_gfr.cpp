@@ -72,6 +72,7 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
     in.reference = std::move(ref_field.field);
     in.reference_time = ref_field.how;
     gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path, in.reference.max_degree);
+    gfr::check_memory(settings, in.orbit.size(), world.size(), io::physical_memory_bytes());
     if (!noise.empty()) {
       const gfr::NoiseSeries series = gfr::read_noise(noise);
       in.noise = gfr::line_of_sight_noise(in.orbit, series);
@@ -99,6 +100,10 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
                  params.min_degree(), params.max_degree(), in.orbit.size(), world.size(), grid.nprow(), grid.npcol(),
                  gfr::to_string(settings.model));
   if (world.rank() == 0) spdlog::info("gfr: reference field {}: {}", in.reference_path, in.reference_time);
+  if (world.rank() == 0)
+    spdlog::info("gfr: memory estimate {} per rank (node: {})",
+                 io::bytes_text(gfr::estimate_memory(settings, in.orbit.size(), world.size()).total()),
+                 io::bytes_text(io::physical_memory_bytes()));
   gfr::Observations obs =
       gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree);
   gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
@@ -179,8 +184,9 @@ int icgem_header_degree(const fs::path& file) {
   return 0;
 }
 
-/// The up-front check of the gfr stage: its keys, its sampling against the orbit's, and its
-/// degree against the reference field's (before lut, orbit and noise run).
+/// The up-front check of the gfr stage: its keys, its sampling against the orbit's, its
+/// degree against the reference field's, and its memory estimate for the scenario's span
+/// (before lut, orbit and noise run).
 void gfr_check(const campaign::StageContext& c) {
   const config::Node section = gfr_section(c);
   const GfrJob job = gfr_job(section, "");
@@ -195,6 +201,8 @@ void gfr_check(const campaign::StageContext& c) {
     throw InputError(job.settings.max_degree_at, "max_degree " + std::to_string(job.settings.max_degree) +
                                                      " is above the reference field's degree " + std::to_string(degree) + " (" +
                                                      ref_path.string() + ")");
+  const double span_s = c.config.get<double>("span_days", 30.0, "d", "simulated span", config::positive) * 86400.0;
+  gfr::check_memory(job.settings, static_cast<std::size_t>(span_s / orbit_step_s) + 1, c.comm.size(), io::physical_memory_bytes());
 }
 
 app::StageRegistration stage("gfr", gfr_stage, gfr_check);

@@ -15,6 +15,7 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "gfr/settings.hpp"
+#include "io/guard.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
 #include "sensors/settings.hpp"
@@ -24,6 +25,9 @@ namespace {
 
 using namespace graceloop;
 namespace fs = std::filesystem;
+
+/// Most realisations of one Monte Carlo run (docs/faults.md): the key's description says why.
+constexpr int max_realisations = 1000;
 
 struct MonteCarloSettings {
   fs::path orbit;                   ///< orbit file reused by every realisation
@@ -38,8 +42,11 @@ MonteCarloSettings read_settings(const config::Node& n) {
   s.file = n.file();
   const std::string orbit = n.require<std::string>("orbit", "", "orbit file (HDF5) of the scenario, relative to this file");
   s.orbit = fs::path(orbit).is_absolute() || n.file().empty() ? fs::path(orbit) : fs::path(n.file()).parent_path() / orbit;
-  s.realisations = n.get<int>("realisations", 8, "1", "number K of noise realisations (seeds noise.seed .. noise.seed + K - 1)",
-                              config::positive_int);
+  s.realisations = n.get<int>("realisations", 8, "1",
+                              "number K of noise realisations (seeds noise.seed .. noise.seed + K - 1). At most 1000: each is "
+                              "a noise series and one recovery per model, and the Monte-Carlo RMS of K is uncertain by "
+                              "1/sqrt(2K), 2 % at 1000; the K noise files must fit on the disk",
+                              config::int_within(1, max_realisations, "each realisation is a noise series and a recovery per model"));
   s.models = n.get<std::vector<std::string>>("models", {"welch", "budget"}, "",
                                              "stochastic models to recover each realisation with (gfr.stochastic_model values)");
   for (const std::string& m : s.models)
@@ -140,7 +147,11 @@ int run(const std::string& settings_file, const fs::path& dir, const parallel::C
     if (!fs::exists(s.orbit)) throw InputError({settings_file, 0, "orbit"}, "file " + s.orbit.string() + " does not exist");
     // Every key of both sections is checked before the first realisation runs.
     const config::Node noise = config::Node::from_yaml(s.noise, settings_file);
-    sensors::read_noise_settings(noise);
+    const sensors::NoiseSettings series = sensors::read_noise_settings(noise);
+    const double columns = 3.0 * static_cast<double>(series.satellites.size()) + 1.0;
+    io::require_free_space(dir / "noise-0.h5", s.realisations * static_cast<double>(series.samples()) * columns * 8.0,
+                           "the Monte Carlo's " + std::to_string(s.realisations) + " noise files (" +
+                               std::to_string(series.samples()) + " samples x " + std::to_string(int(columns)) + " columns each)");
     const config::Node gfr = config::Node::from_yaml(s.gfr, settings_file);
     gfr::Settings::read(gfr);
     noise.finish();

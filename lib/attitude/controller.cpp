@@ -36,7 +36,11 @@ PidSettings read_pid_settings(const config::Node& n, const Eigen::Matrix3d& iner
                             "natural frequency giving the default gains kp = I wn^2, kd = 2 I wn, ki = I wn^3/10", config::positive);
   PidSettings s = gains_for_bandwidth(inertia, wn);
   s.enabled = n.get<bool>("enabled", true, "", "attitude controller on (off: free rigid body)");
-  s.rate_hz = n.get<double>("rate_hz", 1.0, "Hz", "controller rate (zero-order hold between ticks)", config::positive);
+  s.rate_hz = n.get<double>("rate_hz", 1.0, "Hz",
+                            "controller rate (zero-order hold between ticks); span x rate_hz x substeps x 2 satellites "
+                            "at most 4e9 attitude RK4 steps (about 8 h of one core; the ten-year default needs 6.3e8; "
+                            "docs/faults.md)",
+                            config::positive);
   s.kp_N_m_rad = read_gains(n, "kp", s.kp_N_m_rad, "N m/rad", "proportional gain");
   s.ki_N_m_rad_s = read_gains(n, "ki", s.ki_N_m_rad_s, "N m/(rad s)", "integral gain");
   s.kd_N_m_s_rad = read_gains(n, "kd", s.kd_N_m_s_rad, "N m s/rad", "derivative gain");

@@ -95,6 +95,21 @@ Check<std::string> one_of(std::vector<std::string> choices) {
   };
 }
 
+Check<double> within(double lo, double hi, const std::string& why) {
+  std::ostringstream range;  // six significant digits: 0.1..60, not the emitter's 17
+  range << lo << ".." << hi;
+  return [text = range.str(), lo, hi, why](const double& v) -> std::optional<std::string> {
+    if (v >= lo && v <= hi) return std::nullopt;
+    return "must be within " + text + " (" + why + ")";
+  };
+}
+Check<int> int_within(int lo, int hi, const std::string& why) {
+  return [lo, hi, why](const int& v) -> std::optional<std::string> {
+    if (v >= lo && v <= hi) return std::nullopt;
+    return "must be within " + std::to_string(lo) + ".." + std::to_string(hi) + " (" + why + ")";
+  };
+}
+
 std::string flow_text(const YAML::Node& node) {
   YAML::Emitter e;
   e << YAML::Flow << node;

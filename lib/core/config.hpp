@@ -38,6 +38,9 @@ std::optional<std::string> positive_int(const int& v);
 std::optional<std::string> non_negative_int(const int& v);
 /// A check that the string is one of the choices.
 Check<std::string> one_of(std::vector<std::string> choices);
+/// A check that lo <= v <= hi (NaN fails); `why` says where the bounds come from.
+Check<double> within(double lo, double hi, const std::string& why);
+Check<int> int_within(int lo, int hi, const std::string& why);
 
 /// A YAML mapping being read.
 class Node {

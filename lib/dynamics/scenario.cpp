@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "atmosphere/nrlmsise00.hpp"
 #include "atmosphere/space_weather.hpp"
@@ -82,6 +83,40 @@ void check_initial_state(const config::Node& n, const Eigen::Vector3d& r_gcrf_m,
     n.fail("v_gcrf_m_s", "|v| = " + std::to_string(v) + " m/s at |r| = " + std::to_string(r) +
                              " m is not a bound orbit (v^2/2 - GM/r = " + std::to_string(energy) +
                              " J/kg, expected < 0; escape speed " + std::to_string(std::sqrt(2 * gm_m3_s2 / r)) + " m/s)");
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+/// Refuses a scenario whose orbit implies more work than the limits (scenario.hpp), counted
+/// from the span, steps and rates before anything runs; names the key whose term dominates.
+void check_work(const Scenario& sc, const config::Node& root, const config::Node& integrator, const config::Node& attitude,
+                const config::Node& controller) {
+  const std::string span = " over " + number_text(sc.span_s / time::seconds_per_day) + " d";
+  const double per_step = sc.integrator.method == "adams" ? 2.0 / sc.integrator.step_s : 0.0, per_row = 1.0 / sc.output_step_s;
+  const double evaluations = sc.span_s * (per_step + per_row);
+  if (evaluations > max_force_evaluations) {
+    const std::string problem = "the orbit needs about " + number_text(evaluations) + " force-model evaluations (" +
+                                (per_step > 0 ? "2 per " + number_text(sc.integrator.step_s) + " s step and " : "") + "1 per " +
+                                number_text(sc.output_step_s) + " s output" + span + "); at most " +
+                                number_text(max_force_evaluations) + " are accepted (about 9 h of one core; docs/faults.md)";
+    if (per_step > per_row) integrator.fail("step_s", problem);
+    root.fail("output_step_s", problem);
+  }
+  if (!sc.attitude.enabled) return;
+  const double rate_hz = sc.satellites[0].pid.rate_hz, substeps = sc.attitude.substeps;
+  const double steps = 2.0 * sc.span_s * rate_hz * substeps;
+  if (steps > max_attitude_steps) {
+    const std::string problem = "the attitude needs about " + number_text(steps) + " RK4 steps (2 satellites x " +
+                                number_text(rate_hz) + " Hz x " + number_text(substeps) + " substeps" + span +
+                                "); at most " + number_text(max_attitude_steps) +
+                                " are accepted (about 8 h of one core; docs/faults.md)";
+    if (substeps > rate_hz) attitude.fail("substeps", problem);
+    controller.fail("rate_hz", problem);
+  }
 }
 
 SatelliteConfig read_satellite(const config::Node& n, const std::string& name, const config::Node& attitude_node) {
@@ -216,7 +251,10 @@ Scenario read_scenario(const config::Node& root) {
   sc.attitude.couple_to_orbit = att.get<bool>("couple_to_orbit", true, "", "orbit drag/SRP use the latest pointing error (else the pure LoS reference)");
   sc.attitude.unload_threshold_N_m_s = att.get<double>("unload_threshold_N_m_s", 4.0, "N m s",
       "wheel momentum |h_w| at which a tick dumps it to zero (ideal thruster impulse; counted); 0: never", config::non_negative);
-  sc.attitude.substeps = att.get<int>("substeps", 1, "1", "RK4 steps per controller period", config::positive_int);
+  sc.attitude.substeps = att.get<int>("substeps", 1, "1",
+                                      "RK4 steps per controller period; span x rate_hz x substeps x 2 satellites at most 4e9 "
+                                      "(about 8 h of one core; the ten-year default needs 6.3e8; docs/faults.md)",
+                                      config::positive_int);
   sc.attitude.initial_error_rad = vector3(att, "initial_error_rad", "rad", "initial pointing error (SRF rotation vector)", Eigen::Vector3d::Zero());
   sc.attitude.initial_rate_offset_rad_s = vector3(att, "initial_rate_offset_rad_s", "rad/s", "initial rate minus the LoS reference rate (SRF)", Eigen::Vector3d::Zero());
 
@@ -248,7 +286,12 @@ Scenario read_scenario(const config::Node& root) {
   sc.integrator.method = in.get<std::string>("method", "adams", "",
                                              "adams (fixed-step Adams-Bashforth-Moulton PECE) or cvode (SUNDIALS CVODE, variable step and order)",
                                              config::one_of({"adams", "cvode"}));
-  sc.integrator.step_s = in.get<double>("step_s", 5.0, "s", "adams: fixed step", config::positive);
+  sc.integrator.step_s = in.get<double>(
+      "step_s", 5.0, "s",
+      "adams: fixed step, 0.1..30 s (at 5 s the truncation error is already below round-off, docs/orbit.md, so smaller "
+      "steps only cost; the error grows as h^13: 0.1 m after half a day at 30 s, 64 m at 60 s); with the span at most "
+      "1e9 force evaluations, 2 per step and 1 per output row (about 9 h of one core; docs/faults.md)",
+      config::within(0.1, 30.0, "s"));
   sc.integrator.order = in.get<int>("order", 12, "1", "adams: back values k (predictor order k, corrector k + 1; 2..16)",
                                     config::positive_int);
   if (sc.integrator.order < 2 || sc.integrator.order > 16)
@@ -278,6 +321,7 @@ Scenario read_scenario(const config::Node& root) {
   root.finish();
 
   if (!root.documenting()) {
+    check_work(sc, root, in, att, ctrl);
     double period = sc.attitude.enabled ? sc.attitude.controller_period_s : sc.output_step_s;
     auto multiple = [](double a, double b) { double r = a / b; return std::abs(r - std::round(r)) < 1e-9 && r >= 1 - 1e-9; };
     if (!multiple(sc.output_step_s, period))

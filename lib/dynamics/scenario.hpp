@@ -5,8 +5,9 @@
 // read_scenario with its unit, default and description (docs/orbit.md lists them).
 //
 // Checks made here, before any computation: unknown keys, missing initial states, c_D <= 0,
-// span <= 0, output step not a multiple of the controller period, and (prepare_models) an
-// epoch or span outside the EOP or space-weather data.
+// span <= 0, output step not a multiple of the controller period, the work the span
+// implies (max_force_evaluations, max_attitude_steps), and (prepare_models) an epoch or
+// span outside the EOP or space-weather data.
 #pragma once
 
 #include <Eigen/Core>
@@ -93,6 +94,15 @@ struct Scenario {
   std::string config_hash;           ///< SHA-256 of resolved_yaml
   InputLocation epoch_location, span_location;  ///< for errors found when the data are loaded
 };
+
+/// Most force-model evaluations of one orbit: 2 per integrator step (adams PECE) and 1 per
+/// output row. About 9 h of one core at d/o 90 (34 us each, docs/performance.md); the
+/// ten-year default run (3660 d, 5 s steps and output) needs 1.9e8.
+inline constexpr double max_force_evaluations = 1e9;
+/// Most attitude RK4 steps of one orbit: span x controller rate x substeps x 2 satellites.
+/// About 8 h at 7.4 us each (docs/performance.md); the ten-year default (1 Hz, 1 substep)
+/// needs 6.3e8.
+inline constexpr double max_attitude_steps = 4e9;
 
 /// Reads and checks a scenario file; InputError (file, line, key, reason) on bad input.
 Scenario read_scenario(const std::filesystem::path& file);

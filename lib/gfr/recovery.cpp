@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "io/guard.hpp"
 #include "io/layout.hpp"
 #include "parallel/gram.hpp"
 #include "parallel/scalapack.hpp"
@@ -279,6 +280,32 @@ void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degre
                      std::to_string(orbit.size()) + " observations for " + std::to_string(unknowns) +
                          " unknowns (degrees " + std::to_string(s.min_degree) + ".." + std::to_string(s.max_degree) +
                          "): more observations than unknowns are needed");
+}
+
+MemoryEstimate estimate_memory(const Settings& s, std::size_t epochs, int ranks) {
+  const double unknowns = parameter_count(s.min_degree, s.max_degree);
+  const double model_unknowns = parameter_count(s.min_degree, std::min(s.model_degree, s.max_degree));
+  const double n = static_cast<double>(epochs);
+  MemoryEstimate m;
+  m.normals = unknowns * unknowns * 8.0 / std::max(ranks, 1);
+  m.design = 3.0 * s.batch_size * unknowns * 8.0;
+  m.series = 40.0 * n * 8.0;
+  const bool drawn = s.stochastic == StochasticModel::welch && s.iterations >= 3;
+  m.draws = drawn ? s.absorbed_noise_draws * (2.0 * n + 2.0 * model_unknowns) * 8.0 : 0.0;
+  return m;
+}
+
+void check_memory(const Settings& s, std::size_t epochs, int ranks, double limit_bytes) {
+  const MemoryEstimate m = estimate_memory(s, epochs, ranks);
+  if (!(limit_bytes > 0) || m.total() <= limit_bytes) return;
+  const InputLocation& key = m.draws >= std::max(m.normals, m.design) ? s.absorbed_draws_at
+                             : m.design > m.normals                   ? s.batch_size_at
+                                                                      : s.max_degree_at;
+  throw InputError(key, "the recovery needs about " + io::bytes_text(m.total()) + " of memory per rank (normal matrix " +
+                            io::bytes_text(m.normals) + " on each of " + std::to_string(ranks) + " ranks, design batches " +
+                            io::bytes_text(m.design) + ", series of " + std::to_string(epochs) + " epochs " +
+                            io::bytes_text(m.series) + ", absorbed-noise draws " + io::bytes_text(m.draws) +
+                            "), more than the node's " + io::bytes_text(limit_bytes) + " (docs/faults.md)");
 }
 
 Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& s, const GradientBasis& basis,

@@ -70,6 +70,21 @@ struct Recovery {
 void check_inputs(const Settings& settings, const PairOrbit& orbit, int reference_degree,
                   const std::string& reference_source, int basis_degree);
 
+/// The memory one rank needs for a recovery, estimated before it starts [bytes].
+struct MemoryEstimate {
+  double normals = 0;  ///< its share of N: unknowns^2 x 8 B / ranks (factored and inverted in place)
+  double design = 0;   ///< design-row batches: 3 x batch_size x unknowns x 8 B
+  double series = 0;   ///< orbit, observations, residuals, weights: 40 values per epoch x 8 B
+  double draws = 0;    ///< absorbed-noise draws (welch, from iteration 2): draws x (2 epochs + 2 unknowns) x 8 B
+  double total() const { return normals + design + series + draws; }
+};
+MemoryEstimate estimate_memory(const Settings& settings, std::size_t epochs, int ranks);
+
+/// InputError naming the key of the largest part (max_degree, batch_size or
+/// absorbed_noise_draws) when the estimate exceeds `limit_bytes` (the node's physical memory:
+/// what cannot fit even with one rank per node).
+void check_memory(const Settings& settings, std::size_t epochs, int ranks, double limit_bytes);
+
 /// The right-hand side of one refinement step, g = A^T P (l - A x): the residuals from the
 /// observations (design rows recomputed batch by batch, shared round-robin over the ranks,
 /// accumulated in long double), weighted arc by arc (P = W^T (I - Q) W: the filter with the

@@ -23,6 +23,7 @@ Settings Settings::read(const config::Node& n) {
   s.arc_length_at = n.location("arc_length_s");
   s.block_size = n.get<int>("block_size", s.block_size, "1", "block-cyclic block size of the normal matrix", config::positive_int);
   s.batch_size = n.get<int>("batch_size", s.batch_size, "1", "epochs per design-matrix batch (rank-k update size)", config::positive_int);
+  s.batch_size_at = n.location("batch_size");
   s.filter_order = n.get<int>("filter_order", s.filter_order, "1", "order p of the Levinson-Durbin prediction-error filter",
                               config::non_negative_int);
   if (!n.documenting() && s.filter_order >= s.arc_length_s / s.sampling_s)
@@ -31,8 +32,9 @@ Settings Settings::read(const config::Node& n) {
   if (!n.documenting() && s.max_degree > 2000)
     n.fail("max_degree", "value " + std::to_string(s.max_degree) + " must be within 1..2000");
   s.iterations = n.get<int>("iterations", s.iterations, "1",
-                            "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; Leipner et al. used 3; budget computes one)",
-                            config::positive_int);
+                            "solutions computed: iteration 0 with P = I, then each re-weighted from the previous residuals (welch converges in 4; Leipner et al. used 3; budget computes one). "
+                            "At most 20: each is a full assembly and solution (the recovery's cost), 5x what the re-weighting needs",
+                            config::int_within(1, max_iterations, "each iteration is a full assembly and solution"));
   s.model_degree = n.get<int>(
       "model_degree", s.model_degree, "1",
       "highest degree of the solutions before the last, whose residuals only estimate the noise model (capped at "
@@ -44,8 +46,9 @@ Settings Settings::read(const config::Node& n) {
   s.refinement_steps = n.get<int>(
       "refinement_steps", s.refinement_steps, "1",
       "iterative refinement steps of each solution with residuals recomputed from the observations "
-      "(corrected semi-normal equations, Bjorck 1996); 0: plain Cholesky solution",
-      config::non_negative_int);
+      "(corrected semi-normal equations, Bjorck 1996); 0: plain Cholesky solution. At most 10: each step is one or two "
+      "passes over all design rows, and each multiplies the error by u kappa(N), so two reach the round-off floor",
+      config::int_within(0, max_refinement_steps, "each step is a pass over all design rows"));
   std::string model = n.get<std::string>("functional_model", "with_centrifugal", "",
                                          "with_centrifugal (rigorous) or gradient_only (Leipner et al.'s optimistic variant)",
                                          config::one_of({"with_centrifugal", "gradient_only"}));
@@ -63,8 +66,10 @@ Settings Settings::read(const config::Node& n) {
   s.absorbed_noise_draws = n.get<int>(
       "absorbed_noise_draws", s.absorbed_noise_draws, "1",
       "welch model: Monte-Carlo draws of the noise absorbed by the solution (A delta, delta ~ N(0, sigma0^2 N^-1)), "
-      "added to the residuals' autocovariance (the residuals lack it); 0: none",
-      config::non_negative_int);
+      "added to the residuals' autocovariance (the residuals lack it); 0: none. At most 1000: their mean is then "
+      "within 1/sqrt(2000) = 2 % of the absorbed part; memory draws x (2 epochs + 2 unknowns) x 8 B on every rank",
+      config::int_within(0, max_absorbed_noise_draws, "memory draws x (2 epochs + 2 unknowns) x 8 B per rank"));
+  s.absorbed_draws_at = n.location("absorbed_noise_draws");
   const std::string arc = n.get<std::string>(
       "arc_parameters", "auto", "",
       "per-arc empirical parameters co-estimated and eliminated: none, bias, bias_drift (Legendre polynomial of "

@@ -10,6 +10,11 @@
 
 namespace graceloop::gfr {
 
+/// Bounds of the counts of work (docs/faults.md, "Limits"); the key descriptions say why.
+inline constexpr int max_iterations = 20;
+inline constexpr int max_refinement_steps = 10;
+inline constexpr int max_absorbed_noise_draws = 1000;
+
 struct Settings {
   int max_degree = 90;             ///< highest estimated degree L [1]
   int min_degree = 2;              ///< lowest estimated degree (0, 1 or 2) [1]
@@ -28,7 +33,7 @@ struct Settings {
   std::string reference_field = "gravity/eigen-6s.gfc";  ///< ICGEM file, relative to the data dir
   bool formal_errors = true;       ///< compute formal errors (PDPOTRI)
   bool write_normals = false;      ///< write N and w of the last iteration
-  InputLocation max_degree_at, sampling_at, arc_length_at, stochastic_at;  ///< where the keys were (for errors)
+  InputLocation max_degree_at, sampling_at, arc_length_at, stochastic_at, batch_size_at, absorbed_draws_at;  ///< where the keys were (for errors)
 
   /// Reads the keys of the `gfr` section; checks every value on its own.
   static Settings read(const config::Node& node);

@@ -80,6 +80,11 @@ void check_output_directory(const fs::path& path, const std::string& option) {
   check_parent(path, option);
 }
 
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
 std::string bytes_text(double bytes) {
   char buf[64];
   const char* unit[] = {"B", "kB", "MB", "GB", "TB", "PB"};

@@ -1,7 +1,8 @@
 // Guards of an output before any work: the path can be written (parent writable, not a
 // directory, a name short enough for the side files graceloop and MPI-IO add), the disk has
-// room for what a command estimates it will write, and no other process writes the same
-// output at the same time (a lock file naming its holder). docs/faults.md lists the limits.
+// room for what a command estimates it will write (and the node the memory), and no other
+// process writes the same output at the same time (a lock file naming its holder).
+// docs/faults.md lists the limits.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,9 @@ void check_output_directory(const std::filesystem::path& path, const std::string
 /// InputError unless the file system that will hold `path` has `bytes` (+5 %) available;
 /// `what` says what needs the room (e.g. "the noise series: 3.2e9 samples").
 void require_free_space(const std::filesystem::path& path, double bytes, const std::string& what);
+
+/// The physical memory of this node [bytes] (0 when unknown).
+double physical_memory_bytes();
 
 /// Human-readable size ("2.50 GB").
 std::string bytes_text(double bytes);

@@ -25,7 +25,8 @@ NoiseSettings read_noise_settings(const config::Node& n) {
                                     });
   s.seed = static_cast<std::uint64_t>(seed);
   s.sampling_s = n.get<double>("sampling_s", 5.0, "s", "sampling interval of the series", config::positive);
-  s.duration_s = n.get<double>("duration_s", 30.0 * 86400.0, "s", "span of the series", config::positive);
+  s.duration_s = n.get<double>("duration_s", 30.0 * 86400.0, "s",
+                               "span of the series (at most 3660 d, the longest scenario, plus one sample)", config::positive);
   s.f_floor_hz = n.get<double>("f_floor_hz", 1e-5, "Hz", "the target ASD is held flat below this frequency",
                                config::positive);
   s.satellites = n.get<std::vector<std::string>>("satellites", {"A", "B"}, "", "satellite names");
@@ -39,6 +40,10 @@ NoiseSettings read_noise_settings(const config::Node& n) {
                                  config::non_negative);
   if (!n.documenting()) {
     if (s.sampling_s * 2 > s.duration_s) n.fail("duration_s", "must hold at least two samples");
+    if (s.duration_s - s.sampling_s > max_noise_span_s)
+      n.fail("duration_s", "value " + config::flow_text(n.yaml()["duration_s"]) + " s is " +
+                               std::to_string(s.duration_s / 86400.0) + " d; at most 3660 d (the longest scenario span) plus one "
+                               "sample are accepted (docs/faults.md)");
     if (s.duration_s / s.sampling_s > max_noise_samples)
       n.fail("duration_s", "value " + config::flow_text(n.yaml()["duration_s"]) + " s at " + std::to_string(s.sampling_s) +
                                " s sampling is " + std::to_string(s.duration_s / s.sampling_s) + " samples; at most " +

@@ -16,9 +16,12 @@
 
 namespace graceloop::sensors {
 
-/// Most samples a noise series may have (6.3 years at 0.2 Hz; docs/faults.md): far beyond a
-/// mission's months, well short of a request that would fill a disk.
+/// Most samples a noise series may have (docs/faults.md): far beyond a mission's months, well
+/// short of a request that would fill a disk.
 inline constexpr double max_noise_samples = 1e9;
+/// Longest noise series [s]: a series serves one scenario, whose span is at most 3660 d (ten
+/// years), plus its last sample. (At 5 s, 1e9 samples alone would allow 158 years: 55 GB.)
+inline constexpr double max_noise_span_s = 3660.0 * 86400.0;
 
 struct NoiseSettings {
   std::string scenario;                     ///< scenario name (keys the random streams)

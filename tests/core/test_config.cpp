@@ -1,6 +1,8 @@
 // Config reading: declared keys, defaults, checks, unknown keys and error locations.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/config.hpp"
 
 using graceloop::InputError;
@@ -123,4 +125,17 @@ TEST(Config, NonScalarKeysAreInputErrors) {
       EXPECT_NE(what.find("plain name"), std::string::npos) << what;
     }
   }
+}
+
+// Guards the range check of issue 22's bounded keys (integrator.step_s 0.1..30 s,
+// gfr.iterations 1..20, ...): inside and at the bounds accepted, outside and NaN refused with
+// the range and the reason.
+TEST(Config, RangesNameTheirBounds) {
+  const auto step = graceloop::config::within(0.1, 60.0, "s");
+  EXPECT_FALSE(step(5.0));
+  EXPECT_FALSE(step(0.1));
+  EXPECT_EQ(step(1e9).value_or(""), "must be within 0.1..60 (s)");
+  EXPECT_TRUE(step(std::nan("")));
+  EXPECT_FALSE(graceloop::config::int_within(1, 20, "why")(20));
+  EXPECT_EQ(graceloop::config::int_within(1, 20, "why")(1000000).value_or(""), "must be within 1..20 (why)");
 }

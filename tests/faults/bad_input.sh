@@ -330,6 +330,34 @@ case_input_leap_seconds_too_large() {
   expect "tai-utc.dat.*at most 1000000 bytes" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
 }
 
+# ---------------------------------------------------------------- work without bounds (issue 22, finding 2)
+# Each count, step and rate is bounded by the work it implies, checked before any work.
+# An orbit refusal must also leave no row log or checkpoint.
+orbit_refused() {  # orbit_refused PATTERN SED_EXPR...
+  local p=$1; shift
+  expect "$p" "$dir/o.h5" -- "$exe" orbit "$(scenario "$@")" -o "$dir/o.h5" || return 1
+  [ ! -e "$dir/o.h5.rows" ] && [ ! -e "$dir/o.h5.ckpt" ] || { echo "FAIL: o.h5.rows or o.h5.ckpt left behind"; return 1; }
+}
+case_work_integrator_step_tiny() { orbit_refused "S.yaml:[0-9]+: key 'integrator.step_s'.*0.1..30" 's/step_s: 5, order: 12/step_s: 0.001, order: 12/'; }
+case_work_integrator_steps_span() { orbit_refused "integrator.step_s.*force-model evaluations.*at most 1e\+09" 's/^span_days: .*/span_days: 3000/' 's/step_s: 5, order: 12/step_s: 0.1, order: 12/'; }
+case_work_attitude_substeps_huge() { orbit_refused "attitude.substeps.*RK4 steps.*at most 4e\+09" '/^attitude:/a\  substeps: 1000000000'; }
+case_work_controller_rate_huge() { orbit_refused "attitude.controller.rate_hz.*RK4 steps.*at most 4e\+09" 's/rate_hz: 1.0,/rate_hz: 1e9,/'; }
+case_work_gfr_iterations_huge() { expect "G.yaml.*iterations.*within 1..20" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings_sed 's/iterations: 2/iterations: 1000000/')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_work_gfr_refinement_huge() { expect "G.yaml.*refinement_steps.*within 0..10" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings 'refinement_steps: 1000000000')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_work_gfr_absorbed_draws_huge() { expect "G.yaml.*absorbed_noise_draws.*within 0..1000" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings 'absorbed_noise_draws: 1000000000')" --orbit "$fix/orbit.h5" --noise "$fix/noise.h5" -o "$dir/g.h5"; }
+case_work_noise_duration_years() {
+  # 4.9e9 s at 5 s is 9.8e8 samples, under the 1e9-sample limit, and its 55 GB may fit the disk
+  sed 's/^duration_s: .*/duration_s: 4.9e9/' "$fix/N.yaml" > "$dir/N.yaml"
+  expect "N.yaml.*duration_s.*at most 3660 d" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"
+}
+case_work_montecarlo_realisations_huge() {
+  { printf 'orbit: %s\nrealisations: 1000000000\nmodels: [welch]\n' "$fix/orbit.h5"
+    printf 'noise: {scenario: corpus, seed: 1, sampling_s: 5, duration_s: 43205, accelerometer: %s, lri: %s}\n' \
+      "$src/configs/instruments/sgrs.yaml" "$src/configs/instruments/lri_2033.yaml"
+    printf 'gfr: {max_degree: 8, sampling_s: 5, arc_length_s: 1800, filter_order: 10, iterations: 2}\n'; } > "$dir/MC.yaml"
+  expect "MC.yaml.*realisations.*within 1..1000" "$dir/MC" -- "$exe" montecarlo "$dir/MC.yaml" -o "$dir/MC"
+}
+
 if [ "$name" = --list ]; then cases; exit 0; fi
 if [ "$name" = fixture ]; then fixture; exit $?; fi
 declare -F "case_$name" >/dev/null || { echo "bad_input.sh: no case '$name' (see --list)"; exit 2; }

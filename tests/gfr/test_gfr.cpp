@@ -96,6 +96,30 @@ TEST(ReferenceBasis, AgreesWithGravityBasisGradient) {
   EXPECT_LT(worst, 1e-12 * scale) << worst << " of " << scale;
 }
 
+// Guards finding 2 of issue 22: the memory of a recovery is estimated before it starts
+// (N's share, design batches, series, absorbed-noise draws) and a request that cannot fit a
+// node is refused naming the key of the largest part. d/o 2000 has 4.0e6 unknowns: N alone
+// is 1.3e14 B; 1000 draws over 6.3e8 epochs (ten years at 0.5 s) are 1e13 B.
+TEST(Settings, MemoryEstimateRefusesWhatNoNodeHolds) {
+  const Settings paper = Settings::read(config::Node::from_string("max_degree: 90\n", "s.yaml"));
+  const MemoryEstimate m = estimate_memory(paper, 518401, 2);  // a month at 5 s, 2 ranks
+  EXPECT_DOUBLE_EQ(m.normals, 8277.0 * 8277.0 * 8.0 / 2);
+  EXPECT_DOUBLE_EQ(m.draws, 8 * (2.0 * 518401 + 2.0 * parameter_count(2, 40)) * 8.0);
+  EXPECT_NO_THROW(check_memory(paper, 518401, 2, 24e9));
+  auto key_of = [](const std::string& yaml, std::size_t epochs) {
+    try {
+      check_memory(Settings::read(config::Node::from_string(yaml, "s.yaml")), epochs, 1, 24e9);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("of memory per rank"), std::string::npos) << e.what();
+      return e.where().key;
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(key_of("max_degree: 2000\n", 1000000), "max_degree");
+  EXPECT_EQ(key_of("max_degree: 30\nabsorbed_noise_draws: 1000\n", 630000000), "absorbed_noise_draws");
+  EXPECT_EQ(key_of("max_degree: 30\nabsorbed_noise_draws: 1000\niterations: 2\n", 6300000), "accepted");  // no draws made
+}
+
 // Guards: the settings keys, their defaults and the rejection of unknown keys and bad values.
 TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   auto node = config::Node::from_string("max_degree: 20\nfilter_order: 30\nfunctional_model: gradient_only\n", "s.yaml");
@@ -117,6 +141,11 @@ TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_THROW(Settings::read(config::Node::from_string("stochastic_model: koch\n", "s.yaml")), InputError);
   EXPECT_EQ(Settings::read(config::Node::from_string("refinement_steps: 0\n", "s.yaml")).refinement_steps, 0);
   EXPECT_THROW(Settings::read(config::Node::from_string("refinement_steps: -1\n", "s.yaml")), InputError);
+  // the counts of work are bounded (issue 22): 20 iterations, 10 refinement steps, 1000 draws
+  EXPECT_EQ(Settings::read(config::Node::from_string("iterations: 20\n", "s.yaml")).iterations, 20);
+  EXPECT_THROW(Settings::read(config::Node::from_string("iterations: 21\n", "s.yaml")), InputError);
+  EXPECT_THROW(Settings::read(config::Node::from_string("refinement_steps: 11\n", "s.yaml")), InputError);
+  EXPECT_THROW(Settings::read(config::Node::from_string("absorbed_noise_draws: 1001\n", "s.yaml")), InputError);
   EXPECT_DOUBLE_EQ(s.sampling_s, 5.0);
   EXPECT_EQ(s.model, FunctionalModel::gradient_only);
   auto bad = config::Node::from_string("max_degree: 20\nfunctional_model: sideways\n", "s.yaml");
