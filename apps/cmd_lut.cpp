@@ -5,6 +5,7 @@
 //   check LUT.h5 SHAPE.yaml      interpolation error against direct ray tracing at random
 //                                directions, and lookup time (JSON)
 //   plot LUT.h5... -o DIR        figures (PNG) via tools/plot_lut.py (python3, matplotlib, h5py)
+#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
@@ -19,7 +20,6 @@
 
 #include "command.hpp"
 #include "core/hash.hpp"
-#include "core/log.hpp"
 #include "geometry/lut.hpp"
 #include "graceloop_version.hpp"
 #include "io/hdf5.hpp"
@@ -44,10 +44,8 @@ void build_table(const campaign::LutJob& job, const fs::path& out) {
   auto node = config::Node::load_file(job.shape_file.string());
   geometry::Shape shape = geometry::read_shape(node, job.shape_file.parent_path());
   geometry::RayTracedForces model(std::move(shape), job.options.sample_spacing_m);
-  Progress progress("lut " + model.shape().name(), 1.0, 30.0);
   auto t0 = std::chrono::steady_clock::now();
-  auto table = geometry::ForceTable::build(model, job.options, [&](int done, int total) { progress.update(double(done) / total); });
-  progress.finish();
+  auto table = geometry::ForceTable::build_logged(model, job.options);
   double seconds = app::seconds_since(t0);
   table.write(out, io::make_provenance("lut", job.resolved));
   spdlog::info("lut {}: {} x {} directions, {} rays per direction at most, {:.1f} s -> {}", model.shape().name(),

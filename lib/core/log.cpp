@@ -3,6 +3,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace graceloop {
@@ -29,8 +30,10 @@ double Progress::elapsed_s() const {
 void Progress::update(double done) {
   auto now = std::chrono::steady_clock::now();
   double since = std::chrono::duration<double>(now - last_).count();
-  if (since < (terminal_ ? 0.5 : interval_)) return;
+  const double first_s = 5.0;  // the first plain line comes early, then one per interval
+  if (since < (terminal_ ? 0.5 : reported_ ? interval_ : std::min(interval_, first_s))) return;
   last_ = now;
+  reported_ = true;
   double el = elapsed_s();
   double frac = total_ > 0 ? done / total_ : 1.0;
   double eta = frac > 0 ? el * (1 - frac) / frac : 0.0;

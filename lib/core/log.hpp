@@ -2,7 +2,8 @@
 //
 // Log lines go to stderr through spdlog, prefixed with the MPI rank when there are several.
 // Progress shows a live line (fraction, elapsed, estimate) on a terminal, and plain periodic
-// log lines otherwise (under Slurm or with output redirected).
+// log lines otherwise (under Slurm or with output redirected), the first after 5 s at most, so
+// that long work says early how long it will take.
 #pragma once
 
 #include <spdlog/spdlog.h>
@@ -31,7 +32,7 @@ class Progress {
   double total_;
   double interval_;
   bool terminal_;
-  bool finished_ = false;
+  bool finished_ = false, reported_ = false;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

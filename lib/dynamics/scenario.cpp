@@ -141,7 +141,7 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
     opt.resolution_deg = lut_res;
     if (std::abs(180.0 / lut_res - std::round(180.0 / lut_res)) > 1e-9) n.fail("lut_resolution_deg", "must divide 180");
     geometry::RayTracedForces model(geometry::load_shape(path), opt.sample_spacing_m);
-    table = std::make_shared<const geometry::ForceTable>(geometry::ForceTable::build(model, opt));
+    table = std::make_shared<const geometry::ForceTable>(geometry::ForceTable::build_logged(model, opt));
     s.surface_source = path.string();
   }
   double mass0 = table ? table->mass().mass_kg : 601.214;

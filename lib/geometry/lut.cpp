@@ -1,10 +1,13 @@
 #include "geometry/lut.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
 
@@ -110,6 +113,21 @@ ForceTable ForceTable::build(const RayTracedForces& model, const LutOptions& opt
   for (const auto& f : s.facets()) t.facet_names_.push_back(f.name);
   t.build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return t;
+}
+
+ForceTable ForceTable::build_logged(const RayTracedForces& model, const LutOptions& options) {
+  const double n_theta = std::round(180.0 / options.resolution_deg) + 1, directions = n_theta * 2 * (n_theta - 1);
+  const double rays = static_cast<double>(model.caster().sample_count());
+  if (rays > 0)
+    spdlog::info("lut {}: {:.0f} directions at {} deg, up to {:.0f} rays each ({:.2g} ray samples at most)",
+                 model.shape().name(), directions, options.resolution_deg, rays, directions * rays);
+  else
+    spdlog::info("lut {}: {:.0f} directions at {} deg (no facet can be shadowed: no rays)", model.shape().name(), directions,
+                 options.resolution_deg);
+  Progress progress("lut " + model.shape().name(), 1.0, 30.0);
+  ForceTable table = build(model, options, [&](int done, int total) { progress.update(double(done) / total); });
+  progress.finish();
+  return table;
 }
 
 ForceCoefficients ForceTable::lookup(const std::vector<double>& table, const Eigen::Vector3d& d) const {

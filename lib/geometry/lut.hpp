@@ -46,6 +46,9 @@ class ForceTable {
   /// Evaluates `model` on the grid; `progress(done, total)` is called after each theta row.
   static ForceTable build(const RayTracedForces& model, const LutOptions& options,
                           const std::function<void(int, int)>& progress = {});
+  /// build() with a log line of the work (directions x rays per direction) and a progress
+  /// line (core/log.hpp) named "lut SHAPE".
+  static ForceTable build_logged(const RayTracedForces& model, const LutOptions& options);
   /// Reads a table written by write(); throws InputError{file} when it is not one.
   static ForceTable load(const std::filesystem::path& path);
   /// Writes the table, the shape's mass properties and triangles (io::Writer, committed).

@@ -10,6 +10,7 @@
 #   killed_rank        kill -9 of one of 2 ranks: the job ends within 10 s
 #   stopped_rank       SIGSTOP of one of 2 ranks: the other waits idle (not at 99 % CPU) and
 #                      ends the job after GRACELOOP_WAIT_TIMEOUT_S
+#   progress_lut       a long `lut build` states its work and shows progress within seconds
 # The disk cases mount a tmpfs (root only): without root they exit 77 (CTest: skipped).
 # Usage: faults.sh GRACELOOP DISK_FULL_WRITER MPIEXEC SRCDIR WORKDIR CASE
 set -uo pipefail
@@ -150,6 +151,15 @@ case_stopped_rank() {
   wait $job 2>/dev/null
   tail -5 "$dir/log"
   grep -q "GRACELOOP_WAIT_TIMEOUT_S" "$dir/log" && ok "the waiting rank ended the job, naming the limit" || bad "no wait-limit message"
+}
+
+case_progress_lut() {
+  # A long table (single_bottom at 0.25 deg: 1,038,240 directions, about 5 min) must say at
+  # once how much work it is and show a progress line within seconds, not after minutes.
+  timeout 12 "$exe" lut build "$src/configs/shapes/single_bottom.yaml" -o "$dir/t.h5" --resolution-deg 0.25 > "$dir/log" 2>&1
+  cat "$dir/log"
+  grep -q "lut single_bottom: 1038240 directions at 0.25 deg, up to [0-9]* rays each" "$dir/log" && ok "the work is stated up front" || bad "no work estimate"
+  grep -Eq "lut single_bottom: [0-9.]+% done, elapsed [0-9]+ s, remaining ~[0-9]+ s" "$dir/log" && ok "a progress line within 12 s" || bad "no progress line within 12 s"
 }
 
 declare -F "case_$name" >/dev/null || { echo "faults.sh: no case '$name'"; exit 2; }
