@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -70,11 +71,11 @@ void reject_duplicate_keys(const std::string& text, const std::string& name) {
 }  // namespace
 
 std::optional<std::string> positive(const double& v) {
-  if (!(v > 0)) return "must be > 0";
+  if (!(v > 0 && std::isfinite(v))) return "must be > 0 and finite";
   return std::nullopt;
 }
 std::optional<std::string> non_negative(const double& v) {
-  if (!(v >= 0)) return "must be >= 0";
+  if (!(v >= 0 && std::isfinite(v))) return "must be >= 0 and finite";
   return std::nullopt;
 }
 std::optional<std::string> positive_int(const int& v) {

@@ -32,7 +32,9 @@ struct KeyDoc {
 template <class T>
 using Check = std::function<std::optional<std::string>(const T&)>;
 
+/// Finite and > 0 (an infinity is no number a reader can use).
 std::optional<std::string> positive(const double& v);
+/// Finite and >= 0.
 std::optional<std::string> non_negative(const double& v);
 std::optional<std::string> positive_int(const int& v);
 std::optional<std::string> non_negative_int(const int& v);

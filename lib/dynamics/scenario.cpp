@@ -11,6 +11,7 @@
 #include "core/constants.hpp"
 #include "core/datadir.hpp"
 #include "core/error.hpp"
+#include "core/inertia.hpp"
 #include "time/leap_seconds.hpp"
 #include "geometry/lut.hpp"
 #include "geometry/shape.hpp"
@@ -49,6 +50,8 @@ Eigen::Matrix3d read_inertia(const config::Node& n, const std::optional<Eigen::M
   I.finish();
   Eigen::Matrix3d m;
   m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  if (!n.documenting())
+    if (auto problem = inertia_problem(m)) n.fail("inertia_kg_m2", "is not a physical inertia tensor: " + *problem);
   return m;
 }
 
@@ -212,7 +215,8 @@ void read_forces(const config::Node& f, Scenario& sc) {
 
   auto p = f.child_or_empty("srp", "solar radiation pressure");
   sc.forces.srp = p.get<bool>("enabled", true, "", "SRP on");
-  sc.forces.srp_flux_w_m2 = p.get<double>("flux_w_m2", 1368.0, "W/m^2", "solar flux W (Leipner et al.: 1368 constant)", config::positive);
+  sc.forces.srp_flux_w_m2 = p.get<double>("flux_w_m2", 1368.0, "W/m^2", "solar flux W (Leipner et al.: 1368 constant; 0..1e4, the solar constant is 1361)",
+                                          config::within(0.0, 1e4, "W/m^2; the solar constant is 1361"));
   sc.forces.srp_scale_with_distance = p.get<bool>("scale_with_distance", false, "", "scale W by (1 AU / r_sun)^2");
   std::string ecl = p.get<std::string>("eclipse", "cylindrical", "", "Earth shadow: cylindrical (Leipner et al.), conical (penumbra) or none",
                                        config::one_of({"cylindrical", "conical", "none"}));

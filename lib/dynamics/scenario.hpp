@@ -5,9 +5,9 @@
 // read_scenario with its unit, default and description (docs/orbit.md lists them).
 //
 // Checks made here, before any computation: unknown keys, missing initial states, c_D <= 0,
-// span <= 0, output step not a multiple of the controller period, the work the span
-// implies (max_force_evaluations, max_attitude_steps), and (prepare_models) an epoch or
-// span outside the EOP or space-weather data.
+// span <= 0, output step not a multiple of the controller period, an inertia that no body
+// has, the work the span implies (max_force_evaluations, max_attitude_steps), and
+// (prepare_models) an epoch or span outside the EOP or space-weather data.
 #pragma once
 
 #include <Eigen/Core>

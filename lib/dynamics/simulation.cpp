@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 
 #include "attitude/pointing.hpp"
@@ -147,6 +148,24 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const std::string&
   return c;
 }
 
+/// Removes the row log when the run ends by an exception while no checkpoint refers to it:
+/// a resume needs the checkpoint, so such rows are of no use and must not be left behind.
+class RowLogCleanup {
+ public:
+  explicit RowLogCleanup(const std::filesystem::path& output) : output_(output) {}
+  RowLogCleanup(const RowLogCleanup&) = delete;
+  RowLogCleanup& operator=(const RowLogCleanup&) = delete;
+  ~RowLogCleanup() {
+    std::error_code ec;
+    if (std::uncaught_exceptions() > exceptions_ && !std::filesystem::exists(checkpoint_path(output_), ec))
+      std::filesystem::remove(rows_path(output_), ec);
+  }
+
+ private:
+  std::filesystem::path output_;
+  int exceptions_ = std::uncaught_exceptions();
+};
+
 /// Cubic Hermite interpolation of position and velocity on [t0, t0 + h] at fraction s.
 attitude::PointMotion hermite(const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, const Eigen::Vector3d& r1,
                               const Eigen::Vector3d& v1, double h, double s, double gm) {
@@ -220,6 +239,7 @@ class Loop {
     const double rows_done = keep_rows > 0 ? static_cast<double>(keep_rows) : 0.0;
     io::require_free_space(opt_.output, (2 * rows_total - rows_done) * row_bytes,
                            "orbit " + sc_.name + " (row log and orbit file, " + std::to_string(long(rows_total)) + " rows)");
+    const RowLogCleanup cleanup(opt_.output);  // destroyed after the log (closed first)
     RowLog log(rows_path(opt_.output), keep_rows);
     if (opt_.resume && log.checksum() != resume_rows_checksum_)
       throw InputError({rows_path(opt_.output).string()},

@@ -1,6 +1,5 @@
 #include "geometry/shape.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -9,6 +8,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "core/inertia.hpp"
 #include "geometry/mesh_io.hpp"
 
 namespace graceloop::geometry {
@@ -141,13 +141,8 @@ MassProperties read_mass(const config::Node& node) {
   double yz = in.get<double>("yz", 0.0, "kg m^2", "off-diagonal tensor entry yz");
   in.finish();
   m.inertia_kg_m2 << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-  if (!node.documenting()) {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(m.inertia_kg_m2);
-    auto ev = es.eigenvalues();
-    if (!(ev.minCoeff() > 0) || ev(0) + ev(1) < ev(2) * (1 - 1e-12))
-      node.fail("inertia_kg_m2", "is not a physical inertia tensor (principal moments must be positive and obey "
-                                 "the triangle inequality)");
-  }
+  if (!node.documenting())
+    if (auto problem = inertia_problem(m.inertia_kg_m2)) node.fail("inertia_kg_m2", "is not a physical inertia tensor: " + *problem);
   return m;
 }
 

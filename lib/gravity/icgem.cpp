@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -84,6 +86,16 @@ class Parser {
   std::filesystem::path file_;
 };
 
+/// One unit of the last digit a number's text gives (1e-11 for "1.00000000000e+00").
+double last_digit_unit(const std::string& tok) {
+  const auto e = tok.find_first_of("eEdD");
+  const std::string mantissa = tok.substr(0, e);
+  const auto dot = mantissa.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  const int exponent = e == std::string::npos ? 0 : std::atoi(tok.c_str() + e + 1);
+  return std::pow(10.0, exponent - decimals);
+}
+
 /// log of Pi_nm = sqrt((2-d_m0)(2n+1)(n-m)!/(n+m)!) (normalisation factor) via lgamma.
 double log_pi(int n, int m) {
   return 0.5 * (std::log((m == 0 ? 1.0 : 2.0) * (2.0 * n + 1)) + std::lgamma(n - m + 1.0) - std::lgamma(n + m + 1.0));
@@ -138,8 +150,11 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   h.max_degree = p.integer(n_text, n_line, "max_degree as an integer");
   auto [e_text, e_line] = require("errors", "no, formal, calibrated or calibrated_and_formal");
   h.errors = e_text;
-  if (h.gm_m3_s2 <= 0) p.fail(gm_line, "earth_gravity_constant", "GM must be positive");
-  if (h.radius_m <= 0) p.fail(r_line, "radius", "radius must be positive");
+  if (!(h.gm_m3_s2 >= plausible_gm_m3_s2[0] && h.gm_m3_s2 <= plausible_gm_m3_s2[1]))
+    p.fail(gm_line, "earth_gravity_constant",
+           "GM " + gm_text + " m^3/s^2 is not the Earth's: expected 3.98e14..3.99e14 (3.986004418e14; km^3/s^2 is the wrong unit)");
+  if (!(h.radius_m >= plausible_radius_m[0] && h.radius_m <= plausible_radius_m[1]))
+    p.fail(r_line, "radius", "radius " + r_text + " m is not the Earth's: expected 6.3e6..6.4e6 m (6378136.3; km is the wrong unit)");
   if (h.max_degree < 0) p.fail(n_line, "max_degree", "max_degree must be >= 0");
   if (h.errors != "no" && h.errors != "formal" && h.errors != "calibrated" && h.errors != "calibrated_and_formal")
     p.fail(e_line, "errors", "'" + h.errors + "': expected no, formal, calibrated or calibrated_and_formal");
@@ -193,6 +208,20 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
       p.fail(ln, "", "degree " + std::to_string(n) + " exceeds the header's max_degree " + std::to_string(h.max_degree));
     double c = p.number(tok[3], ln, "coefficient C");
     double s = p.number(tok[4], ln, "coefficient S");
+    const std::string nm = "(" + std::to_string(n) + "," + std::to_string(m) + ")";
+    if (n == 0 && (is_gfc || is_gfct)) {
+      const double tolerance = std::min(last_digit_unit(tok[3]), 1e-6);
+      char within[32];
+      std::snprintf(within, sizeof within, "%.0e", tolerance);
+      if (!(std::abs(c - 1.0) <= tolerance))
+        p.fail(ln, "", "C00 = " + tok[3] + ": expected 1 within the file's precision (" + within +
+                           "; the field's GM is the header's; C and S columns swapped?)");
+    }
+    const double to_normalised = h.norm == "unnormalized" ? std::exp(-log_pi(n, m)) : 1.0;
+    if (n >= 1 && !(std::abs(c * to_normalised) <= max_coefficient && std::abs(s * to_normalised) <= max_coefficient))
+      p.fail(ln, "", "coefficient " + nm + " C = " + tok[3] + ", S = " + tok[4] +
+                         ": fully normalised coefficients beyond degree 0 are at most 1e-2 in size (the largest of "
+                         "the Earth, C20, is -4.8e-4)");
     double sc = 0, ss = 0;
     if (nsig >= 2) {
       // calibrated_and_formal: calibrated first, then formal; keep the formal ones.
@@ -223,6 +252,8 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
     seen_terms[id] = ln;
     if (n <= nmax) raw_terms.emplace_back(k, ln, Term{kind, k, 0.0, period, c, s});
   }
+  if (static_line[0] == 0)
+    p.fail(last_line, "", "coefficient (0,0) missing; expected a line 'gfc 0 0 1.0 0.0 ...' (C00 = 1: the GM is the header's)");
   // Completeness: a truncated file lacks the last coefficients.
   for (int n = 2; n <= h.max_degree; ++n)
     for (int m = 0; m <= n; ++m)

@@ -10,7 +10,11 @@
 // norm (fully_normalized, the default, or unnormalized: converted), tide_system (kept as given),
 // product_type (must be gravity_field if present), modelname, format.
 // Coefficients are returned fully normalized in triangular order tri_index(n,m); absent
-// degree-0/1 terms are zero; every other (n,m) up to max_degree must be present.
+// degree-1 terms are zero; C00 and every (n,m) with n >= 2 up to max_degree must be present.
+// Physical checks (cheap, at the line): GM and radius are the Earth's (plausible_*), C00 = 1
+// to the digits the file prints, and every coefficient beyond degree 0 is at most
+// max_coefficient in size once fully normalised (a value in the wrong column, unit or
+// exponent is refused, not flown).
 #pragma once
 
 #include <cstddef>
@@ -19,6 +23,14 @@
 #include <vector>
 
 namespace graceloop::gravity {
+
+/// The Earth's GM [m^3/s^2] and reference radius [m] as a field may state them: real fields
+/// give 3.986004415e14..3.986004418e14 and 6378136.3..6378137; the windows refuse km units.
+inline constexpr double plausible_gm_m3_s2[2] = {3.98e14, 3.99e14};
+inline constexpr double plausible_radius_m[2] = {6.3e6, 6.4e6};
+/// Largest fully normalised |C|, |S| accepted beyond degree 0 [1]: 20x the Earth's largest,
+/// C20 = -4.84e-4 (Kaula's rule puts the others near 1e-5/n^2; time-variable terms are below 1e-8).
+inline constexpr double max_coefficient = 1e-2;
 
 /// What a .gfc header says.
 struct IcgemHeader {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/config.hpp"
 
@@ -138,4 +139,14 @@ TEST(Config, RangesNameTheirBounds) {
   EXPECT_TRUE(step(std::nan("")));
   EXPECT_FALSE(graceloop::config::int_within(1, 20, "why")(20));
   EXPECT_EQ(graceloop::config::int_within(1, 20, "why")(1000000).value_or(""), "must be within 1..20 (why)");
+}
+
+// Guards finding 3 of issue 22: an infinity passed config::positive (.inf as srp.flux_w_m2
+// ended in an internal precondition); positive and non_negative now refuse it.
+TEST(Config, InfinityIsNoPositiveNumber) {
+  std::string e = error_of("degree: 90\nspan_days: .inf\n");
+  EXPECT_NE(e.find("scenario.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be > 0 and finite"), std::string::npos) << e;
+  EXPECT_TRUE(graceloop::config::non_negative(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(graceloop::config::non_negative(0.0));
 }

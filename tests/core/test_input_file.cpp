@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/inertia.hpp"
 #include "core/input_file.hpp"
 
 using namespace graceloop;
@@ -56,4 +57,20 @@ TEST(InputFile, RefusesFilesAboveTheLimitOfTheirKind) {
   EXPECT_EQ(problem_of(f, 10), "");
   EXPECT_NE(problem_of(f, 9).find("is 10 bytes; at most 9 bytes are accepted for a test file"), std::string::npos);
   fs::remove_all(d);
+}
+
+// Guards the one inertia check of shapes and scenarios: the scenario's {1, 1, 100} of issue 22
+// (triangle inequality), a tensor that is not positive definite, a NaN, and a real one
+// (Leipner et al.'s standard shape) accepted.
+TEST(Inertia, RefusesTensorsNoBodyHas) {
+  Eigen::Matrix3d I = Eigen::Vector3d(1, 1, 100).asDiagonal();
+  EXPECT_NE(inertia_problem(I).value_or("").find("triangle inequality"), std::string::npos);
+  I = Eigen::Vector3d(1, -1, 1).asDiagonal();
+  EXPECT_NE(inertia_problem(I).value_or("").find("positive"), std::string::npos);
+  I(0, 0) = std::nan("");
+  EXPECT_TRUE(inertia_problem(I));
+  I << 110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69;
+  EXPECT_FALSE(inertia_problem(I));
+  I = Eigen::Vector3d(1, 1, 2).asDiagonal();  // a flat plate: the bound itself is a body
+  EXPECT_FALSE(inertia_problem(I));
 }

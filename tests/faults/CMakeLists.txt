@@ -16,11 +16,11 @@ endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${corpus})
 
 # Fault cases: a full disk (tmpfs, root only: skipped otherwise), concurrent runs, a killed
-# and a stopped MPI rank (real mpiexec, 2 ranks), the progress of a long LUT build. They
-# use the corpus fixture.
+# and a stopped MPI rank (real mpiexec, 2 ranks), an orbit failing mid-run, the progress of a
+# long LUT build. They use the corpus fixture.
 add_executable(disk_full_writer disk_full_writer.cpp)
 target_link_libraries(disk_full_writer PRIVATE graceloop::io graceloop::parallel)
-foreach(c disk_full_hdf5 disk_full_orbit disk_full_noise concurrent_orbit concurrent_run killed_rank stopped_rank progress_lut)
+foreach(c disk_full_hdf5 disk_full_orbit disk_full_noise concurrent_orbit concurrent_run killed_rank stopped_rank orbit_error_no_rows progress_lut)
   add_test(NAME faults.${c}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:graceloop> $<TARGET_FILE:disk_full_writer> ${MPIEXEC_EXECUTABLE}
             ${PROJECT_SOURCE_DIR} ${work} ${c})

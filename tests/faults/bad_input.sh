@@ -358,6 +358,27 @@ case_work_montecarlo_realisations_huge() {
   expect "MC.yaml.*realisations.*within 1..1000" "$dir/MC" -- "$exe" montecarlo "$dir/MC.yaml" -o "$dir/MC"
 }
 
+# ---------------------------------------------------------------- physics that cannot be (issue 22, finding 3)
+gfc_with() {  # gfc_with SED_EXPR: a data directory whose gravity field is edited
+  data_with gravity/eigen-6s.gfc "$1"
+}
+orbit_refused_with_data() {  # orbit_refused_with_data PATTERN DATA_DIR
+  expect "$1" "$dir/o.h5" -- "$exe" --data-dir "$2" orbit "$(scenario)" -o "$dir/o.h5" || return 1
+  [ ! -e "$dir/o.h5.rows" ] || { echo "FAIL: o.h5.rows left behind"; return 1; }
+}
+case_physics_gfc_c00_zero() { orbit_refused_with_data "eigen-6s.gfc:77: C00 = 0\.0+e\+00: expected 1" "$(gfc_with 's/^gfc    0    0  1.00000000000e+00/gfc    0    0  0.00000000000e+00/')"; }
+case_physics_gfc_columns_swapped() {
+  local d; d=$(data_with gravity/eigen-6s.gfc 's/^//')
+  awk '$1 ~ /^gfct?$/ { t = $4; $4 = $5; $5 = t } { print }' "$data/gravity/eigen-6s.gfc" > "$d/gravity/eigen-6s.gfc"
+  orbit_refused_with_data "eigen-6s.gfc:77: C00 = 0.*expected 1.*swapped" "$d"
+}
+case_physics_gfc_coefficient_huge() { orbit_refused_with_data "eigen-6s.gfc:[0-9]+: coefficient \(4,2\).*at most 1e-2" "$(gfc_with 's/^\(gfct   4    2 \) *[-0-9.e+]*/\1 1.0e+300/')"; }
+case_physics_gfc_gm_in_km() { orbit_refused_with_data "eigen-6s.gfc:[0-9]+: key 'earth_gravity_constant'.*not the Earth's" "$(gfc_with 's/^earth_gravity_constant .*/earth_gravity_constant    398600.4415/')"; }
+case_physics_gfc_radius_in_km() { orbit_refused_with_data "eigen-6s.gfc:[0-9]+: key 'radius'.*not the Earth's" "$(gfc_with 's/^radius .*/radius    6378.13646/')"; }
+case_physics_inertia_triangle() { orbit_refused "S.yaml:[0-9]+: key 'satellites.A.inertia_kg_m2'.*triangle inequality" '0,/^  A:$/s//  A:\n    inertia_kg_m2: {xx: 1, yy: 1, zz: 100, xy: 0, xz: 0, yz: 0}/'; }
+case_physics_srp_flux_infinite() { orbit_refused "S.yaml:[0-9]+: key 'forces.srp.flux_w_m2'.*within 0..10000" 's/flux_w_m2: 1368/flux_w_m2: .inf/'; }
+case_physics_integrator_step_huge() { orbit_refused "S.yaml:[0-9]+: key 'integrator.step_s'.*within 0.1..30" 's/step_s: 5, order: 12/step_s: 1e9, order: 12/'; }
+
 if [ "$name" = --list ]; then cases; exit 0; fi
 if [ "$name" = fixture ]; then fixture; exit $?; fi
 declare -F "case_$name" >/dev/null || { echo "bad_input.sh: no case '$name' (see --list)"; exit 2; }

@@ -10,6 +10,7 @@
 #   killed_rank        kill -9 of one of 2 ranks: the job ends within 10 s
 #   stopped_rank       SIGSTOP of one of 2 ranks: the other waits idle (not at 99 % CPU) and
 #                      ends the job after GRACELOOP_WAIT_TIMEOUT_S
+#   orbit_error_no_rows an orbit failing before its first checkpoint leaves no row log
 #   progress_lut       a long `lut build` states its work and shows progress within seconds
 # The disk cases mount a tmpfs (root only): without root they exit 77 (CTest: skipped).
 # Usage: faults.sh GRACELOOP DISK_FULL_WRITER MPIEXEC SRCDIR WORKDIR CASE
@@ -151,6 +152,17 @@ case_stopped_rank() {
   wait $job 2>/dev/null
   tail -5 "$dir/log"
   grep -q "GRACELOOP_WAIT_TIMEOUT_S" "$dir/log" && ok "the waiting rank ended the job, naming the limit" || bad "no wait-limit message"
+}
+
+case_orbit_error_no_rows() {
+  # An orbit that fails after its row log was opened and before its first checkpoint (a
+  # constant density of 1e-4 kg/m^3, that of 50 km altitude, makes the satellites fall at the
+  # first steps) ends with exit 1 and removes its row log: without a checkpoint no resume can use it.
+  sed 's/drag: {enabled: true, density: nrlmsise00}/drag: {enabled: true, density: constant, rho_kg_m3: 1.0e-4}/' "$fix/S.yaml" > "$dir/S.yaml"
+  "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" > "$dir/log" 2>&1; local rc=$?
+  tail -3 "$dir/log"
+  [ $rc -eq 1 ] && ok "exit code 1" || bad "exit code $rc, expected 1"
+  [ ! -e "$dir/o.h5" ] && [ ! -e "$dir/o.h5.rows" ] && [ ! -e "$dir/o.h5.ckpt" ] && ok "no orbit, row log or checkpoint left" || bad "left: $(ls "$dir")"
 }
 
 case_progress_lut() {

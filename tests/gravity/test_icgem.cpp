@@ -177,6 +177,26 @@ TEST(Icgem, RejectsMalformedFiles) {
   expect_rejected("bad_norm.gfc", replace(ok, "norm fully_normalized", "norm schmidt"), 8, "fully_normalized");
 }
 
+// Guards finding 3 of issue 22: fields no Earth has were flown (C00 = 0 or C and S swapped
+// reached 1.6e8 m with exit 0; C42 = 1e300 ended in an internal precondition). Refused at
+// their line: C00 != 1 (beyond the printed digits), C00 missing, a coefficient above 1e-2,
+// GM in km^3/s^2 and the radius in km; an unnormalized file is judged by its normalised values.
+TEST(Icgem, RejectsFieldsNoEarthHas) {
+  const std::string ok = std::string(kHead) + kBody;
+  expect_rejected("c00_zero.gfc", replace(ok, "gfc 0 0 1.0 ", "gfc 0 0 0.0 "), 13, "C00 = 0.0: expected 1");
+  expect_rejected("c00_digits.gfc", replace(ok, "gfc 0 0 1.0 ", "gfc 0 0 1.00001 "), 13, "expected 1 within");
+  expect_rejected("c00_missing.gfc", replace(ok, "gfc 0 0 1.0 0.0 0.0 0.0\n", ""), 22, "(0,0) missing");
+  expect_rejected("huge.gfc", replace(ok, "gfc 3 2 9.0e-7", "gfc 3 2 1e300"), 22, "coefficient (3,2)");
+  expect_rejected("gm_km.gfc", replace(ok, "3.986004415E+14", "398600.4415"), 5, "not the Earth's");
+  expect_rejected("radius_km.gfc", replace(ok, "radius 6378136.3", "radius 6378.1363"), 6, "not the Earth's");
+  // C00 = 1 with no decimals is 1. Unnormalised C30 = 2e-2 is 2e-2 / sqrt(7) = 7.6e-3 fully
+  // normalised (accepted), C22 = 8e-3 is 8e-3 / sqrt(10/24) = 1.24e-2 (refused).
+  EXPECT_NO_THROW(IcgemModel::read(write("c00_short.gfc", replace(ok, "gfc 0 0 1.0 ", "gfc 0 0 1. "))));
+  const std::string unnormalized = replace(ok, "norm fully_normalized", "norm unnormalized");
+  EXPECT_NO_THROW(IcgemModel::read(write("unnormalized.gfc", replace(unnormalized, "gfc 3 0 9.5e-7", "gfc 3 0 2e-2"))));
+  expect_rejected("unnormalized_c22.gfc", replace(unnormalized, "gfc 2 2 2.4e-6", "gfc 2 2 8e-3"), 19, "coefficient (2,2)");
+}
+
 // Guards the monthly-signal reference (gravity/signal.hpp) against its closed form: C20 with
 // a trend and annual cosine and sine (the synthetic file above, t0 = 2000-01-01 12:00) has
 // monthly means given by the integrals of t, cos and sin over each month of 2008 (month
