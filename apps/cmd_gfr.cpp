@@ -16,6 +16,7 @@
 #include "core/config.hpp"
 #include "core/datadir.hpp"
 #include "core/hash.hpp"
+#include "core/input_file.hpp"
 #include "gfr/recovery.hpp"
 #include "gravity/icgem.hpp"
 #include "gravity/signal.hpp"
@@ -76,6 +77,7 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
     in.reference = std::move(ref_field.field);
     in.reference_time = ref_field.how;
     gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path, in.reference.max_degree);
+    gfr::check_memory(settings, in.orbit.size(), world.size(), io::physical_memory_bytes());
     if (!noise.empty()) {
       const gfr::NoiseSeries series = gfr::read_noise(noise);
       in.noise = gfr::line_of_sight_noise(in.orbit, series);
@@ -103,6 +105,10 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
                  params.min_degree(), params.max_degree(), in.orbit.size(), world.size(), grid.nprow(), grid.npcol(),
                  gfr::to_string(settings.model));
   if (world.rank() == 0) spdlog::info("gfr: reference field {}: {}", in.reference_path, in.reference_time);
+  if (world.rank() == 0)
+    spdlog::info("gfr: memory estimate {} per rank (node: {})",
+                 io::bytes_text(gfr::estimate_memory(settings, in.orbit.size(), world.size()).total()),
+                 io::bytes_text(io::physical_memory_bytes()));
   gfr::Observations obs =
       gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree);
   gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
@@ -169,6 +175,7 @@ const int schema = (config::register_schema({"scenario.gfr", "The gfr section of
 /// The max_degree of an ICGEM file's header (0 when the header does not say): enough for the
 /// up-front check; the stage reads and checks the whole file.
 int icgem_header_degree(const fs::path& file) {
+  require_regular_input(file, "an ICGEM .gfc gravity field", input_limit::gravity_field);
   std::ifstream in(file);
   std::string line;
   for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
@@ -194,6 +201,7 @@ void gfr_check(const campaign::StageContext& c) {
                                   fmt::format("the scenario's span of {:g} d at {:g} s, both ends included", epochs.span_days,
                                               epochs.step_s)};
   gfr::check_request(job.settings, plan, degree > 0 ? degree : gfr::max_settable_degree, ref.string());
+  gfr::check_memory(job.settings, static_cast<std::size_t>(epochs.count), c.comm.size(), io::physical_memory_bytes());
 }
 
 app::StageRegistration stage("gfr", gfr_stage, gfr_check);

@@ -9,6 +9,8 @@
 #include <regex>
 #include <sstream>
 
+#include "core/input_file.hpp"
+
 namespace graceloop::config {
 
 namespace {
@@ -111,6 +113,21 @@ Check<std::string> matches(const std::string& regex, std::string expected) {
   };
 }
 
+Check<double> within(double lo, double hi, const std::string& why) {
+  std::ostringstream range;  // six significant digits: 0.1..60, not the emitter's 17
+  range << lo << ".." << hi;
+  return [text = range.str(), lo, hi, why](const double& v) -> std::optional<std::string> {
+    if (v >= lo && v <= hi) return std::nullopt;
+    return "must be within " + text + " (" + why + ")";
+  };
+}
+Check<int> int_within(int lo, int hi, const std::string& why) {
+  return [lo, hi, why](const int& v) -> std::optional<std::string> {
+    if (v >= lo && v <= hi) return std::nullopt;
+    return "must be within " + std::to_string(lo) + ".." + std::to_string(hi) + " (" + why + ")";
+  };
+}
+
 std::string flow_text(const YAML::Node& node) {
   YAML::Emitter e;
   e << YAML::Flow << node;
@@ -130,6 +147,7 @@ Node::Node(YAML::Node node, std::shared_ptr<State> state, std::string path, YAML
     : node_(std::move(node)), state_(std::move(state)), path_(std::move(path)), resolved_(std::move(resolved)) {}
 
 Node Node::load_file(const std::string& path) {
+  require_regular_input(path, "a YAML config file", input_limit::config);
   std::ifstream in(path);
   if (!in) throw InputError({path}, "cannot open the config file");
   std::stringstream ss;

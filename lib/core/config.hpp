@@ -47,6 +47,9 @@ std::optional<std::string> plain_name(const std::string& v);
 /// A check that the whole string matches `regex` (ECMAScript); `expected` says in words what
 /// is accepted ("a Slurm partition name: A-Z a-z 0-9 . _ - and commas").
 Check<std::string> matches(const std::string& regex, std::string expected);
+/// A check that lo <= v <= hi (NaN fails); `why` says where the bounds come from.
+Check<double> within(double lo, double hi, const std::string& why);
+Check<int> int_within(int lo, int hi, const std::string& why);
 
 /// A YAML mapping being read.
 class Node {

@@ -1,6 +1,7 @@
 // Config reading: declared keys, defaults, checks, unknown keys and error locations.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "core/config.hpp"
@@ -139,4 +140,27 @@ TEST(Config, NonScalarKeysAreInputErrors) {
       EXPECT_NE(what.find("plain name"), std::string::npos) << what;
     }
   }
+}
+
+// Guards the range check of issue 22's bounded keys (integrator.step_s 0.1..30 s,
+// gfr.iterations 1..20, ...): inside and at the bounds accepted, outside and NaN refused with
+// the range and the reason.
+TEST(Config, RangesNameTheirBounds) {
+  const auto step = graceloop::config::within(0.1, 60.0, "s");
+  EXPECT_FALSE(step(5.0));
+  EXPECT_FALSE(step(0.1));
+  EXPECT_EQ(step(1e9).value_or(""), "must be within 0.1..60 (s)");
+  EXPECT_TRUE(step(std::nan("")));
+  EXPECT_FALSE(graceloop::config::int_within(1, 20, "why")(20));
+  EXPECT_EQ(graceloop::config::int_within(1, 20, "why")(1000000).value_or(""), "must be within 1..20 (why)");
+}
+
+// Guards finding 3 of issue 22: an infinity passed config::positive (.inf as srp.flux_w_m2
+// ended in an internal precondition); positive and non_negative now refuse it.
+TEST(Config, InfinityIsNoPositiveNumber) {
+  std::string e = error_of("degree: 90\nspan_days: .inf\n");
+  EXPECT_NE(e.find("scenario.yaml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be > 0 and finite"), std::string::npos) << e;
+  EXPECT_TRUE(graceloop::config::non_negative(std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(graceloop::config::non_negative(0.0));
 }

@@ -431,6 +431,69 @@ case_lock_held_montecarlo() {
     "$fix/orbit.h5" "$src/configs/instruments/sgrs.yaml" "$src/configs/instruments/lri_2033.yaml" > "$dir/mc.yaml"
   lock_held "$dir/mc/.lock" "mc/.lock.*in use by" "$dir/mc/montecarlo.h5" -- "$exe" montecarlo "$dir/mc.yaml" -o "$dir/mc"
 }
+# ---------------------------------------------------------------- inputs that never end (issue 22, finding 1)
+# Every reader refuses a path that is no regular file (found by stat, before open: a FIFO
+# blocks open() and /dev/zero reads forever) and a file above its kind's size limit.
+case_input_gravity_is_device() { expect "/dev/zero.*character device" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#file: gravity/eigen-6s.gfc#file: /dev/zero#")" -o "$dir/o.h5"; }
+case_input_eop_is_fifo() {
+  mkfifo "$dir/finals.fifo"
+  expect "finals.fifo.*FIFO" "$dir/o.h5" -- "$exe" orbit "$(scenario "s#earth_rotation: {model: iers}#earth_rotation: {model: iers, eop_file: $dir/finals.fifo}#")" -o "$dir/o.h5"
+}
+case_input_scenario_is_fifo() { mkfifo "$dir/S.yaml"; expect "S.yaml.*FIFO" "$dir/o.h5" -- "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5"; }
+case_input_leap_seconds_too_large() {
+  local d; d=$(data_with eop/tai-utc.dat 's/^//')
+  truncate -s 2000000 "$d/eop/tai-utc.dat"  # 2 MB (NUL bytes appended): over the 1 MB limit
+  expect "tai-utc.dat.*at most 1000000 bytes" "$dir/o.h5" -- "$exe" --data-dir "$d" orbit "$(scenario)" -o "$dir/o.h5"
+}
+
+# ---------------------------------------------------------------- work without bounds (issue 22, finding 2)
+# Each count, step and rate is bounded by the work it implies, checked before any work.
+# An orbit refusal must also leave no row log or checkpoint.
+orbit_refused() {  # orbit_refused PATTERN SED_EXPR...
+  local p=$1; shift
+  expect "$p" "$dir/o.h5" -- "$exe" orbit "$(scenario "$@")" -o "$dir/o.h5" || return 1
+  [ ! -e "$dir/o.h5.rows" ] && [ ! -e "$dir/o.h5.ckpt" ] || { echo "FAIL: o.h5.rows or o.h5.ckpt left behind"; return 1; }
+}
+case_work_integrator_step_tiny() { orbit_refused "S.yaml:[0-9]+: key 'integrator.step_s'.*0.1..30" 's/step_s: 5, order: 12/step_s: 0.001, order: 12/'; }
+case_work_integrator_steps_span() { orbit_refused "integrator.step_s.*force-model evaluations.*at most 1e\+09" 's/^span_days: .*/span_days: 3000/' 's/step_s: 5, order: 12/step_s: 0.1, order: 12/'; }
+case_work_attitude_substeps_huge() { orbit_refused "attitude.substeps.*RK4 steps.*at most 4e\+09" '/^attitude:/a\  substeps: 1000000000'; }
+case_work_controller_rate_huge() { orbit_refused "attitude.controller.rate_hz.*RK4 steps.*at most 4e\+09" 's/rate_hz: 1.0,/rate_hz: 1e9,/'; }
+case_work_gfr_iterations_huge() { expect "G.yaml.*iterations.*within 1..20" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings_sed 's/iterations: 2/iterations: 1000000/')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_work_gfr_refinement_huge() { expect "G.yaml.*refinement_steps.*within 0..10" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings 'refinement_steps: 1000000000')" --orbit "$fix/orbit.h5" -o "$dir/g.h5"; }
+case_work_gfr_absorbed_draws_huge() { expect "G.yaml.*absorbed_noise_draws.*within 0..1000" "$dir/g.h5" -- "$exe" gfr "$(gfr_settings 'absorbed_noise_draws: 1000000000')" --orbit "$fix/orbit.h5" --noise "$fix/noise.h5" -o "$dir/g.h5"; }
+case_work_noise_duration_years() {
+  # 4.9e9 s at 5 s is 9.8e8 samples, under the 1e9-sample limit, and its 55 GB may fit the disk
+  sed 's/^duration_s: .*/duration_s: 4.9e9/' "$fix/N.yaml" > "$dir/N.yaml"
+  expect "N.yaml.*duration_s.*at most 3660 d" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"
+}
+case_work_montecarlo_realisations_huge() {
+  { printf 'orbit: %s\nrealisations: 1000000000\nmodels: [welch]\n' "$fix/orbit.h5"
+    printf 'noise: {scenario: corpus, seed: 1, sampling_s: 5, duration_s: 43205, accelerometer: %s, lri: %s}\n' \
+      "$src/configs/instruments/sgrs.yaml" "$src/configs/instruments/lri_2033.yaml"
+    printf 'gfr: {max_degree: 8, sampling_s: 5, arc_length_s: 1800, filter_order: 10, iterations: 2}\n'; } > "$dir/MC.yaml"
+  expect "MC.yaml.*realisations.*within 1..1000" "$dir/MC" -- "$exe" montecarlo "$dir/MC.yaml" -o "$dir/MC"
+}
+
+# ---------------------------------------------------------------- physics that cannot be (issue 22, finding 3)
+gfc_with() {  # gfc_with SED_EXPR: a data directory whose gravity field is edited
+  data_with gravity/eigen-6s.gfc "$1"
+}
+orbit_refused_with_data() {  # orbit_refused_with_data PATTERN DATA_DIR
+  expect "$1" "$dir/o.h5" -- "$exe" --data-dir "$2" orbit "$(scenario)" -o "$dir/o.h5" || return 1
+  [ ! -e "$dir/o.h5.rows" ] || { echo "FAIL: o.h5.rows left behind"; return 1; }
+}
+case_physics_gfc_c00_zero() { orbit_refused_with_data "eigen-6s.gfc:77: C00 = 0\.0+e\+00: expected 1" "$(gfc_with 's/^gfc    0    0  1.00000000000e+00/gfc    0    0  0.00000000000e+00/')"; }
+case_physics_gfc_columns_swapped() {
+  local d; d=$(data_with gravity/eigen-6s.gfc 's/^//')
+  awk '$1 ~ /^gfct?$/ { t = $4; $4 = $5; $5 = t } { print }' "$data/gravity/eigen-6s.gfc" > "$d/gravity/eigen-6s.gfc"
+  orbit_refused_with_data "eigen-6s.gfc:77: C00 = 0.*expected 1.*swapped" "$d"
+}
+case_physics_gfc_coefficient_huge() { orbit_refused_with_data "eigen-6s.gfc:[0-9]+: coefficient \(4,2\).*at most 1e-2" "$(gfc_with 's/^\(gfct   4    2 \) *[-0-9.e+]*/\1 1.0e+300/')"; }
+case_physics_gfc_gm_in_km() { orbit_refused_with_data "eigen-6s.gfc:[0-9]+: key 'earth_gravity_constant'.*not the Earth's" "$(gfc_with 's/^earth_gravity_constant .*/earth_gravity_constant    398600.4415/')"; }
+case_physics_gfc_radius_in_km() { orbit_refused_with_data "eigen-6s.gfc:[0-9]+: key 'radius'.*not the Earth's" "$(gfc_with 's/^radius .*/radius    6378.13646/')"; }
+case_physics_inertia_triangle() { orbit_refused "S.yaml:[0-9]+: key 'satellites.A.inertia_kg_m2'.*triangle inequality" '0,/^  A:$/s//  A:\n    inertia_kg_m2: {xx: 1, yy: 1, zz: 100, xy: 0, xz: 0, yz: 0}/'; }
+case_physics_srp_flux_infinite() { orbit_refused "S.yaml:[0-9]+: key 'forces.srp.flux_w_m2'.*within 0..10000" 's/flux_w_m2: 1368/flux_w_m2: .inf/'; }
+case_physics_integrator_step_huge() { orbit_refused "S.yaml:[0-9]+: key 'integrator.step_s'.*within 0.1..30" 's/step_s: 5, order: 12/step_s: 1e9, order: 12/'; }
 
 if [ "$name" = --list ]; then cases; exit 0; fi
 if [ "$name" = fixture ]; then fixture; exit $?; fi

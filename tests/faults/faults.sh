@@ -12,6 +12,8 @@
 #                      ends the job after GRACELOOP_WAIT_TIMEOUT_S
 #   signal_orbit       SIGTERM to a running `orbit -o`: exit 143, no .lock, no .tmp
 #   signal_run         SIGINT to a running `run -o DIR`: exit 130, no .lock, no .tmp
+#   orbit_error_no_rows an orbit failing before its first checkpoint leaves no row log
+#   progress_lut       a long `lut build` states its work and shows progress within seconds
 # The disk cases mount a tmpfs (root only): without root they exit 77 (CTest: skipped).
 # Usage: faults.sh GRACELOOP DISK_FULL_WRITER MPIEXEC SRCDIR WORKDIR CASE
 set -uo pipefail
@@ -184,6 +186,24 @@ case_signal_orbit() {
 case_signal_run() {
   printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 2}\n' "$fix/S.yaml" > "$dir/J.yaml"
   signal_case INT 130 "$dir/R/S/.lock" "$dir/run.log" "$exe" run "$dir/J.yaml" -o "$dir/R"
+case_orbit_error_no_rows() {
+  # An orbit that fails after its row log was opened and before its first checkpoint (a
+  # constant density of 1e-4 kg/m^3, that of 50 km altitude, makes the satellites fall at the
+  # first steps) ends with exit 1 and removes its row log: without a checkpoint no resume can use it.
+  sed 's/drag: {enabled: true, density: nrlmsise00}/drag: {enabled: true, density: constant, rho_kg_m3: 1.0e-4}/' "$fix/S.yaml" > "$dir/S.yaml"
+  "$exe" orbit "$dir/S.yaml" -o "$dir/o.h5" > "$dir/log" 2>&1; local rc=$?
+  tail -3 "$dir/log"
+  [ $rc -eq 1 ] && ok "exit code 1" || bad "exit code $rc, expected 1"
+  [ ! -e "$dir/o.h5" ] && [ ! -e "$dir/o.h5.rows" ] && [ ! -e "$dir/o.h5.ckpt" ] && ok "no orbit, row log or checkpoint left" || bad "left: $(ls "$dir")"
+}
+
+case_progress_lut() {
+  # A long table (single_bottom at 0.25 deg: 1,038,240 directions, about 5 min) must say at
+  # once how much work it is and show a progress line within seconds, not after minutes.
+  timeout 12 "$exe" lut build "$src/configs/shapes/single_bottom.yaml" -o "$dir/t.h5" --resolution-deg 0.25 > "$dir/log" 2>&1
+  cat "$dir/log"
+  grep -q "lut single_bottom: 1038240 directions at 0.25 deg, up to [0-9]* rays each" "$dir/log" && ok "the work is stated up front" || bad "no work estimate"
+  grep -Eq "lut single_bottom: [0-9.]+% done, elapsed [0-9]+ s, remaining ~[0-9]+ s" "$dir/log" && ok "a progress line within 12 s" || bad "no progress line within 12 s"
 }
 
 declare -F "case_$name" >/dev/null || { echo "faults.sh: no case '$name'"; exit 2; }
