@@ -160,7 +160,7 @@ TEST(Config, RangesNameTheirBounds) {
 TEST(Config, InfinityIsNoPositiveNumber) {
   std::string e = error_of("degree: 90\nspan_days: .inf\n");
   EXPECT_NE(e.find("scenario.yaml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("must be > 0 and finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("is not finite: expected a finite number > 0"), std::string::npos) << e;
   EXPECT_TRUE(graceloop::config::non_negative(std::numeric_limits<double>::infinity()));
   EXPECT_FALSE(graceloop::config::non_negative(0.0));
 }

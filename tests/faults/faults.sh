@@ -186,6 +186,8 @@ case_signal_orbit() {
 case_signal_run() {
   printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit]\noverrides: {span_days: 2}\n' "$fix/S.yaml" > "$dir/J.yaml"
   signal_case INT 130 "$dir/R/S/.lock" "$dir/run.log" "$exe" run "$dir/J.yaml" -o "$dir/R"
+}
+
 case_orbit_error_no_rows() {
   # An orbit that fails after its row log was opened and before its first checkpoint (a
   # constant density of 1e-4 kg/m^3, that of 50 km altitude, makes the satellites fall at the
