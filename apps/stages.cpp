@@ -43,8 +43,9 @@ std::string input_identity(const std::vector<std::filesystem::path>& inputs) {
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
                                      const std::function<campaign::StageOutcome()>& work) {
   campaign::StageOutcome out;
-  if (context.comm.rank() == 0) out = work();
-  context.comm.barrier();
+  parallel::collective(context.comm, [&] {
+    if (context.comm.rank() == 0) out = work();
+  });
   return out;
 }
 

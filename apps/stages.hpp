@@ -41,7 +41,8 @@ config::Node section_with(const campaign::StageContext& context, const std::stri
 /// that its identity changes when an input does.
 std::string input_identity(const std::vector<std::filesystem::path>& inputs);
 
-/// Runs a serial stage's work on the group's first rank only; the others wait for it.
+/// Runs a serial stage's work on the group's first rank only; the others wait for it (idle),
+/// and an error of the first rank is thrown on every rank (parallel::collective).
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
                                      const std::function<campaign::StageOutcome()>& work);
 

@@ -1,11 +1,16 @@
 #include "io/hdf5.hpp"
 
 
+#include <fcntl.h>
 #include <mpi.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <numeric>
 
 #include "core/error.hpp"
@@ -16,16 +21,26 @@ namespace graceloop::io {
 namespace {
 
 /// The error of a failed HDF5 call on `file`; says so when the disk is full (ENOSPC, or less
-/// than 16 MB left where the file is), which is the usual reason for a failing write.
+/// than 16 MB left where the file is), which is the usual reason for a failing write, and
+/// names a folder that cannot be written (read-only file system, no permission) or an
+/// exceeded quota.
 [[noreturn]] void fail_call(const std::string& what, const std::filesystem::path& file) {
   const int err = errno;
   std::string why;
   std::error_code ec;
-  const auto dir = std::filesystem::absolute(file, ec).parent_path();
+  // Where the file really is (a link resolved, also one to a file not created yet): the disk
+  // that has run full or cannot be written.
+  auto real = std::filesystem::absolute(file, ec);
+  if (std::filesystem::is_symlink(real, ec)) real = real.parent_path() / std::filesystem::read_symlink(real, ec);
+  const auto dir = std::filesystem::weakly_canonical(real, ec).parent_path();
   const auto space = std::filesystem::space(dir, ec);
-  if (err == ENOSPC || (!ec && space.available < (16u << 20)))
+  if (!dir.empty() && ::access(dir.c_str(), W_OK) != 0)
+    why = ": the folder " + dir.string() + " is not writable (" + std::strerror(errno) + ")";
+  else if (err == ENOSPC || (!ec && space.available < (16u << 20)))
     why = ": the disk is full (" + std::to_string(ec ? 0 : space.available) + " bytes available on the file system of " +
           dir.string() + ")";
+  else if (err == EDQUOT)
+    why = std::string(": ") + std::strerror(err);
   throw Error("HDF5: " + what + " failed for " + file.string() + why);
 }
 
@@ -89,24 +104,33 @@ void Handle::close() {
 
 // ---------------- Writer ----------------
 
-Writer::Writer(std::filesystem::path path, const Provenance& provenance)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
+Writer::Writer(std::filesystem::path path, const parallel::Comm* comm)
+    : path_(std::move(path)), tmp_(path_.string() + ".tmp"), comm_(comm) {}
+
+Writer::Writer(std::filesystem::path path, const Provenance& provenance) : Writer(std::move(path), nullptr) {
   open(provenance);
 }
 
 Writer::Writer(std::filesystem::path path, const Provenance& provenance, const parallel::Comm& comm)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp"), comm_(&comm) {
+    : Writer(std::move(path), &comm) {
   open(provenance);
 }
 
+void Writer::step(const std::function<void()>& work) const {
+  if (comm_) parallel::collective(*comm_, work);
+  else work();
+}
+
 void Writer::open(const Provenance& p) {
-  if (path_.has_parent_path() && (!comm_ || comm_->rank() == 0))
-    std::filesystem::create_directories(path_.parent_path());
-  if (comm_) comm_->barrier();
-  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
-  if (comm_) H5Pset_fapl_mpio(fapl.get(), comm_->raw(), MPI_INFO_NULL);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  file_ = Handle(checked(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "H5Fcreate", tmp_));
+  step([&] {
+    if (path_.has_parent_path() && writes_whole()) std::filesystem::create_directories(path_.parent_path());
+  });
+  step([&] {
+    Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+    if (comm_) H5Pset_fapl_mpio(fapl.get(), comm_->raw(), MPI_INFO_NULL);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    file_ = Handle(checked(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "H5Fcreate", tmp_));
+  });
   attribute("/", "graceloop_version", p.version);
   attribute("/", "git_commit", p.git_commit);
   attribute("/", "config_sha256", p.config_hash);
@@ -115,34 +139,72 @@ void Writer::open(const Provenance& p) {
   attribute("/", "stage", p.stage);
   attribute("/", "complete", "no");
   // Which declared layout (io/layout.hpp) the file follows; an integer attribute.
-  Handle space(H5Screate(H5S_SCALAR));
-  Handle attr(checked(H5Acreate2(file_.get(), layout::version_attribute, H5T_NATIVE_INT, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                      "H5Acreate2", tmp_));
-  const int version = layout::version;
-  checked_status(H5Awrite(attr.get(), H5T_NATIVE_INT, &version), "H5Awrite", tmp_);
+  step([&] {
+    Handle space(H5Screate(H5S_SCALAR));
+    Handle attr(checked(H5Acreate2(file_.get(), layout::version_attribute, H5T_NATIVE_INT, space.get(), H5P_DEFAULT,
+                                   H5P_DEFAULT),
+                        "H5Acreate2", tmp_));
+    const int version = layout::version;
+    checked_status(H5Awrite(attr.get(), H5T_NATIVE_INT, &version), "H5Awrite", tmp_);
+  });
 }
 
 namespace {
 
-/// Frees the blocks of a file that will be discarded, so that closing it (which flushes the
-/// metadata cache) succeeds on a full disk: a close that fails leaves the file open inside
-/// HDF5, whose clean-up in MPI_Finalize then crashes. Collective for MPI-IO files.
-void truncate_for_discard(hid_t file) {
-  Handle fapl(H5Fget_access_plist(file));
-  void* vfd = nullptr;
-  if (fapl.get() < 0 || H5Fget_vfd_handle(file, fapl.get(), &vfd) < 0 || !vfd) return;
-  const hid_t driver = H5Pget_driver(fapl.get());
-  if (driver == H5FD_MPIO) MPI_File_set_size(*static_cast<MPI_File*>(vfd), 0);
-  else if (driver == H5FD_SEC2 && ::ftruncate(*static_cast<int*>(vfd), 0) != 0) return;
+/// Points this process's descriptors of `file` at an anonymous file in memory, so that
+/// closing an HDF5 file that will be discarded writes nothing to its disk: the close flushes
+/// the metadata cache, which fails on a full disk and then leaves the file open inside HDF5,
+/// whose clean-up in MPI_Finalize crashes. Covers every driver (sec2's descriptor, MPI-IO's
+/// on each rank), as it finds the descriptors by the file's inode.
+void redirect_to_memory(const std::filesystem::path& file) {
+  struct stat target {};
+  if (::stat(file.c_str(), &target) != 0) return;
+  const int memory = ::memfd_create("graceloop-discarded", MFD_CLOEXEC);
+  if (memory < 0) return;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd", ec)) {
+    const int fd = std::atoi(entry.path().filename().c_str());
+    struct stat st {};
+    if (fd != memory && ::fstat(fd, &st) == 0 && st.st_dev == target.st_dev && st.st_ino == target.st_ino)
+      ::dup2(memory, fd);
+  }
+  ::close(memory);
+}
+
+/// Allocates the disk blocks the file will need before its metadata is flushed: a flush that
+/// meets a full disk half-way leaves the file impossible to close in HDF5 1.10 (a later close
+/// fails, "slist already enabled?", and the clean-up in MPI_Finalize crashes on it), whereas
+/// this fails cleanly and the file is then discarded. The blocks: the file as it is (holes
+/// included) and room for everything in the metadata cache beyond its end (HDF5 trims the
+/// file to its allocated size when it closes it).
+void reserve_blocks(hid_t file, const std::filesystem::path& tmp) {
+  std::size_t max_size = 0, min_clean = 0, cache_bytes = 0;
+  int entries = 0;
+  checked_status(H5Fget_mdc_size(file, &max_size, &min_clean, &cache_bytes, &entries), "H5Fget_mdc_size", tmp);
+  struct stat st {};
+  if (::stat(tmp.c_str(), &st) != 0) fail_call("stat (to reserve its blocks)", tmp);
+  const off_t bytes = st.st_size + static_cast<off_t>(cache_bytes) + (off_t{64} << 10);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) fail_call("open (to reserve its blocks)", tmp);
+  const int rc = ::posix_fallocate(fd, 0, bytes);
+  ::close(fd);
+  if (rc == 0 || rc == EOPNOTSUPP) return;  // EOPNOTSUPP: a file system without reservations
+  errno = rc;
+  fail_call("reserving " + std::to_string(bytes) + " bytes (posix_fallocate)", tmp);
 }
 
 }  // namespace
 
 Writer::~Writer() {
-  if (committed_) return;
-  if (file_.get() >= 0) truncate_for_discard(file_.get());
-  file_.close();
-  if (!comm_ || comm_->rank() == 0) {
+  if (!committed_) discard();
+}
+
+void Writer::discard() {
+  if (file_.get() >= 0) {
+    redirect_to_memory(tmp_);
+    file_.close();
+  }
+  if (writes_whole()) {
     std::error_code ec;
     std::filesystem::remove(tmp_, ec);
   }
@@ -165,17 +227,20 @@ void Writer::write_whole(const std::string& name, hid_t type, const std::vector<
   hsize_t n = std::accumulate(dims.begin(), dims.end(), hsize_t{1}, std::multiplies<>());
   GRACELOOP_REQUIRE(n == count, "dataset '" + name + "' has " + std::to_string(count) + " values for a shape of " +
                                     std::to_string(n));
-  Handle ds = make_dataset(name, type, dims, units, description);
-  if (n == 0 && !comm_) return;
-  // In a parallel file every rank takes part in the write; only rank 0 selects data.
-  Handle fs(H5Dget_space(ds.get()));
-  hsize_t mn = std::max<hsize_t>(n, 1);
-  Handle ms(H5Screate_simple(1, &mn, nullptr));
-  if (!writes_whole() || n == 0) {
-    H5Sselect_none(fs.get());
-    H5Sselect_none(ms.get());
-  }
-  checked_status(H5Dwrite(ds.get(), type, ms.get(), fs.get(), H5P_DEFAULT, data), "H5Dwrite", tmp_);
+  // In a parallel file every rank takes part in the (independent) write; only rank 0 selects
+  // data, so that only rank 0 can meet a full disk here: the step makes it every rank's error.
+  step([&] {
+    Handle ds = make_dataset(name, type, dims, units, description);
+    if (n == 0 && !comm_) return;
+    Handle fs(H5Dget_space(ds.get()));
+    hsize_t mn = std::max<hsize_t>(n, 1);
+    Handle ms(H5Screate_simple(1, &mn, nullptr));
+    if (!writes_whole() || n == 0) {
+      H5Sselect_none(fs.get());
+      H5Sselect_none(ms.get());
+    }
+    checked_status(H5Dwrite(ds.get(), type, ms.get(), fs.get(), H5P_DEFAULT, data), "H5Dwrite", tmp_);
+  });
 }
 
 void Writer::write(const std::string& name, const std::vector<double>& values, const std::vector<hsize_t>& dims,
@@ -213,58 +278,79 @@ void Writer::write_strings(const std::string& name, const std::vector<std::strin
 }
 
 void Writer::group(const std::string& name) {
-  Handle lcpl = link_creation_with_groups();
-  Handle g(checked(H5Gcreate2(file_.get(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate2", tmp_));
+  step([&] {
+    Handle lcpl = link_creation_with_groups();
+    Handle g(checked(H5Gcreate2(file_.get(), name.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), "H5Gcreate2", tmp_));
+  });
 }
 
 void Writer::attribute(const std::string& object, const std::string& name, const std::string& value) {
-  Handle obj(checked(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), ("H5Oopen '" + object + "'").c_str(), tmp_));
-  set_string_attribute(obj.get(), name, value, tmp_);
+  step([&] {
+    Handle obj(checked(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), ("H5Oopen '" + object + "'").c_str(), tmp_));
+    set_string_attribute(obj.get(), name, value, tmp_);
+  });
 }
 
 void Writer::attribute(const std::string& object, const std::string& name, double value) {
-  Handle obj(checked(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), ("H5Oopen '" + object + "'").c_str(), tmp_));
-  Handle space(H5Screate(H5S_SCALAR));
-  if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
-  Handle attr(checked(H5Acreate2(obj.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                      "H5Acreate2", tmp_));
-  checked_status(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "H5Awrite", tmp_);
+  step([&] {
+    Handle obj(checked(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), ("H5Oopen '" + object + "'").c_str(), tmp_));
+    Handle space(H5Screate(H5S_SCALAR));
+    if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
+    Handle attr(checked(H5Acreate2(obj.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                        "H5Acreate2", tmp_));
+    checked_status(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), "H5Awrite", tmp_);
+  });
 }
 
 void Writer::create(const std::string& name, const std::vector<hsize_t>& dims, const std::string& units,
                     const std::string& description) {
-  make_dataset(name, H5T_NATIVE_DOUBLE, dims, units, description);
+  step([&] { make_dataset(name, H5T_NATIVE_DOUBLE, dims, units, description); });
 }
 
 void Writer::write_slab(const std::string& name, const std::vector<hsize_t>& offset,
                         const std::vector<hsize_t>& count, const double* data) {
-  Handle ds(checked(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), ("H5Dopen2 '" + name + "'").c_str(), tmp_));
-  Handle fs(H5Dget_space(ds.get()));
-  hsize_t n = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<>());
-  if (n == 0) {
-    H5Sselect_none(fs.get());
-  } else {
-    checked_status(H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(), nullptr),
-                   "H5Sselect_hyperslab", tmp_);
-  }
-  hsize_t mn = std::max<hsize_t>(n, 1);
-  Handle ms(H5Screate_simple(1, &mn, nullptr));
-  if (n == 0) H5Sselect_none(ms.get());
-  Handle dxpl(H5Pcreate(H5P_DATASET_XFER));
-  if (comm_) H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE);
-  double dummy = 0;
-  checked_status(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), dxpl.get(), n ? data : &dummy),
-                 "H5Dwrite (slab)", tmp_);
+  const hsize_t n = std::accumulate(count.begin(), count.end(), hsize_t{1}, std::multiplies<>());
+  Handle ds, fs, ms, dxpl;
+  // Two steps: a slab that cannot be written (outside its dataset) is every rank's error
+  // before the collective write, in which the other ranks would wait for it.
+  step([&] {
+    ds = Handle(checked(H5Dopen2(file_.get(), name.c_str(), H5P_DEFAULT), ("H5Dopen2 '" + name + "'").c_str(), tmp_));
+    fs = Handle(H5Dget_space(ds.get()));
+    if (n == 0) {
+      H5Sselect_none(fs.get());
+    } else {
+      checked_status(H5Sselect_hyperslab(fs.get(), H5S_SELECT_SET, offset.data(), nullptr, count.data(), nullptr),
+                     "H5Sselect_hyperslab", tmp_);
+      GRACELOOP_REQUIRE(H5Sselect_valid(fs.get()) > 0, "a slab of " + std::to_string(n) + " values at row " +
+                                                           std::to_string(offset.empty() ? 0 : offset[0]) +
+                                                           " lies outside dataset '" + name + "' of " + tmp_.string());
+    }
+    const hsize_t mn = std::max<hsize_t>(n, 1);
+    ms = Handle(H5Screate_simple(1, &mn, nullptr));
+    if (n == 0) H5Sselect_none(ms.get());
+    dxpl = Handle(H5Pcreate(H5P_DATASET_XFER));
+    if (comm_) H5Pset_dxpl_mpio(dxpl.get(), H5FD_MPIO_COLLECTIVE);
+  });
+  step([&] {
+    const double dummy = 0;
+    checked_status(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, ms.get(), fs.get(), dxpl.get(), n ? data : &dummy),
+                   "H5Dwrite (slab)", tmp_);
+  });
 }
 
 void Writer::commit() {
   GRACELOOP_REQUIRE(!committed_, "the file " + path_.string() + " was already committed");
   attribute("/", "complete", "yes");
-  checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush", tmp_);
-  file_.close();
-  if (comm_) comm_->barrier();
-  if (!comm_ || comm_->rank() == 0) std::filesystem::rename(tmp_, path_);
-  if (comm_) comm_->barrier();
+  // The blocks reserved, then flushed: a full disk fails the reservation, not the flush or
+  // the close (which would leave the file open inside HDF5).
+  step([&] {
+    if (writes_whole()) reserve_blocks(file_.get(), tmp_);
+  });
+  step([&] { checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush", tmp_); });
+  step([&] { checked_status(H5Fclose(file_.release()), "H5Fclose", tmp_); });
+  step([&] {
+    if (writes_whole()) std::filesystem::rename(tmp_, path_);
+  });
   committed_ = true;
 }
 

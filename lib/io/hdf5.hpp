@@ -4,15 +4,22 @@
 // name only by commit(), so that a crash never leaves a half-written file under the real name.
 //
 // Writer works serially or, given a communicator, as a parallel (MPI-IO) file: then every
-// call is collective; whole datasets are written by rank 0, distributed ones by slabs.
+// call is collective; whole datasets are written by rank 0, distributed ones by slabs. In a
+// parallel file every call ends with an agreement of all ranks (parallel::collective): an
+// error on one rank (a full disk under rank 0's write, a slab outside its dataset) is thrown
+// on every rank with that rank's message before any rank goes on to the next collective
+// HDF5 call, so that all ranks unwind together and the destructor's collective close runs on
+// all of them. A caller must not abandon a parallel Writer on some ranks only.
 #pragma once
 
 #include <hdf5.h>
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/provenance.hpp"
@@ -32,6 +39,8 @@ class Handle {
   ~Handle() { close(); }
   hid_t get() const { return id_; }
   void close();
+  /// The identifier, no longer owned (the caller closes it).
+  hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
 
  private:
   hid_t id_ = H5I_INVALID_HID;
@@ -52,7 +61,8 @@ class Writer {
   Writer(std::filesystem::path path, const Provenance& provenance);
   /// Parallel file over comm (collective).
   Writer(std::filesystem::path path, const Provenance& provenance, const parallel::Comm& comm);
-  /// Without commit(): closes and removes the temporary file.
+  /// Without commit(): closes and removes the temporary file, without writing to it (so also
+  /// on a full disk, where closing it normally would fail and leave it open inside HDF5).
   ~Writer();
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
@@ -83,13 +93,21 @@ class Writer {
   void write_slab(const std::string& name, const std::vector<hsize_t>& offset, const std::vector<hsize_t>& count,
                   const double* data);
 
-  /// Closes the file and renames it to its final name (collective).
+  /// Sets `complete` to yes, closes the file and renames it to its final name (collective).
   void commit();
   const std::filesystem::path& path() const { return path_; }
   const std::filesystem::path& temporary_path() const { return tmp_; }
 
  private:
+  /// The members only; the public constructors delegate to it, so that the destructor also
+  /// cleans up when open() throws half-way.
+  Writer(std::filesystem::path path, const parallel::Comm* comm);
   void open(const Provenance& provenance);
+  /// Runs `work`; in a parallel file every rank runs it and then all agree on its success
+  /// (parallel::collective: a CollectiveError on every rank when it threw on any).
+  void step(const std::function<void()>& work) const;
+  /// Closes the open file without writing to it and removes the temporary file.
+  void discard();
   Handle make_dataset(const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                       const std::string& units, const std::string& description);
   void write_whole(const std::string& name, hid_t type, const std::vector<hsize_t>& dims, std::size_t count,

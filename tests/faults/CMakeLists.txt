@@ -19,7 +19,9 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${corpus})
 # and a stopped MPI rank (real mpiexec, 2 ranks). They use the corpus fixture.
 add_executable(disk_full_writer disk_full_writer.cpp)
 target_link_libraries(disk_full_writer PRIVATE graceloop::io graceloop::parallel)
-foreach(c disk_full_hdf5 disk_full_orbit disk_full_noise concurrent_orbit concurrent_run killed_rank stopped_rank)
+foreach(c disk_full_hdf5 writer_bad_slab disk_full_orbit disk_full_noise disk_full_stage_noise disk_full_stage_noise_2ranks
+          disk_full_stage_orbit disk_full_stage_gfr_2ranks disk_full_stage_lut read_only_stage_noise_2ranks
+          concurrent_orbit concurrent_run killed_rank stopped_rank)
   add_test(NAME faults.${c}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:graceloop> $<TARGET_FILE:disk_full_writer> ${MPIEXEC_EXECUTABLE}
             ${PROJECT_SOURCE_DIR} ${work} ${c})

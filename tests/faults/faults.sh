@@ -1,7 +1,15 @@
 #!/usr/bin/env bash
 # Fault cases of issue 16 (docs/faults.md), each run as its own CTest test:
-#   disk_full_hdf5     io::Writer on a 1 MB tmpfs, serial and 2 MPI ranks: a clear error naming
-#                      the file and the full disk, no .tmp left, no crash in MPI_Finalize
+#   disk_full_hdf5     io::Writer on a 1 MB tmpfs, serial, 1 and 2 MPI ranks, on an empty disk and
+#                      on one that stays full: a clear error on every rank naming the file and
+#                      the full disk, no .tmp left, no crash in MPI_Finalize, no hang
+#   writer_bad_slab    a parallel io::Writer whose rank 1 writes outside its dataset: every rank
+#                      ends with rank 1's error (no hang in the collective write)
+#   disk_full_stage_*  a stage of `graceloop run` whose disk fills after the free-space check
+#                      (noise on 1 and 2 ranks, orbit, lut, gfr on 2 ranks): every rank ends
+#                      within seconds with exit 1 and the message; no crash, no .tmp, no .lock
+#   read_only_stage_noise_2ranks  the noise stage's file on a read-only file system: both
+#                      ranks end with exit 1 and the message, not by MPI_Abort
 #   disk_full_orbit    an orbit into an 11 MB tmpfs: refused before the run (free space), exit 1
 #   disk_full_noise    a 2-rank noise series into a 2 MB tmpfs: refused, exit 1, nothing left
 #   concurrent_orbit   two `orbit -o` of the same file at once: one completes, the other is
@@ -26,24 +34,108 @@ no_tmp() { local left; left=$(find "$1" -name '*.tmp*' 2>/dev/null); [ -z "$left
 mounted=""
 cleanup() { [ -n "$mounted" ] && umount "$mounted" 2>/dev/null; }
 trap cleanup EXIT
-small_disk() {  # small_disk SIZE: a tmpfs at $dir/disk, or exit 77 (skipped)
+small_disk() {  # small_disk SIZE [MOUNT_OPTIONS]: a tmpfs at $dir/disk, or exit 77 (skipped)
   mkdir -p "$dir/disk"
-  if ! mount -t tmpfs -o size="$1" tmpfs "$dir/disk" 2>"$dir/mount.log"; then
+  if ! mount -t tmpfs -o size="$1"${2:+,$2} tmpfs "$dir/disk" 2>"$dir/mount.log"; then
     echo "skipped: cannot mount a tmpfs (needs root): $(cat "$dir/mount.log")"
     exit 77
   fi
   mounted=$dir/disk
 }
 
+writer_run() {  # writer_run DIR MODE RANKS: disk_full_writer must pass within 30 s
+  local cmd=("$writer" "$1" "$2") rc
+  [ "$3" -gt 1 ] && cmd=("${mpirun[@]}" "${cmd[@]}")
+  timeout -k 5 30 "${cmd[@]}" > "$dir/$2.log" 2>&1; rc=$?
+  cat "$dir/$2.log"
+  [ $rc -eq 0 ] && ok "$2 on $3 rank(s): every rank named the error, MPI_Finalize passed" \
+    || bad "$2 on $3 rank(s): exit code $rc (124: a hang, killed after 30 s; 139: a crash)"
+}
+
 case_disk_full_hdf5() {
   small_disk 1m
-  "$writer" "$dir/disk" serial > "$dir/serial.log" 2>&1; local rc=$?
-  cat "$dir/serial.log"
-  [ $rc -eq 0 ] && ok "serial: the full disk is named" || bad "serial writer: exit code $rc (139 = the old segfault)"
-  "${mpirun[@]}" "$writer" "$dir/disk" parallel > "$dir/parallel.log" 2>&1; rc=$?
-  cat "$dir/parallel.log"
-  [ $rc -eq 0 ] && ok "2 ranks: the full disk is named, MPI_Finalize passed" || bad "parallel writer: exit code $rc"
+  writer_run "$dir/disk" serial 1
+  writer_run "$dir/disk" parallel 1
+  writer_run "$dir/disk" parallel 2
+  writer_run "$dir/disk" parallel-whole 2
   no_tmp "$dir/disk"
+  # A disk that stays full when the file is discarded (another file holds the rest): the
+  # close of the discarded file must not need it (it used to fail and crash MPI_Finalize).
+  fallocate -l 1016k "$dir/disk/filler" || bad "fallocate"
+  writer_run "$dir/disk" serial 1
+  writer_run "$dir/disk" parallel 1
+  writer_run "$dir/disk" parallel-whole 2
+  no_tmp "$dir/disk"
+}
+
+case_writer_bad_slab() { writer_run "$dir" bad-slab 2; no_tmp "$dir"; }
+
+# A disk that fills after the free-space check, deterministically: the stage's temporary
+# output OUTPUT.tmp (in the run directory, on the big disk that the check measures) is a link
+# to a file on a 256 kB tmpfs that a filler leaves 8 kB of: HDF5 creates the file, meets
+# ENOSPC part-way, and the discarded file cannot be flushed onto that disk either.
+full_after_check() {  # full_after_check OUTPUT
+  small_disk 256k
+  fallocate -l 248k "$dir/disk/filler" || bad "fallocate"
+  mkdir -p "$(dirname "$1")"
+  ln -s "$dir/disk/$(basename "$1").tmp" "$1.tmp"
+}
+stage_campaign() {  # the fixture's scenario as a one-scenario campaign, run directory $dir/R
+  printf 'name: c\nscenarios: [%s]\nstages: [lut, orbit, noise, gfr]\noverrides:\n  lut: {resolution_deg: 30}\n  gfr: {max_degree: 8, arc_length_s: 1800, filter_order: 10, iterations: 2}\n' "$fix/S.yaml" > "$dir/J.yaml"
+  mkdir -p "$dir/R/S"
+}
+# stage_fails STAGE RANKS OUTPUT PATTERN: `graceloop run --stages STAGE` on RANKS ranks must end
+# every rank within 30 s with exit code 1 and PATTERN in its output, without a crash or an
+# MPI_Abort, and leave no OUTPUT, temporary file or lock.
+stage_fails() {
+  local stage=$1 ranks=$2 out=$3 pattern=$4 rc t0=$SECONDS
+  local run=("$exe" run "$dir/J.yaml" -o "$dir/R" --stages "$stage")
+  [ "$ranks" -gt 1 ] && run=("${mpirun[@]}" "${run[@]}")
+  timeout -k 5 30 "${run[@]}" > "$dir/log" 2>&1; rc=$?
+  cat "$dir/log"
+  [ $rc -eq 1 ] && ok "$stage on $ranks rank(s): exit code 1 after $((SECONDS - t0)) s" \
+    || bad "$stage on $ranks rank(s): exit code $rc, expected 1 (124: a hang, killed after 30 s; 139: a crash)"
+  grep -Eq -- "$pattern" "$dir/log" && ok "the message matches '$pattern'" || bad "no message matching '$pattern'"
+  grep -Eq "Segmentation|aborting all|MPI_ABORT" "$dir/log" && bad "a crash or an MPI_Abort" || ok "no crash, no MPI_Abort"
+  [ ! -e "$out" ] || bad "$out written"
+  no_tmp "$dir/R"
+  [ ! -e "$dir/R/S/.lock" ] && ok "no lock left" || bad "lock left: $dir/R/S/.lock"
+}
+disk_full() { echo "$(basename "$1").tmp.*the disk is full"; }
+
+case_disk_full_stage_noise() {
+  stage_campaign && cp "$fix/orbit.h5" "$dir/R/S/"
+  full_after_check "$dir/R/S/noise.h5"
+  stage_fails noise 1 "$dir/R/S/noise.h5" "$(disk_full noise.h5)"
+}
+case_disk_full_stage_noise_2ranks() {
+  stage_campaign && cp "$fix/orbit.h5" "$dir/R/S/"
+  full_after_check "$dir/R/S/noise.h5"
+  stage_fails noise 2 "$dir/R/S/noise.h5" "$(disk_full noise.h5)"
+}
+case_disk_full_stage_orbit() {
+  stage_campaign
+  full_after_check "$dir/R/S/orbit.h5"
+  stage_fails orbit 1 "$dir/R/S/orbit.h5" "$(disk_full orbit.h5)"
+}
+case_disk_full_stage_gfr_2ranks() {
+  stage_campaign && cp "$fix/orbit.h5" "$fix/noise.h5" "$dir/R/S/"
+  full_after_check "$dir/R/S/gfr.h5"
+  stage_fails gfr 2 "$dir/R/S/gfr.h5" "$(disk_full gfr.h5)"
+}
+case_disk_full_stage_lut() {
+  # The table's name holds its identity: a first run elsewhere says it.
+  stage_campaign
+  "$exe" run "$dir/J.yaml" -o "$dir/R0" --stages lut > "$dir/first.log" 2>&1 || { cat "$dir/first.log"; bad "lut stage"; return; }
+  local table; table=$(cd "$dir/R0/S" && ls lut/*.h5)
+  full_after_check "$dir/R/S/$table"
+  stage_fails lut 1 "$dir/R/S/$table" "$(disk_full "$table")"
+}
+case_read_only_stage_noise_2ranks() {
+  stage_campaign && cp "$fix/orbit.h5" "$dir/R/S/"
+  small_disk 64k ro
+  ln -s "$dir/disk/noise.h5.tmp" "$dir/R/S/noise.h5.tmp"
+  stage_fails noise 2 "$dir/R/S/noise.h5" "noise.h5.tmp.*is not writable \(Read-only file system\)"
 }
 
 case_disk_full_orbit() {
