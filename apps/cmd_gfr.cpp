@@ -151,7 +151,7 @@ campaign::StageOutcome gfr_stage(const campaign::StageContext& c) {
     spdlog::warn("gfr {}: noise-free recovery (the campaign has no noise stage)", c.scenario.name);
   const GfrJob job = gfr_job(gfr_section(c),
                              app::input_identity(with_noise ? std::vector<fs::path>{orbit, noise} : std::vector<fs::path>{orbit}));
-  if (io::is_complete_output(out, sha256_hex(job.resolved))) return {out, true};
+  if (io::is_complete_output(out, sha256_hex(job.resolved), c.comm)) return {out, true};
   std::string problem = run_gfr(job, orbit, with_noise ? noise : fs::path(), out, c.comm);
   if (!problem.empty()) throw Error("gfr " + c.scenario.name + ": " + problem);
   return {out, false};
@@ -236,7 +236,7 @@ std::string recovery_to_file(const config::Node& settings, const std::filesystem
                              const parallel::Comm& world) {
   GfrJob job;
   parallel::collective(world, [&] { job = gfr_job(settings, input_identity({orbit, noise})); });
-  if (io::is_complete_output(output, sha256_hex(job.resolved))) return "";
+  if (io::is_complete_output(output, sha256_hex(job.resolved), world)) return "";
   return run_gfr(job, orbit, noise, output, world);
 }
 

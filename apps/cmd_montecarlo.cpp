@@ -64,6 +64,7 @@ struct ModelStatistics {
 /// Adds one recovery file to the statistics.
 void add_recovery(ModelStatistics& st, const fs::path& file) {
   io::Reader r(file.string());
+  r.require_complete();
   namespace G = layout::gfr;
   auto values = [&r](const layout::Dataset& d) { return r.read(layout::path(d)).values; };
   auto integers = [&r](const layout::Dataset& d) { return r.read_int(layout::path(d)); };

@@ -185,7 +185,7 @@ campaign::StageOutcome noise_stage(const campaign::StageContext& c) {
   const std::filesystem::path out = c.directory / layout::run::noise.path, orbit = c.directory / layout::run::orbit.path;
   const bool with_orbit = std::filesystem::exists(orbit);
   const NoiseJob job = noise_job(noise_section(c, orbit), with_orbit ? app::input_identity({orbit}) : "");
-  if (io::is_complete_output(out, sha256_hex(job.resolved))) return {out, true};
+  if (io::is_complete_output(out, sha256_hex(job.resolved), c.comm)) return {out, true};
   std::filesystem::create_directories(c.directory);
   write_noise(job, out, c.comm);
   return {out, false};
@@ -239,7 +239,7 @@ namespace graceloop::app {
 bool noise_to_file(const config::Node& settings, const std::filesystem::path& output, const parallel::Comm& world) {
   sensors::NoiseJob job;
   parallel::collective(world, [&] { job = sensors::noise_job(settings, ""); });
-  if (io::is_complete_output(output, sha256_hex(job.resolved))) return true;
+  if (io::is_complete_output(output, sha256_hex(job.resolved), world)) return true;
   sensors::write_noise(job, output, world);
   return false;
 }

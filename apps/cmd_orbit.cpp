@@ -55,7 +55,15 @@ config::Node with_stage_luts(const campaign::StageContext& c) {
     const auto t = std::find_if(stated.begin(), stated.end(), [&](const campaign::LutTable& entry) {
       return entry.satellite == sat && entry.shape_file == shape_file;
     });
-    if (t == stated.end() || !io::is_complete_output(t->table, t->identity)) continue;
+    if (t == stated.end()) continue;
+    // A stated table is the lut stage's finished output: one changed since (or replaced,
+    // removed) is refused, not silently replaced by a start-up table.
+    if (!io::is_complete_output(t->table, t->identity)) {
+      io::Reader(t->table).require_complete();  // names a missing, unfinished or changed table
+      throw InputError({t->table.string()}, "the lut stage's table of satellite " + sat + " (stated in " +
+                                                campaign::lut_statement_path(c.directory).string() +
+                                                ") has another identity or layout version; run the lut stage again");
+    }
     YAML::Node s = doc["satellites"][sat];
     s.remove("shape");
     s.remove("lut_resolution_deg");

@@ -44,3 +44,102 @@ def run_path(key, run_dir, scenario=None):
     if (r["scope"] == "scenario") != (scenario is not None):
         raise ValueError(f"run directory {key}: {r['path']} " + ("needs a scenario" if scenario is None else "is not a scenario's"))
     return os.path.join(run_dir, scenario, r["path"]) if scenario is not None else os.path.join(run_dir, r["path"])
+
+
+# ---------------------------------------------------------------- content checksum
+
+CONTENT_ATTRIBUTE = LAYOUT["content_attribute"]
+_CONTENT_HEADER = b"graceloop content sha256 v1\n"
+_UNHASHED_ROOT_ATTRIBUTES = ("complete", CONTENT_ATTRIBUTE)
+_ROWS_PER_READ = 1 << 21  # values per read of a large dataset
+
+
+def _extent(space):
+    """'null', 'scalar' or the dimensions joined by 'x' (as lib/io/content.cpp writes them)."""
+    import h5py
+    kind = space.get_simple_extent_type()
+    if kind == h5py.h5s.NULL:
+        return "null"
+    if kind == h5py.h5s.SCALAR:
+        return "scalar"
+    return "x".join(str(d) for d in space.shape)
+
+
+def _kind(dtype):
+    """The type word of the checksum: f<size>, i<size>, u<size>, s (any string) or raw<size>."""
+    import h5py
+    if h5py.check_string_dtype(dtype) is not None or dtype.kind in "SUO":
+        return "s"
+    if dtype.kind in "fiu":
+        return f"{dtype.kind}{dtype.itemsize}"
+    return f"raw{dtype.itemsize}"
+
+
+def _value_bytes(kind, values):
+    """The canonical bytes of an array of values: floats as little-endian binary64, integers as
+    little-endian 64-bit, strings as LENGTH:BYTES each (up to a first NUL), other types raw."""
+    import numpy as np
+    a = np.asarray(values)
+    if kind.startswith("f"):
+        return np.ascontiguousarray(a, dtype="<f8").tobytes()
+    if kind.startswith("i"):
+        return np.ascontiguousarray(a, dtype="<i8").tobytes()
+    if kind.startswith("u"):
+        return np.ascontiguousarray(a, dtype="<u8").tobytes()
+    if kind == "s":
+        out = []
+        for x in a.reshape(-1):
+            b = x if isinstance(x, bytes) else str(x).encode()
+            b = b.split(b"\0", 1)[0]
+            out.append(str(len(b)).encode() + b":" + b)
+        return b"".join(out)
+    return np.ascontiguousarray(a).tobytes()
+
+
+def content_sha256(f):
+    """The content checksum of an open h5py.File, as graceloop records it in the root attribute
+    CONTENT_ATTRIBUTE (lib/io/content.hpp): SHA-256 over every group, dataset (path, type,
+    shape, values) and attribute (name, type, shape, value) in byte order of their paths and
+    names; the root attributes `complete` and CONTENT_ATTRIBUTE themselves are left out."""
+    import hashlib
+    import h5py
+    h = hashlib.sha256(_CONTENT_HEADER)
+    paths = ["/"]
+    f.visit(lambda name: paths.append("/" + name))
+    for p in sorted(set(paths), key=lambda s: s.encode()):
+        obj = f[p]
+        if isinstance(obj, h5py.Dataset):
+            kind, extent = _kind(obj.dtype), _extent(obj.id.get_space())
+            h.update(b"dataset " + p.encode() + b"\n" + f"{kind} {extent}\n".encode())
+            if extent == "scalar":
+                h.update(_value_bytes(kind, obj[()]))
+            elif extent != "null":
+                row = obj.size // obj.shape[0] if obj.shape[0] else 1
+                step = max(1, _ROWS_PER_READ // max(1, row))
+                for i in range(0, obj.shape[0], step):
+                    h.update(_value_bytes(kind, obj[i:i + step]))
+        else:
+            h.update(b"group " + p.encode() + b"\n")
+        for name in sorted(obj.attrs.keys(), key=lambda s: s.encode()):
+            if p == "/" and name in _UNHASHED_ROOT_ATTRIBUTES:
+                continue
+            aid = obj.attrs.get_id(name)
+            kind, extent = _kind(aid.dtype), _extent(aid.get_space())
+            h.update(b"attribute " + name.encode() + b"\n" + f"{kind} {extent}\n".encode())
+            if extent != "null":
+                h.update(_value_bytes(kind, obj.attrs[name]))
+    return h.hexdigest()
+
+
+def content_problem(f):
+    """None when the file's recorded checksum matches its content; otherwise what is wrong. A
+    file without CONTENT_ATTRIBUTE (written before graceloop recorded one) gives 'no checksum'."""
+    recorded = f.attrs.get(CONTENT_ATTRIBUTE)
+    if recorded is None:
+        return "no checksum"
+    recorded = recorded.decode() if isinstance(recorded, bytes) else str(recorded)
+    actual = content_sha256(f)
+    if actual != recorded:
+        return (f"content checksum does not match: the file was changed after it was written "
+                f"(recorded {recorded[:12]}..., content {actual[:12]}...)")
+    return None

@@ -369,6 +369,11 @@ def load_scenario(run_dir, name):
             with h5py.File(path, "r") as f:
                 if text(f.attrs.get("complete", "yes")) != "yes":
                     raise ValueError("not marked complete")
+                # A file changed after it was written is not drawn; one without a checksum
+                # (an older graceloop's, a tools/slim-gfr copy) is read as it is.
+                content = layout.content_problem(f)
+                if content not in (None, "no checksum"):
+                    raise ValueError(content)
                 sc["provenance"][stage] = provenance(f)
             sc["data"][stage] = LOADERS[stage](path)
         except (OSError, KeyError, ValueError, IndexError) as e:  # a partial or foreign file: skip it

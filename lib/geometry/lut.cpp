@@ -201,6 +201,7 @@ ForceTable ForceTable::load(const std::filesystem::path& path) {
   if (!r.has_attribute(L::format.object, L::format.name) || r.attribute(L::format.object, L::format.name) != kFormat)
     throw InputError({path.string()}, std::string("not a graceloop force lookup table (root attribute format != '") +
                                           kFormat + "')");
+  r.require_complete();
   ForceTable t;
   t.options_.resolution_deg = r.attribute_number(L::resolution_deg.object, L::resolution_deg.name);
   t.options_.sample_spacing_m = r.attribute_number(L::sample_spacing_m.object, L::sample_spacing_m.name);

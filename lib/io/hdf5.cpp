@@ -14,6 +14,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "io/content.hpp"
 #include "io/layout.hpp"
 
 namespace graceloop::io {
@@ -340,7 +341,6 @@ void Writer::write_slab(const std::string& name, const std::vector<hsize_t>& off
 
 void Writer::commit() {
   GRACELOOP_REQUIRE(!committed_, "the file " + path_.string() + " was already committed");
-  attribute("/", "complete", "yes");
   // The blocks reserved, then flushed: a full disk fails the reservation, not the flush or
   // the close (which would leave the file open inside HDF5).
   step([&] {
@@ -349,9 +349,20 @@ void Writer::commit() {
   step([&] { checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush", tmp_); });
   step([&] { checked_status(H5Fclose(file_.release()), "H5Fclose", tmp_); });
   step([&] {
-    if (writes_whole()) std::filesystem::rename(tmp_, path_);
+    if (writes_whole()) seal();
   });
   committed_ = true;
+}
+
+void Writer::seal() {
+  // Serially, with everything every rank wrote in it; an error leaves file_ open for discard().
+  file_ = Handle(checked(H5Fopen(tmp_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "H5Fopen", tmp_));
+  set_string_attribute(file_.get(), layout::content_attribute, content_sha256(file_.get(), tmp_), tmp_);
+  set_string_attribute(file_.get(), "complete", "yes", tmp_);
+  reserve_blocks(file_.get(), tmp_);
+  checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush", tmp_);
+  checked_status(H5Fclose(file_.release()), "H5Fclose", tmp_);
+  std::filesystem::rename(tmp_, path_);
 }
 
 // ---------------- Reader ----------------
@@ -385,6 +396,16 @@ void Reader::require_complete() const {
   if (c != "yes")
     throw InputError({path_.string(), 0, "complete"}, "root attribute complete = '" + c +
                                                          "': the file is not finished (left by a crash?); run its stage again");
+  const char* key = layout::content_attribute;
+  if (!has_attribute("/", key))
+    throw InputError({path_.string(), 0, key}, std::string("root attribute '") + key +
+                                                   "' missing: written without a content checksum (by a graceloop before "
+                                                   "they were recorded), so its content cannot be verified; run its stage again");
+  const std::string recorded = attribute("/", key), actual = content_sha256(file_.get(), path_);
+  if (recorded != actual)
+    throw InputError({path_.string(), 0, key}, "content checksum does not match: the file was changed after it was written "
+                                               "(recorded " + recorded.substr(0, 12) + "..., content " + actual.substr(0, 12) +
+                                                   "...); run its stage again");
 }
 
 bool Reader::has(const std::string& name) const {
@@ -509,12 +530,19 @@ bool is_complete_output(const std::filesystem::path& path, const std::string& ha
   try {
     Reader r(path);
     // A file of another layout version has other dataset names: written anew, never misread.
-    return r.has_attribute("/", "complete") && r.attribute("/", "complete") == "yes" &&
-           r.attribute("/", "config_sha256") == hash && r.has_attribute("/", layout::version_attribute) &&
-           r.attribute_number("/", layout::version_attribute) == layout::version;
+    if (r.attribute("/", "config_sha256") != hash || !r.has_attribute("/", layout::version_attribute) ||
+        r.attribute_number("/", layout::version_attribute) != layout::version)
+      return false;
+    r.require_complete();  // last: it reads the whole file
+    return true;
   } catch (const std::exception&) {
     return false;
   }
+}
+
+bool is_complete_output(const std::filesystem::path& path, const std::string& hash, const parallel::Comm& comm) {
+  const long complete = comm.rank() == 0 && is_complete_output(path, hash) ? 1 : 0;
+  return comm.sum(complete) > 0;
 }
 
 }  // namespace graceloop::io

@@ -2,6 +2,9 @@
 // provenance (root attributes graceloop_version, git_commit, config_sha256, config,
 // created_utc, stage), and a file is written under "<path>.tmp" and renamed to its final
 // name only by commit(), so that a crash never leaves a half-written file under the real name.
+// commit() records the content checksum (io/content.hpp) and `complete = yes`; a reader of a
+// stage's output checks both (Reader::require_complete), so that a file changed afterwards is
+// refused instead of used.
 //
 // Writer works serially or, given a communicator, as a parallel (MPI-IO) file: then every
 // call is collective; whole datasets are written by rank 0, distributed ones by slabs. In a
@@ -93,7 +96,8 @@ class Writer {
   void write_slab(const std::string& name, const std::vector<hsize_t>& offset, const std::vector<hsize_t>& count,
                   const double* data);
 
-  /// Sets `complete` to yes, closes the file and renames it to its final name (collective).
+  /// Closes the file (collective); then rank 0 reopens it, records its content checksum and
+  /// `complete = yes`, and renames it to its final name.
   void commit();
   const std::filesystem::path& path() const { return path_; }
   const std::filesystem::path& temporary_path() const { return tmp_; }
@@ -108,6 +112,8 @@ class Writer {
   void step(const std::function<void()>& work) const;
   /// Closes the open file without writing to it and removes the temporary file.
   void discard();
+  /// commit()'s serial part (rank 0): the closed file reopened, sealed, closed and renamed.
+  void seal();
   Handle make_dataset(const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                       const std::string& units, const std::string& description);
   void write_whole(const std::string& name, hid_t type, const std::vector<hsize_t>& dims, std::size_t count,
@@ -123,8 +129,10 @@ class Writer {
 class Reader {
  public:
   explicit Reader(std::filesystem::path path);
-  /// InputError unless the file's root attribute `complete` is "yes" (written by commit()):
-  /// an input must be a finished output, not a file left by a crash or copied half-way.
+  /// InputError unless the file's root attribute `complete` is "yes" (written by commit()) and
+  /// its content checksum (layout::content_attribute) equals its content's: an input must be
+  /// a finished output, not a file left by a crash or copied half-way, nor changed afterwards
+  /// (a file without a checksum, written by an older graceloop, is refused too).
   void require_complete() const;
   bool has(const std::string& name) const;
   /// The dataset's values; an InputError naming dataset and index when one is NaN or infinite.
@@ -150,8 +158,12 @@ class Reader {
   Handle file_;
 };
 
-/// True when `path` is a complete graceloop output whose config hash equals `hash`
-/// (used to skip a stage whose output already exists).
+/// True when `path` is a complete graceloop output (Reader::require_complete: its content
+/// unchanged) of the current layout version whose config hash equals `hash` (used to skip a
+/// stage whose output already exists).
 bool is_complete_output(const std::filesystem::path& path, const std::string& hash);
+/// The same, decided by rank 0 of `comm` for every rank (collective), so that all ranks skip
+/// or run a parallel stage together.
+bool is_complete_output(const std::filesystem::path& path, const std::string& hash, const parallel::Comm& comm);
 
 }  // namespace graceloop::io

@@ -121,7 +121,8 @@ const FileKind& kind(std::string_view name) {
 }
 
 std::string json() {
-  std::string out = "{\n  \"layout_version\": " + std::to_string(version) + ",\n  \"kinds\": {";
+  std::string out = "{\n  \"layout_version\": " + std::to_string(version) + ",\n  \"content_attribute\": " +
+                    json_string(content_attribute) + ",\n  \"kinds\": {";
   bool first_kind = true;
   for (const FileKind& k : kinds()) {
     out += std::string(first_kind ? "" : ",") + "\n    " + json_string(k.name) + ": {\n      \"produced_by\": " +
@@ -162,6 +163,7 @@ std::string markdown(const std::string& kind) {
       out += "| `" + std::string(d->path) + "` | " + cell(d->units) + " | " + cell(d->shape) + " | " + cell(d->description) + " |\n";
     out += "\n| attribute | on | units | description |\n|---|---|---|---|\n";
     out += std::string("| `") + version_attribute + "` | `/` | 1 | layout version (integer, " + std::to_string(version) + ") |\n";
+    out += std::string("| `") + content_attribute + "` | `/` |  | SHA-256 of the file's content (every dataset and attribute but this one and `complete`; io/content.hpp) |\n";
     for (const Attribute* a : k.attributes)
       out += "| `" + std::string(a->name) + "` | `" + a->object + "` | " + cell(a->units) + " | " + cell(a->description) + " |\n";
   }

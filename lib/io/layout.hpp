@@ -3,7 +3,8 @@
 // description; and the names of a campaign's run directory (layout::run). Writers and readers name a dataset by its constant here (layout::orbit::t_tt_s),
 // so that a rename breaks the build of each of them; `graceloop layout` prints the
 // declarations (docs/layout.md and tools/layout.json, which the Python tools read, are
-// generated from it). Every file carries the root attribute `layout_version` (io::Writer).
+// generated from it). Every file carries the root attributes `layout_version` and
+// `content_sha256` (io::Writer).
 //
 // A path with `{sat}` repeats per satellite (A, B): layout::at(entry, "A") gives the path.
 #pragma once
@@ -21,6 +22,11 @@ namespace graceloop::layout {
 ///    datasets carry their units in their names (projected_area_m2, shape/mass_kg, ...).
 inline constexpr int version = 2;
 inline constexpr const char* version_attribute = "layout_version";
+/// The root attribute with the content checksum of a finished file (io/content.hpp): written
+/// by io::Writer::commit(), verified by every reader of a stage's output (io::Reader::
+/// require_complete) and by the skip test (io::is_complete_output). A file without it (written
+/// before graceloop recorded one) is never a complete output; the report still reads it.
+inline constexpr const char* content_attribute = "content_sha256";
 
 /// A dataset: `key` names it for the Python tools (tools/layout.json), `width` is the number
 /// of columns of a per-epoch series (1: a 1-D series; the orbit's row columns use it).
@@ -63,7 +69,7 @@ const std::vector<FileKind>& kinds();
 /// The kind called `name`; PreconditionError when there is none.
 const FileKind& kind(std::string_view name);
 
-/// The declarations as JSON: {"layout_version": N, "kinds": {NAME: {"datasets": {KEY:
+/// The declarations as JSON: {"layout_version": N, "content_attribute": NAME, "kinds": {NAME: {"datasets": {KEY:
 /// {path, units, shape, description, width}}, "attributes": {KEY: {object, name, units,
 /// description}}}}, "run_directory": {KEY: {scope, path, produced_by, description}}} (the
 /// format tools/layout.json has).

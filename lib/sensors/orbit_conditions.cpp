@@ -39,6 +39,7 @@ double mean_of(const io::Reader& r, const std::string& name) {
 OrbitConditions read_orbit_file(const std::filesystem::path& file, const std::string& satellite,
                                 double c_d_fallback) {
   const io::Reader r(file);
+  r.require_complete();
   namespace L = layout::orbit;
   OrbitConditions o;
   o.area_m2 = mean_of(r, layout::at(L::cross_section_area_m2, satellite));

@@ -18,6 +18,16 @@ TEST(Hash, Sha256OfKnownStrings) {
   EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 }
 
+// Guards the piecewise hash (content checksums of files, io/content.hpp): the same digest as
+// the whole bytes at once, however they are split.
+TEST(Hash, Sha256PiecewiseEqualsWhole) {
+  Sha256 h;
+  h.update("a");
+  h.update("");
+  h.update("bc");
+  EXPECT_EQ(h.hex(), sha256_hex("abc"));
+}
+
 // Guards the documented resolution order (core/datadir.hpp): --data-dir, GRACELOOP_DATA, the
 // config's data_dir, then ../shared/data beside the source tree (the source tree as CMake
 // passes it to this test, not the library's own copy of it), each naming where it came from.

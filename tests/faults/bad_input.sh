@@ -230,12 +230,12 @@ gfr_refused() { local p=$1; shift; expect "$p" "$dir/g.h5" -- "$exe" gfr "$(gfr_
 case_gfr_orbit_not_complete() { local o; o=$(copy orbit.h5); $py "$h5edit" attr "$o" / complete no; gfr_refused "orbit.h5.*complete.*not finished" --orbit "$o"; }
 case_gfr_orbit_without_complete() { local o; o=$(copy orbit.h5); $py "$h5edit" delattr "$o" / complete; gfr_refused "orbit.h5.*'complete' missing" --orbit "$o"; }
 case_gfr_noise_not_complete() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / complete no; gfr_refused "noise.h5.*not finished" --orbit "$fix/orbit.h5" --noise "$n"; }
-case_gfr_noise_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /lri/range_acceleration_m_s2 100; gfr_refused "noise.h5.*range_acceleration_m_s2.*non-finite.*index 100" --orbit "$fix/orbit.h5" --noise "$n"; }
-case_gfr_noise_accelerometer_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /satellites/B/accelerometer/a_srf_m_s2 31; gfr_refused "a_srf_m_s2.*non-finite.*row 10, column 1" --orbit "$fix/orbit.h5" --noise "$n"; }
-case_gfr_orbit_nan_position() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /satellites/B/r_gcrf_m 0; gfr_refused "orbit.h5.*r_gcrf_m.*non-finite.*row 0" --orbit "$o"; }
-case_gfr_orbit_nan_time() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /time/t_tt_s 5; gfr_refused "orbit.h5.*t_tt_s.*non-finite.*index 5" --orbit "$o"; }
-case_gfr_noise_other_orbit() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / orbit_config_sha256 0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef; gfr_refused "noise.h5.*another orbit" --orbit "$fix/orbit.h5" --noise "$n"; }
-case_gfr_noise_other_epoch() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / orbit_epoch_utc 2008-03-01T00:00:00.000000; gfr_refused "noise.h5.*2008-03-01.*starts" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_noise_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /lri/range_acceleration_m_s2 100; $py "$h5edit" reseal "$n"; gfr_refused "noise.h5.*range_acceleration_m_s2.*non-finite.*index 100" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_noise_accelerometer_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /satellites/B/accelerometer/a_srf_m_s2 31; $py "$h5edit" reseal "$n"; gfr_refused "a_srf_m_s2.*non-finite.*row 10, column 1" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_orbit_nan_position() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /satellites/B/r_gcrf_m 0; $py "$h5edit" reseal "$o"; gfr_refused "orbit.h5.*r_gcrf_m.*non-finite.*row 0" --orbit "$o"; }
+case_gfr_orbit_nan_time() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /time/t_tt_s 5; $py "$h5edit" reseal "$o"; gfr_refused "orbit.h5.*t_tt_s.*non-finite.*index 5" --orbit "$o"; }
+case_gfr_noise_other_orbit() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / orbit_config_sha256 0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef; $py "$h5edit" reseal "$n"; gfr_refused "noise.h5.*another orbit" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_gfr_noise_other_epoch() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / orbit_epoch_utc 2008-03-01T00:00:00.000000; $py "$h5edit" reseal "$n"; gfr_refused "noise.h5.*2008-03-01.*starts" --orbit "$fix/orbit.h5" --noise "$n"; }
 case_gfr_orbit_missing() { gfr_refused "none.h5.*not found" --orbit "$dir/none.h5"; }
 case_gfr_orbit_not_hdf5() { echo "not hdf5" > "$dir/o.h5"; gfr_refused "o.h5.*not a readable HDF5" --orbit "$dir/o.h5"; }
 gfr_settings_sed() { local g; g=$(gfr_settings) && sed -i "$1" "$g" && echo "$g"; }
@@ -248,16 +248,97 @@ case_gfr_reference_is_directory() {
 }
 
 # ---------------------------------------------------------------- spectrum and report (finding 6)
-case_spectrum_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /lri/range_acceleration_m_s2 7; expect "noise.h5.*non-finite.*index 7" "$dir/a.h5" -- "$exe" spectrum "$n:/lri/range_acceleration_m_s2" -o "$dir/a.h5"; }
+case_spectrum_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /lri/range_acceleration_m_s2 7; $py "$h5edit" reseal "$n"; expect "noise.h5.*non-finite.*index 7" "$dir/a.h5" -- "$exe" spectrum "$n:/lri/range_acceleration_m_s2" -o "$dir/a.h5"; }
 case_spectrum_not_complete() { local n; n=$(copy noise.h5); $py "$h5edit" attr "$n" / complete no; expect "noise.h5.*not finished" "$dir/a.h5" -- "$exe" spectrum "$n:/lri/range_acceleration_m_s2" -o "$dir/a.h5"; }
 case_spectrum_no_dataset() { expect "noise.h5.*no dataset /nothing" "$dir/a.h5" -- "$exe" spectrum "$fix/noise.h5:/nothing" -o "$dir/a.h5"; }
 case_spectrum_not_hdf5() { echo x > "$dir/x.h5"; expect "x.h5.*not a readable HDF5" "$dir/a.h5" -- "$exe" spectrum "$dir/x.h5:/a" -o "$dir/a.h5"; }
 report_run() { cp -r "$fix/run" "$dir/run"; }
 # The report is still written (it names the problem), but the exit code is 1.
-case_report_gfr_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/gfr.h5" /degree_rms/geoid_height_m 3; expect "gfr.h5.*geoid_height_m.*non-finite.*index 3" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_report_gfr_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/gfr.h5" /degree_rms/geoid_height_m 3; $py "$h5edit" reseal "$dir/run/standard/gfr.h5"; expect "gfr.h5.*geoid_height_m.*non-finite.*index 3" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
 case_report_gfr_truncated() { report_run; head -c 2000 "$fix/gfr.h5" > "$dir/run/standard/gfr.h5"; expect "standard/gfr.h5" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
-case_report_orbit_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/orbit.h5" /satellites/A/r_gcrf_m 4; expect "orbit.h5.*r_gcrf_m.*non-finite" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_report_orbit_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/orbit.h5" /satellites/A/r_gcrf_m 4; $py "$h5edit" reseal "$dir/run/standard/orbit.h5"; expect "orbit.h5.*r_gcrf_m.*non-finite" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
 case_report_run_missing() { expect "does not exist|not found" - -- "$exe" report "$dir/none" -o "$dir/rep"; }
+
+# ---------------------------------------------------------------- content checksums (issue 22)
+# A complete stage file whose content changed after it was written (one finite value, a NaN,
+# an attribute; not resealed) is refused by the stage that reads it, naming the file; the
+# cases above that test the checks behind the checksum reseal their edit (h5edit.py reseal).
+changed() { echo "$1.*content checksum does not match: the file was changed after it was written"; }
+case_checksum_orbit_changed() { local o; o=$(copy orbit.h5); $py "$h5edit" scale "$o" /satellites/A/r_itrf_m 7 1.0000001; gfr_refused "$(changed orbit.h5)" --orbit "$o"; }
+case_checksum_orbit_nan() { local o; o=$(copy orbit.h5); $py "$h5edit" nan "$o" /satellites/B/q_srf_gcrf 10; gfr_refused "$(changed orbit.h5)" --orbit "$o"; }
+case_checksum_orbit_attribute() { local o; o=$(copy orbit.h5); $py "$h5edit" attr "$o" /time epoch_utc 2008-01-08T00:00:01.000000; gfr_refused "$(changed orbit.h5)" --orbit "$o"; }
+case_checksum_orbit_missing() { local o; o=$(copy orbit.h5); $py "$h5edit" delattr "$o" / content_sha256; gfr_refused "orbit.h5.*'content_sha256' missing.*cannot be verified" --orbit "$o"; }
+case_checksum_noise_changed() { local n; n=$(copy noise.h5); $py "$h5edit" scale "$n" /lri/range_acceleration_m_s2 100 1.5; gfr_refused "$(changed noise.h5)" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_checksum_noise_nan() { local n; n=$(copy noise.h5); $py "$h5edit" nan "$n" /satellites/A/accelerometer/a_srf_m_s2 4; gfr_refused "$(changed noise.h5)" --orbit "$fix/orbit.h5" --noise "$n"; }
+case_checksum_noise_orbit_changed() {  # the noise stage reads the orbit's means
+  local o; o=$(copy orbit.h5); $py "$h5edit" scale "$o" /satellites/A/density_kg_m3 3 2.0
+  sed "s#^orbit: .*#orbit: $o#" "$fix/N.yaml" > "$dir/N.yaml"
+  expect "$(changed orbit.h5)" "$dir/n.h5" -- "$exe" noise series "$dir/N.yaml" -o "$dir/n.h5"
+}
+# gfr.h5 is read by the report (the campaign's next stage): still drawn, the file named, exit 1.
+case_checksum_gfr_changed() { report_run; $py "$h5edit" scale "$dir/run/standard/gfr.h5" /solution/C 18 1.001; expect "standard/gfr.h5.*$(changed '')" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+case_checksum_gfr_nan() { report_run; $py "$h5edit" nan "$dir/run/standard/gfr.h5" /sigma0 0; expect "standard/gfr.h5.*$(changed '')" - -- "$exe" report "$dir/run" -o "$dir/rep"; }
+lut_table() {  # a force table of the standard shape on a 30 deg grid: $dir/t.h5
+  "$exe" lut build "$src/configs/shapes/standard.yaml" -o "$dir/t.h5" --resolution-deg 30 > "$dir/lut.log" 2>&1 || { cat "$dir/lut.log"; return 1; }
+}
+with_table() { scenario "s#shape: .*#lut: $dir/t.h5#" '/lut_resolution_deg/d'; }
+case_checksum_lut_changed() { lut_table || return 1; $py "$h5edit" scale "$dir/t.h5" /drag/force_coefficient_m2 5 1.01; expect "$(changed t.h5)" "$dir/o.h5" -- "$exe" orbit "$(with_table)" -o "$dir/o.h5"; }
+case_checksum_lut_nan() { lut_table || return 1; $py "$h5edit" nan "$dir/t.h5" /projected_area_m2 2; expect "$(changed t.h5)" "$dir/o.h5" -- "$exe" orbit "$(with_table)" -o "$dir/o.h5"; }
+
+# A campaign rerun computes a changed stage file anew instead of skipping it: a second run of
+# the stage skips the unchanged file (the control), the file is edited (h5edit.py EDIT, value
+# at DATASET[INDEX]), and the third run must log "STAGE S: done" and restore the value.
+# rerun_recomputes STAGE FILE DATASET INDEX EDIT...
+rerun_recomputes() {
+  local stage=$1 file=$2 dataset=$3 index=$4; shift 4
+  local run=("$exe" run "$dir/J.yaml" -o "$dir/R" --stages "$stage") before after
+  value() { $py -c 'import h5py, sys; print(repr(float(h5py.File(sys.argv[1], "r")[sys.argv[2]][...].reshape(-1)[int(sys.argv[3])])))' "$file" "$dataset" "$index"; }
+  "${run[@]}" > "$dir/first.log" 2>&1 || { cat "$dir/first.log"; echo "FAIL: the first run failed"; return 1; }
+  "${run[@]}" > "$dir/second.log" 2>&1
+  grep -q "$stage S: complete output exists, skipped" "$dir/second.log" || { cat "$dir/second.log"; echo "FAIL: the unchanged file was not skipped"; return 1; }
+  before=$(value)
+  $py "$h5edit" "$@" || return 1
+  "${run[@]}" > "$dir/log" 2>&1; local rc=$?
+  cat "$dir/log"
+  after=$(value)
+  local fail=0
+  [ $rc -eq 0 ] || { echo "FAIL: exit code $rc, expected 0"; fail=1; }
+  grep -q "$stage S: done" "$dir/log" || { echo "FAIL: the changed file was skipped, not computed anew"; fail=1; }
+  [ "$before" = "$after" ] || { echo "FAIL: $dataset[$index] is $after, was $before"; fail=1; }
+  [ -z "$(find "$dir" -name '*.tmp*')" ] || { echo "FAIL: temporary files left"; fail=1; }
+  [ $fail -eq 0 ] && echo "ok: the changed $(basename "$file") was computed anew ($dataset[$index] $before again)"
+  return $fail
+}
+case_rerun_orbit_changed() {
+  campaign 'span_days: 0.1' > /dev/null
+  rerun_recomputes orbit "$dir/R/S/orbit.h5" /satellites/A/r_itrf_m 7 scale "$dir/R/S/orbit.h5" /satellites/A/r_itrf_m 7 1.0000001
+}
+case_rerun_noise_nan() {
+  campaign 'span_days: 0.5' > /dev/null && mkdir -p "$dir/R/S" && cp "$fix/orbit.h5" "$dir/R/S/"
+  rerun_recomputes noise "$dir/R/S/noise.h5" /lri/range_acceleration_m_s2 100 nan "$dir/R/S/noise.h5" /lri/range_acceleration_m_s2 100
+}
+case_rerun_noise_without_checksum() {  # a file of a graceloop before content checksums: never skipped
+  campaign 'span_days: 0.5' > /dev/null && mkdir -p "$dir/R/S" && cp "$fix/orbit.h5" "$dir/R/S/"
+  rerun_recomputes noise "$dir/R/S/noise.h5" /lri/range_acceleration_m_s2 0 delattr "$dir/R/S/noise.h5" / content_sha256
+}
+case_rerun_gfr_changed() {
+  campaign 'span_days: 0.5' 'gfr: {max_degree: 8, arc_length_s: 1800, filter_order: 10, iterations: 2}' > /dev/null
+  mkdir -p "$dir/R/S" && cp "$fix/orbit.h5" "$fix/noise.h5" "$dir/R/S/"
+  rerun_recomputes gfr "$dir/R/S/gfr.h5" /solution/C 18 scale "$dir/R/S/gfr.h5" /solution/C 18 1.001
+}
+case_rerun_lut_changed() {
+  campaign 'span_days: 0.5' 'lut: {resolution_deg: 30}' > /dev/null
+  "$exe" run "$dir/J.yaml" -o "$dir/R0" --stages lut > "$dir/name.log" 2>&1 || { cat "$dir/name.log"; return 1; }
+  local table; table=$(cd "$dir/R0/S" && ls lut/*.h5)  # the table's name holds its identity
+  rerun_recomputes lut "$dir/R/S/$table" /drag/force_coefficient_m2 5 scale "$dir/R/S/$table" /drag/force_coefficient_m2 5 1.01
+}
+case_rerun_orbit_refuses_changed_lut() {  # the orbit stage takes the lut stage's stated table: a changed one is refused
+  campaign 'span_days: 0.1' 'lut: {resolution_deg: 30}' > /dev/null
+  "$exe" run "$dir/J.yaml" -o "$dir/R" --stages lut > "$dir/lut.log" 2>&1 || { cat "$dir/lut.log"; return 1; }
+  local table; table=$(ls "$dir"/R/S/lut/*.h5)
+  $py "$h5edit" scale "$table" /srp/force_coefficient_m2 2 1.01
+  expect "$(changed "$(basename "$table")")" "$dir/R/S/orbit.h5" -- "$exe" run "$dir/J.yaml" -o "$dir/R" --stages orbit
+}
 
 # ---------------------------------------------------------------- checkpoints (finding 4)
 stopped_orbit() {  # an orbit stopped at its first checkpoint (1 h): o.h5.ckpt and o.h5.rows

@@ -3,6 +3,7 @@
 
 #include <hdf5.h>
 
+#include <cmath>
 #include <set>
 
 #include "io/hdf5.hpp"
@@ -44,6 +45,48 @@ TEST(Hdf5, RoundTripWithUnitsAndProvenance) {
   EXPECT_FALSE(io::is_complete_output(path, "other-hash"));
   auto slab = r.read_slab("/orbit/A/r_gcrf_m", {1, 1}, {1, 2});
   EXPECT_EQ(slab, (std::vector<double>{5, 6}));
+}
+
+// Guards the content checksum (issue 22): a finished file verifies; the same file with one
+// value changed by 1 ulp, or one attribute changed, is refused by require_complete, naming the
+// file and the mismatch, and is no complete output for the skip test.
+TEST(Hdf5, ChangedContentIsRefused) {
+  const auto dir = test::temp_dir("hdf5_content");
+  const auto prov = io::make_provenance("test", "a: 1\n");
+  const auto write = [&](const std::filesystem::path& path) {
+    io::Writer w(path, prov);
+    w.write("/x", std::vector<double>{1.0, 2.0, 3.0}, "m");
+    w.write_strings("/names", {"C2_0", "S2_1"});
+    w.attribute("/x", "scale", "TT");
+    w.commit();
+  };
+  const auto value = dir / "value.h5", attribute = dir / "attribute.h5";
+  write(value);
+  write(attribute);
+  EXPECT_NO_THROW(io::Reader(value).require_complete());
+  EXPECT_TRUE(io::is_complete_output(value, prov.config_hash));
+  {
+    const hid_t file = H5Fopen(value.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t ds = H5Dopen2(file, "/x", H5P_DEFAULT);
+    const double changed[3] = {1.0, std::nextafter(2.0, 3.0), 3.0};
+    ASSERT_GE(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, changed), 0);
+    H5Dclose(ds), H5Fclose(file);
+  }
+  {
+    const hid_t file = H5Fopen(attribute.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(H5Adelete_by_name(file, "/x", "scale", H5P_DEFAULT), 0);
+    H5Fclose(file);
+  }
+  for (const auto& path : {value, attribute}) {
+    try {
+      io::Reader(path).require_complete();
+      ADD_FAILURE() << path << ": a changed file was accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(path.filename().string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("content checksum does not match"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(io::is_complete_output(path, prov.config_hash)) << path;
+  }
 }
 
 TEST(Hdf5, AbandonedWriterLeavesNothing) {

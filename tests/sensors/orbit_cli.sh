@@ -7,7 +7,9 @@ set -euo pipefail
 exe=$1 py=$2 src=$3 work=$4
 mkdir -p "$work"
 # The orbit file's dataset names come from the declared layout (tools/layout.json), as the
-# orbit stage's writer takes them from io/layout.hpp; the values are chosen here.
+# orbit stage's writer takes them from io/layout.hpp; the values are chosen here. It is
+# sealed as a finished output (complete, content checksum of tools/graceloop_layout.py),
+# which the noise stage verifies: the Python and C++ checksums must agree.
 "$py" - "$work/orbit.h5" "$src/../../tools" <<'PY'
 import sys, h5py, numpy as np
 sys.path.insert(0, sys.argv[2])
@@ -19,6 +21,13 @@ with h5py.File(sys.argv[1], "w") as f:
         f[layout.path("orbit", "height_m", sat)] = np.array([471e3, 469e3])
         f[layout.path("orbit", "mass_kg", sat)] = np.array([616.814])
         f[layout.path("orbit", "c_d", sat)] = np.array([3.0])  # as the orbit stage writes it
+    # What h5py writes beyond graceloop's own types: variable-length strings, integers.
+    f.attrs["scenario"] = "orbit-test"
+    f["/notes"] = np.array([b"fixed", b"length"])
+    f.create_dataset("/words", data=["free", "text"], dtype=h5py.string_dtype())
+    f["/notes"].attrs["count"] = np.int32(2)
+    f.attrs["complete"] = np.bytes_("yes")
+    f.attrs[layout.CONTENT_ATTRIBUTE] = np.bytes_(layout.content_sha256(f))
 PY
 "$exe" noise budget "$src/../../configs/instruments/sgrs.yaml" --orbit "$work/orbit.h5" --satellite A -o "$work/budget.h5"
 "$py" - "$work/budget.h5" <<'PY'
