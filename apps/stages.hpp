@@ -51,7 +51,8 @@ struct PlannedEpochs {
 };
 PlannedEpochs planned_epochs(const campaign::StageContext& context);
 
-/// Runs a serial stage's work on the group's first rank only; the others wait for it.
+/// Runs a serial stage's work on the group's first rank only; the others wait for it (idle),
+/// and an error of the first rank is thrown on every rank (parallel::collective).
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
                                      const std::function<campaign::StageOutcome()>& work);
 

@@ -2,17 +2,27 @@
 // provenance (root attributes graceloop_version, git_commit, config_sha256, config,
 // created_utc, stage), and a file is written under "<path>.tmp" and renamed to its final
 // name only by commit(), so that a crash never leaves a half-written file under the real name.
+// commit() records the content checksum (io/content.hpp) and `complete = yes`; a reader of a
+// stage's output checks both (Reader::require_complete), so that a file changed afterwards is
+// refused instead of used.
 //
 // Writer works serially or, given a communicator, as a parallel (MPI-IO) file: then every
-// call is collective; whole datasets are written by rank 0, distributed ones by slabs.
+// call is collective; whole datasets are written by rank 0, distributed ones by slabs. In a
+// parallel file every call ends with an agreement of all ranks (parallel::collective): an
+// error on one rank (a full disk under rank 0's write, a slab outside its dataset) is thrown
+// on every rank with that rank's message before any rank goes on to the next collective
+// HDF5 call, so that all ranks unwind together and the destructor's collective close runs on
+// all of them. A caller must not abandon a parallel Writer on some ranks only.
 #pragma once
 
 #include <hdf5.h>
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "io/provenance.hpp"
@@ -33,6 +43,8 @@ class Handle {
   ~Handle() { close(); }
   hid_t get() const { return id_; }
   void close();
+  /// The identifier, no longer owned (the caller closes it).
+  hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
 
  private:
   hid_t id_ = H5I_INVALID_HID;
@@ -53,7 +65,8 @@ class Writer {
   Writer(std::filesystem::path path, const Provenance& provenance);
   /// Parallel file over comm (collective).
   Writer(std::filesystem::path path, const Provenance& provenance, const parallel::Comm& comm);
-  /// Without commit(): closes and removes the temporary file.
+  /// Without commit(): closes and removes the temporary file, without writing to it (so also
+  /// on a full disk, where closing it normally would fail and leave it open inside HDF5).
   ~Writer();
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
@@ -84,13 +97,24 @@ class Writer {
   void write_slab(const std::string& name, const std::vector<hsize_t>& offset, const std::vector<hsize_t>& count,
                   const double* data);
 
-  /// Closes the file and renames it to its final name (collective).
+  /// Closes the file (collective); then rank 0 reopens it, records its content checksum and
+  /// `complete = yes`, and renames it to its final name.
   void commit();
   const std::filesystem::path& path() const { return path_; }
   const std::filesystem::path& temporary_path() const { return tmp_; }
 
  private:
+  /// The members only; the public constructors delegate to it, so that the destructor also
+  /// cleans up when open() throws half-way.
+  Writer(std::filesystem::path path, const parallel::Comm* comm);
   void open(const Provenance& provenance);
+  /// Runs `work`; in a parallel file every rank runs it and then all agree on its success
+  /// (parallel::collective: a CollectiveError on every rank when it threw on any).
+  void step(const std::function<void()>& work) const;
+  /// Closes the open file without writing to it and removes the temporary file.
+  void discard();
+  /// commit()'s serial part (rank 0): the closed file reopened, sealed, closed and renamed.
+  void seal();
   Handle make_dataset(const std::string& name, hid_t type, const std::vector<hsize_t>& dims,
                       const std::string& units, const std::string& description);
   void write_whole(const std::string& name, hid_t type, const std::vector<hsize_t>& dims, std::size_t count,
@@ -107,8 +131,10 @@ class Writer {
 class Reader {
  public:
   explicit Reader(std::filesystem::path path);
-  /// InputError unless the file's root attribute `complete` is "yes" (written by commit()):
-  /// an input must be a finished output, not a file left by a crash or copied half-way.
+  /// InputError unless the file's root attribute `complete` is "yes" (written by commit()) and
+  /// its content checksum (layout::content_attribute) equals its content's: an input must be
+  /// a finished output, not a file left by a crash or copied half-way, nor changed afterwards
+  /// (a file without a checksum, written by an older graceloop, is refused too).
   void require_complete() const;
   bool has(const std::string& name) const;
   /// The dataset's values; an InputError naming dataset and index when one is NaN or infinite.
@@ -134,8 +160,12 @@ class Reader {
   Handle file_;
 };
 
-/// True when `path` is a complete graceloop output whose config hash equals `hash`
-/// (used to skip a stage whose output already exists).
+/// True when `path` is a complete graceloop output (Reader::require_complete: its content
+/// unchanged) of the current layout version whose config hash equals `hash` (used to skip a
+/// stage whose output already exists).
 bool is_complete_output(const std::filesystem::path& path, const std::string& hash);
+/// The same, decided by rank 0 of `comm` for every rank (collective), so that all ranks skip
+/// or run a parallel stage together.
+bool is_complete_output(const std::filesystem::path& path, const std::string& hash, const parallel::Comm& comm);
 
 }  // namespace graceloop::io
