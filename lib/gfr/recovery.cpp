@@ -161,7 +161,10 @@ Refined refine(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
     Eigen::VectorXd dx = parallel::solve(factor, parallel::distribute(grid, g, factor.layout().nb)).gather(comm).col(0);
     x += dx;
     norms.push_back(norm(dx));
-    spdlog::info("gfr refinement step {}: |dx| {:.3e} (|dx|/|x| {:.3e})", k + 1, norms.back(), norms.back() / norm(x));
+    const double relative = norms.back() / norm(x);
+    spdlog::info("gfr refinement step {}: |dx| {:.3e} (|dx|/|x| {:.3e})", k + 1, norms.back(), relative);
+    // The same decision on every rank: dx and x are gathered, identical everywhere.
+    if (relative < s.refinement_tolerance) break;
   }
   return {std::move(x), std::move(norms)};
 }
@@ -573,7 +576,10 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   write_stochastic(out, r);
   if (settings.refinement_steps > 0) {
     std::vector<double> dx;
-    for (const auto& it : r.iterations) dx.insert(dx.end(), it.refinement_dx.begin(), it.refinement_dx.end());
+    for (const auto& it : r.iterations) {
+      dx.insert(dx.end(), it.refinement_dx.begin(), it.refinement_dx.end());
+      dx.resize(dx.size() + static_cast<std::size_t>(settings.refinement_steps) - it.refinement_dx.size(), 0.0);
+    }
     put(out, G::refinement_dx, dx, {r.iterations.size(), static_cast<hsize_t>(settings.refinement_steps)});
   }
   put(out, G::t_tt_s, orbit.t_tt_s);

@@ -49,6 +49,11 @@ Settings Settings::read(const config::Node& n) {
       "(corrected semi-normal equations, Bjorck 1996); 0: plain Cholesky solution. At most 10: each step is one or two "
       "passes over all design rows, and each multiplies the error by u kappa(N), so two reach the round-off floor",
       config::int_within(0, max_refinement_steps, "each step is a pass over all design rows"));
+  s.refinement_tolerance = n.get<double>(
+      "refinement_tolerance", s.refinement_tolerance, "1",
+      "refinement stops after the step whose correction |dx|/|x| is below this: the solution was already that "
+      "accurate, and the next step would change it by ~u kappa(N) times less. 0: always refinement_steps steps",
+      config::within(0, 1e-3, "a relative change of the solution"));
   std::string model = n.get<std::string>("functional_model", "with_centrifugal", "",
                                          "with_centrifugal (rigorous) or gradient_only (Leipner et al.'s optimistic variant)",
                                          config::one_of({"with_centrifugal", "gradient_only"}));

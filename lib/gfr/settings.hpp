@@ -27,7 +27,8 @@ struct Settings {
   int filter_order = 100;          ///< order p of the prediction-error filter [1]
   int iterations = 4;              ///< solutions computed: iteration 0 with P = I, then re-weighted [1]
   int model_degree = 40;           ///< highest degree of the solutions before the last (capped at max_degree) [1]
-  int refinement_steps = 2;        ///< iterative refinement steps per solution (0: none) [1]
+  int refinement_steps = 2;        ///< most iterative refinement steps per solution (0: none) [1]
+  double refinement_tolerance = 1e-12;  ///< refinement stops after a step with |dx|/|x| below it [1]
   FunctionalModel model = FunctionalModel::with_centrifugal;
   StochasticModel stochastic = StochasticModel::welch;  ///< where each iteration's filter comes from
   int absorbed_noise_draws = 8;    ///< Monte-Carlo draws of the noise the solution absorbed (welch; 0: none) [1]

@@ -222,7 +222,7 @@ inline constexpr Dataset sigma0{"sigma0", "/sigma0", "m/s^2", "I", "a-posteriori
 inline constexpr Dataset filter_order{"filter_order", "/iterations/filter_order", "1", "I", "order of the decorrelation filter per iteration (0: P = I)"};
 inline constexpr Dataset redundancy{"redundancy", "/iterations/redundancy", "1", "I", "observations minus unknowns minus arc parameters (sigma0's degrees of freedom)"};
 inline constexpr Dataset iteration_max_degree{"iteration_max_degree", "/iterations/max_degree", "1", "I", "highest degree of each iteration's solution (model_degree before the last)"};
-inline constexpr Dataset refinement_dx{"refinement_dx", "/iterations/refinement_dx", "1", "I x refinement_steps", "|dx| of each refinement step [iteration][step] (corrected semi-normal equations); only with refinement_steps > 0"};
+inline constexpr Dataset refinement_dx{"refinement_dx", "/iterations/refinement_dx", "1", "I x refinement_steps", "|dx| of each refinement step [iteration][step] (corrected semi-normal equations); 0 for a step not taken (refinement_tolerance reached); only with refinement_steps > 0"};
 inline constexpr Dataset stochastic_frequency_hz{"stochastic_frequency_hz", "/stochastic/frequency_hz", "Hz", "F", "frequency axis of the stochastic model's spectra"};
 inline constexpr Dataset model_asd{"model_asd", "/stochastic/model_asd", "m/s^2/sqrt(Hz)", "I x F", "noise ASD the weighting of each iteration assumes: sigma0 times the filter's AR model [iteration][f]"};
 inline constexpr Dataset residual_asd{"residual_asd", "/stochastic/residual_asd", "m/s^2/sqrt(Hz)", "I x F", "Welch ASD of each iteration's post-fit residuals, one Hann segment per arc, averaged in log bins [iteration][f]"};

@@ -29,7 +29,8 @@ set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Issue 12's Monte Carlo acceptance: 8 realisations of the quick campaign's standard scenario
-# with the welch, budget and paper models on 2 ranks (~5-8 min on 2 cores; label montecarlo).
+# recovered to d/o 20 with the welch, budget and paper models on 2 ranks (~3-4 min on 2 cores;
+# label montecarlo).
 add_test(NAME gfr.montecarlo_formal_equals_true
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_test.sh $<TARGET_FILE:graceloop> ${PROJECT_SOURCE_DIR} ${graceloop_test_data}
           ${CMAKE_CURRENT_BINARY_DIR}/montecarlo ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)

@@ -13,7 +13,7 @@ def main(path):
         res = {m: {k: f[f"/{m}/{k}"][:] for k in ("degree", "true_geoid_height_m", "formal_geoid_height_m",
                                                    "formal_over_true", "pooled_true_over_formal")} for m in models}
     deg = res[models[0]]["degree"].astype(int)
-    band = (deg >= 2) & (deg <= 30)
+    band = deg >= 2
     for m in models:
         r = res[m]["formal_over_true"][band]
         pooled = float(res[m]["pooled_true_over_formal"][0])

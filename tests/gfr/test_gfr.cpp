@@ -141,6 +141,9 @@ TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_THROW(Settings::read(config::Node::from_string("stochastic_model: koch\n", "s.yaml")), InputError);
   EXPECT_EQ(Settings::read(config::Node::from_string("refinement_steps: 0\n", "s.yaml")).refinement_steps, 0);
   EXPECT_THROW(Settings::read(config::Node::from_string("refinement_steps: -1\n", "s.yaml")), InputError);
+  EXPECT_EQ(s.refinement_tolerance, 1e-12);
+  EXPECT_EQ(Settings::read(config::Node::from_string("refinement_tolerance: 0\n", "s.yaml")).refinement_tolerance, 0.0);
+  EXPECT_THROW(Settings::read(config::Node::from_string("refinement_tolerance: -1e-12\n", "s.yaml")), InputError);
   // the counts of work are bounded (issue 22): 20 iterations, 10 refinement steps, 1000 draws
   EXPECT_EQ(Settings::read(config::Node::from_string("iterations: 20\n", "s.yaml")).iterations, 20);
   EXPECT_THROW(Settings::read(config::Node::from_string("iterations: 21\n", "s.yaml")), InputError);

@@ -254,6 +254,37 @@ TEST(ClosedLoop, NoiseFreeDegree20OneDay) {
                 world.size(), worst, worst0, dx[0], dx[1], diff, diff_qr, qr_error);
 }
 
+// Guards: refinement stops when a step no longer changes the solution (refinement_tolerance,
+// issue 25), and stopping changes nothing that matters. Noise-free d/o 8 over one day is
+// well conditioned (~31 equator crossings, 2L+1 = 17): the first correction is ~1e-15 of x
+// (measured 8e-16 on 2 ranks), below the default tolerance 1e-12, so one step is taken, not
+// two; with the tolerance 0 both run, and the two solutions agree to 1e-13 relative in the
+// worst coefficient (measured: identical). The ill-conditioned d/o 20 case above (first
+// correction ~1e-9 of x) still takes both steps, which NoiseFreeDegree20OneDay asserts.
+TEST(ClosedLoop, RefinementStopsWhenAStepChangesNothing) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(8, 1.0);
+  ASSERT_EQ(lp.settings.refinement_tolerance, 1e-12);  // the default
+  Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, {}, lp.settings.model, world);
+  Recovery early = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
+  ASSERT_TRUE(early.ok()) << early.problem;
+  Settings every = lp.settings;
+  every.refinement_tolerance = 0;
+  Recovery full = recover(world, grid, every, lp.basis, lp.params, lp.orbit, obs);
+  ASSERT_TRUE(full.ok()) << full.problem;
+  const auto& dx = early.iterations[0].refinement_dx;
+  Eigen::Map<const Eigen::VectorXd> x_full(full.x.data(), static_cast<Eigen::Index>(full.x.size()));
+  ASSERT_EQ(dx.size(), 1u) << "the second step should have been skipped";
+  EXPECT_EQ(full.iterations[0].refinement_dx.size(), 2u);
+  EXPECT_LT(dx[0] / x_full.norm(), 1e-12);
+  const double change = worst_relative(early.x, x_full);
+  EXPECT_LT(change, 1e-13) << "stopping early changed the solution by " << change;
+  if (world.rank() == 0)
+    std::printf("refinement stop, d/o 8 noise-free, %d ranks: |dx|/|x| %.2e after step 1; one step vs two: %.2e\n",
+                world.size(), dx[0] / x_full.norm(), change);
+}
+
 // Guards: the formal errors are right in scale. White noise of known sigma on the
 // observations, P = I in iteration 0 and the re-weighted iteration 1 (filter order 20):
 // sigma0 within 2% of sigma in both (expected scatter 0.5%), and the empirical coefficient
@@ -562,8 +593,10 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   EXPECT_EQ(read(G::formal_geoid_height_m).units, "m");
   EXPECT_EQ(read(G::sigma0).values.size(), 1u);
   auto dx = read(G::refinement_dx);
-  ASSERT_EQ(dx.dims, (std::vector<hsize_t>{1, 2}));  // one iteration, two refinement steps (default)
-  EXPECT_EQ(dx.values[1], r.iterations[0].refinement_dx[1]);
+  ASSERT_EQ(dx.dims, (std::vector<hsize_t>{1, 2}));  // one iteration, at most two refinement steps (default)
+  const auto& taken = r.iterations[0].refinement_dx;
+  ASSERT_FALSE(taken.empty());
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(dx.values[k], k < taken.size() ? taken[k] : 0.0) << "step " << k;
   EXPECT_EQ(in.read_strings(layout::path(G::parameter_names))[1], "C_2_1");
   EXPECT_EQ(in.attribute(G::functional_model.object, G::functional_model.name), "with_centrifugal");
   // One time axis, one name: the observations' epochs are the orbit's, under the orbit's name.

@@ -4,8 +4,8 @@ add_test(NAME slurm.local_array_dependency_and_srun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm_local.sh ${PROJECT_SOURCE_DIR}/tools/slurm-local $<TARGET_FILE:graceloop>)
 set_tests_properties(slurm.local_array_dependency_and_srun PROPERTIES LABELS "slurm" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
-# The quick campaign (jobs/quick.yaml) through `graceloop slurm` on the local Slurm equals the
-# mpirun run to 1e-10; a failing prepare task cancels its gfr task and the report.
+# The quick campaign (jobs/quick.yaml, one day at d/o 8) through `graceloop slurm` on the local
+# Slurm equals the mpirun run to 1e-10; a failing prepare task cancels its gfr task and the report.
 add_test(NAME slurm.quick_campaign_equals_mpirun
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign_slurm.sh ${PROJECT_SOURCE_DIR}/tools/slurm-local $<TARGET_FILE:graceloop>
           ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/campaign)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # test_campaign_slurm.sh SLURM_LOCAL GRACELOOP MPIEXEC SRCDIR WORKDIR: guards the README's quick
-# campaign (jobs/quick.yaml) on a real single-node Slurm (tools/slurm-local): the scripts of
+# campaign (jobs/quick.yaml, reduced in span and degree) on a real single-node Slurm (tools/slurm-local): the scripts of
 # `graceloop slurm` (prepare array -> gfr array, task by task -> report) complete, and their
 # numbers equal those of `mpirun -np 2 graceloop run` to 1e-10 (tools/compare-runs). Then a
 # campaign whose second scenario fails in its prepare task (an epoch before the EOP data):
@@ -27,10 +27,15 @@ submit() {  # submit SCRIPTS_DIR: runs submit.sh, sets prepare/gfr/report job id
   wait_done "$prepare"; wait_done "$gfr"; wait_done "$report"
 }
 
-# 1. The quick campaign with mpirun, and the same under Slurm.
-"$mpiexec" -n 2 --oversubscribe --allow-run-as-root "$exe" run "$src/jobs/quick.yaml" -o "$work/mpirun" > "$work/mpirun.log" 2>&1 ||
+# 1. The quick campaign with mpirun, and the same under Slurm: jobs/quick.yaml as it is (its
+# three scenarios, stages, gfr_ranks and slurm sections), its overrides reduced to one day,
+# 10 deg force tables and d/o 8 so that the two runs take ~1 min, not ~5 (issue 25).
+sed -e "s#\.\./configs/#$src/configs/#" -e 's/span_days: 4/span_days: 1/' -e 's/resolution_deg: 2.0/resolution_deg: 10.0/' \
+  -e 's/max_degree: 30/max_degree: 8/' "$src/jobs/quick.yaml" > "$work/quick.yaml"
+grep -q "span_days: 1" "$work/quick.yaml" && grep -q "max_degree: 8" "$work/quick.yaml" || bad "jobs/quick.yaml changed: reduce it anew"
+"$mpiexec" -n 2 --oversubscribe --allow-run-as-root "$exe" run "$work/quick.yaml" -o "$work/mpirun" > "$work/mpirun.log" 2>&1 ||
   { tail -30 "$work/mpirun.log"; bad "mpirun campaign failed"; }
-"$exe" slurm "$src/jobs/quick.yaml" -o "$work/scripts" --run-dir "$work/slurm-run" > /dev/null || bad "graceloop slurm failed"
+"$exe" slurm "$work/quick.yaml" -o "$work/scripts" --run-dir "$work/slurm-run" > /dev/null || bad "graceloop slurm failed"
 submit "$work/scripts"
 check "prepare array" "$(state "$prepare")" "COMPLETED"
 check "gfr array" "$(state "$gfr")" "COMPLETED"
