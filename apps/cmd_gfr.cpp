@@ -76,7 +76,7 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
     }
     in.reference = std::move(ref_field.field);
     in.reference_time = ref_field.how;
-    gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path, in.reference.max_degree);
+    gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path);
     gfr::check_memory(settings, in.orbit.size(), world.size(), io::physical_memory_bytes());
     if (!noise.empty()) {
       const gfr::NoiseSeries series = gfr::read_noise(noise);

@@ -5,7 +5,10 @@
 #   lib/NAME; headers are included as "NAME/header.hpp".
 #   A library sees its own headers and, through DEPS, those of the libraries it declares:
 #   its include root build/include/NAME holds one link, NAME -> lib/NAME, so including a
-#   header of an undeclared domain does not compile.
+#   header of a domain that no library of the chain declares does not compile. A domain
+#   reached only through another library's public DEPS would compile, so the test
+#   house.includes_are_declared_dependencies (tests/house) requires every included domain
+#   among the library's own DEPS.
 function(graceloop_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(graceloop_${name} STATIC ${ARG_SOURCES})

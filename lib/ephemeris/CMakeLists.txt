@@ -1,1 +1,1 @@
-graceloop_library(ephemeris SOURCES sun_moon.cpp DEPS graceloop::time Eigen3::Eigen PkgConfig::ERFA)
+graceloop_library(ephemeris SOURCES sun_moon.cpp DEPS graceloop::core graceloop::time Eigen3::Eigen PkgConfig::ERFA)

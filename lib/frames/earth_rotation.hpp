@@ -38,13 +38,9 @@ struct EarthRotation {
   double era_rad = 0;            ///< Earth rotation angle (rad)
   double omega_rad_s = 0;        ///< Earth rotation rate about the CIP (rad/s)
 
-  Eigen::Vector3d to_itrf(const Eigen::Vector3d& r_gcrf) const { return R_itrf_gcrf * r_gcrf; }
   Eigen::Vector3d to_gcrf(const Eigen::Vector3d& r_itrf) const { return R_itrf_gcrf.transpose() * r_itrf; }
   Eigen::Vector3d velocity_to_itrf(const Eigen::Vector3d& r_gcrf, const Eigen::Vector3d& v_gcrf) const {
     return R_itrf_gcrf * v_gcrf + dR_itrf_gcrf * r_gcrf;
-  }
-  Eigen::Vector3d velocity_to_gcrf(const Eigen::Vector3d& r_itrf, const Eigen::Vector3d& v_itrf) const {
-    return R_itrf_gcrf.transpose() * v_itrf + dR_itrf_gcrf.transpose() * r_itrf;
   }
 };
 

@@ -286,14 +286,10 @@ void check_request(const Settings& s, const ObservationPlan& obs, int reference_
                                  highest_supported_degree(obs.epochs, s.min_degree)));
 }
 
-void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degree, const std::string& reference_source,
-                  int basis_degree) {
+void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degree, const std::string& reference_source) {
   const double dt = uniform_sampling_s(orbit.t_tt_s, orbit.source);
   check_request(s, {orbit.size(), dt, "the orbit's sampling in " + orbit.source, orbit.source}, reference_degree,
                 reference_source);
-  if (s.max_degree > basis_degree)
-    throw InputError(s.max_degree_at, "max_degree " + std::to_string(s.max_degree) + " is above the gradient basis degree " +
-                                          std::to_string(basis_degree));
 }
 
 MemoryEstimate estimate_memory(const Settings& s, std::size_t epochs, int ranks) {

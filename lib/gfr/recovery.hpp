@@ -88,10 +88,11 @@ void check_request(const Settings& settings, const ObservationPlan& observations
 int highest_supported_degree(std::size_t epochs, int min_degree);
 
 /// Checks, before any heavy work, that the inputs can give a solution: the orbit's
-/// sampling is even, check_request on its epochs, and the degree within the basis's.
-/// Throws InputError naming the key or file.
+/// sampling is even and check_request on its epochs (which bounds max_degree by the
+/// reference field's degree, the degree of the gradient basis built from it). Throws
+/// InputError naming the key or file.
 void check_inputs(const Settings& settings, const PairOrbit& orbit, int reference_degree,
-                  const std::string& reference_source, int basis_degree);
+                  const std::string& reference_source);
 
 /// The memory one rank needs for a recovery, estimated before it starts [bytes].
 struct MemoryEstimate {

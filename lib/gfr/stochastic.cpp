@@ -161,6 +161,4 @@ const Eigen::MatrixXd& ArcWhitener::next(const Eigen::MatrixXd& raw) {
   return out_;
 }
 
-double whitening_flops(double n_rows, double cols, double p) { return 2.0 * n_rows * cols * p; }
-
 }  // namespace graceloop::gfr

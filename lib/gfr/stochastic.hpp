@@ -77,7 +77,4 @@ class ArcWhitener {
   long seen_ = 0;
 };
 
-/// Cost of whitening n_rows x cols with order p [flops], for the log.
-double whitening_flops(double n_rows, double cols, double p);
-
 }  // namespace graceloop::gfr

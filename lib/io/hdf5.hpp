@@ -101,7 +101,6 @@ class Writer {
   /// `complete = yes`, and renames it to its final name.
   void commit();
   const std::filesystem::path& path() const { return path_; }
-  const std::filesystem::path& temporary_path() const { return tmp_; }
 
  private:
   /// The members only; the public constructors delegate to it, so that the destructor also

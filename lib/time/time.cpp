@@ -102,6 +102,5 @@ TimeUT1 to_ut1(const TimeUTC& t, double ut1_minus_utc_s) {
   return TimeUT1(a, b);
 }
 
-double julian_centuries_tt(const TimeTT& t) { return ((t.jd1() - ERFA_DJ00) + t.jd2()) / ERFA_DJC; }
 
 }  // namespace graceloop::time

@@ -103,7 +103,4 @@ TimeUTC to_utc(const TimeTT& t);
 /// UT1 from UTC and UT1-UTC (seconds, from the EOP).
 TimeUT1 to_ut1(const TimeUTC& t, double ut1_minus_utc_s);
 
-/// Julian centuries of TT since J2000.0 (for models that take T).
-double julian_centuries_tt(const TimeTT& t);
-
 }  // namespace graceloop::time

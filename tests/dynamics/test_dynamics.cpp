@@ -761,9 +761,53 @@ TEST(Environment, EclipseModels) {
   EXPECT_EQ(sunlight_fraction(EclipseModel::conical, behind, sun), 0.0);
   EXPECT_EQ(sunlight_fraction(EclipseModel::cylindrical, side, sun), 1.0);
   EXPECT_EQ(sunlight_fraction(EclipseModel::conical, side, sun), 1.0);
-  double nu = sunlight_fraction(EclipseModel::conical, edge, sun);
-  EXPECT_GT(nu, 0.2);
-  EXPECT_LT(nu, 0.8);
   EXPECT_EQ(sunlight_fraction(EclipseModel::none, behind, sun), 1.0);
+}
+
+// The visible fraction of the solar disc from r, by casting rays: directions on a
+// tangent-plane grid over the Sun's apparent disc (radius asin(R_sun / |s - r|)), each
+// blocked when it meets the Earth's sphere ahead of r. An independent route to what
+// M&G eq. 3.85-3.87 give in closed form from the overlap of two plane discs.
+double ray_cast_sunlight(const Eigen::Vector3d& r, const Eigen::Vector3d& sun, int n) {
+  const double re = constants::earth_equatorial_radius_grs80_m;
+  const Eigen::Vector3d u = (sun - r).normalized();
+  const Eigen::Vector3d e1 = u.unitOrthogonal(), e2 = u.cross(e1);
+  const double t = std::tan(std::asin(constants::sun_radius_m / (sun - r).norm()));
+  long lit = 0, all = 0;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double xi = (2.0 * i + 1) / n - 1, eta = (2.0 * j + 1) / n - 1;
+      if (xi * xi + eta * eta > 1) continue;
+      const Eigen::Vector3d d = (u + t * (xi * e1 + eta * e2)).normalized();
+      const double along = -r.dot(d);  // ray r + s d: closest approach to the centre at s = along
+      const bool blocked = along > 0 && (r + along * d).norm() < re;
+      ++all;
+      if (!blocked) ++lit;
+    }
+  }
+  return static_cast<double>(lit) / static_cast<double>(all);
+}
+
+// Guards the conical model's penumbra against a second implementation: ray casting over the
+// solar disc (ray_cast_sunlight, 1200 x 1200 directions) at points across the penumbra 500 km
+// behind the terminator, from barely shadowed to nearly umbra. Agreement to 2e-3 in the
+// visible fraction (measured: at most 2.0e-4): the grid's resolution (~1e-3 of the disc) and
+// the closed form's plane discs (the Earth's limb, 65 deg across, has a geodesic curvature
+// cot(b) on the sky, not 1/b) both stay below it.
+TEST(Environment, ConicalPenumbraEqualsRayCasting) {
+  const Eigen::Vector3d sun(constants::au_m, 0, 0);
+  const double re = constants::earth_equatorial_radius_grs80_m;
+  double worst = 0;
+  int penumbral = 0;
+  for (double dy = -30e3; dy <= 30e3; dy += 7.5e3) {
+    const Eigen::Vector3d r(-7e6, re + dy, 0);
+    const double closed = sunlight_fraction(EclipseModel::conical, r, sun);
+    const double cast = ray_cast_sunlight(r, sun, 1200);
+    if (closed > 0.01 && closed < 0.99) ++penumbral;
+    worst = std::max(worst, std::abs(closed - cast));
+    EXPECT_NEAR(closed, cast, 2e-3) << "offset " << dy << " m from the shadow cylinder";
+  }
+  EXPECT_GE(penumbral, 4) << "the points should cross the penumbra";
+  std::printf("conical penumbra vs ray casting: worst difference %.2e over %d penumbral points\n", worst, penumbral);
 }
 

@@ -259,9 +259,9 @@ TEST(Inputs, ChecksBeforeHeavyWork) {
   PairOrbit o = fixture::kepler_pair(0.05, 5.0);  // 864 epochs
   auto node = config::Node::from_string("max_degree: 20\n", "gfr.yaml");
   Settings s = Settings::read(node);
-  EXPECT_NO_THROW(check_inputs(s, o, 20, "ref.gfc", 20));
+  EXPECT_NO_THROW(check_inputs(s, o, 20, "ref.gfc"));
   try {
-    check_inputs(s, o, 15, "ref.gfc", 20);
+    check_inputs(s, o, 15, "ref.gfc");
     FAIL();
   } catch (const InputError& e) {
     std::string m = e.what();
@@ -270,11 +270,11 @@ TEST(Inputs, ChecksBeforeHeavyWork) {
   }
   Settings s10 = s;
   s10.sampling_s = 10;
-  EXPECT_THROW(check_inputs(s10, o, 20, "ref.gfc", 20), InputError);
+  EXPECT_THROW(check_inputs(s10, o, 20, "ref.gfc"), InputError);
   Settings s30 = s;
   s30.max_degree = 30;  // 957 unknowns > 864 observations
   try {
-    check_inputs(s30, o, 40, "ref.gfc", 40);
+    check_inputs(s30, o, 40, "ref.gfc");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("more observations than unknowns"), std::string::npos) << e.what();

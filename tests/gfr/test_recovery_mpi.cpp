@@ -215,7 +215,7 @@ TEST(ClosedLoop, NoiseFreeDegree20OneDay) {
   Loop lp = make_loop(20, 1.0);
   ASSERT_EQ(lp.orbit.size(), 17280u);
   ASSERT_EQ(lp.settings.refinement_steps, 2);  // the default
-  check_inputs(lp.settings, lp.orbit, lp.reference.max_degree, "synthetic", lp.basis.max_degree);
+  check_inputs(lp.settings, lp.orbit, lp.reference.max_degree, "synthetic");
   Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, {}, lp.settings.model, world);
   Recovery r = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
   ASSERT_TRUE(r.ok()) << r.problem;
@@ -406,9 +406,11 @@ TEST(ClosedLoop, LowerDegreeModelSolutionsKeepTheFormalErrors) {
 // Guards: the iterative stochastic model does its job on coloured noise. AR(1) noise
 // (phi = 0.95, innovation sigma 1e-10 m/s^2) on d/o 20 over 2 days: P = I's formal errors
 // (white-noise assumption) are 6.7x too optimistic; after one re-weighting (filter order 5)
-// they are within 50% of the true errors (1.33 measured: the post-fit residuals lack the
-// low-frequency noise that the fit absorbed, so the empirical model is somewhat optimistic;
-// docs/gfr.md), and the true errors do not grow.
+// the true errors are 1.30-1.33x the formal ones (measured): the post-fit residuals lack the
+// low-frequency noise that the fit absorbed, so the empirical model is somewhat optimistic
+// (docs/gfr.md), and the true errors do not grow. The ratio of 437 coefficients scatters by
+// ~1/sqrt(2 x 437) = 3.4 %, so [1.2, 1.47] is 1.33 +- 3 sigma: a model that lost its
+// optimism (ratio ~1) or its decorrelation (ratio > 1.5) fails.
 TEST(ClosedLoop, ColouredNoiseIsDecorrelated) {
   auto world = parallel::Comm::world();
   auto grid = parallel::BlacsGrid::squarest(world);
@@ -438,7 +440,8 @@ TEST(ClosedLoop, ColouredNoiseIsDecorrelated) {
     std::printf("AR(1) noise: rms error P=I %.3e (empirical/formal %.2f), re-weighted %.3e (%.2f)\n", rms0, ratio0, rms1,
                 ratio1);
   EXPECT_LE(rms1, rms0);
-  EXPECT_NEAR(ratio1, 1.0, 0.5);
+  EXPECT_GT(ratio1, 1.2);
+  EXPECT_LT(ratio1, 1.47);
   EXPECT_GT(ratio0, 3.0);
 }
 

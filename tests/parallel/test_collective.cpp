@@ -1,6 +1,8 @@
 // Collective error handling and the BLACS grid on 2 real MPI ranks.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "parallel/blacs.hpp"
 #include "parallel/mpi.hpp"
 
@@ -32,10 +34,20 @@ TEST(Collective, LowestFailingRankWins) {
   }
 }
 
-TEST(Collective, NoErrorNoThrow) {
+// Guards: without an error the work runs exactly once on every rank, its effects are kept,
+// and nothing is thrown (a collective that skipped, repeated or lost the work fails here).
+TEST(Collective, NoErrorRunsTheWorkOnceOnEveryRank) {
   auto world = Comm::world();
-  EXPECT_NO_THROW(collective(world, [] {}));
-  EXPECT_DOUBLE_EQ(world.sum(1.0), 2.0);
+  int runs = 0;
+  std::vector<int> result;
+  EXPECT_NO_THROW(collective(world, [&] {
+    ++runs;
+    result.push_back(world.rank());
+  }));
+  EXPECT_EQ(runs, 1);
+  ASSERT_EQ(result.size(), 1u);
+  EXPECT_EQ(result[0], world.rank());
+  EXPECT_DOUBLE_EQ(world.sum(static_cast<double>(runs)), static_cast<double>(world.size()));
 }
 
 TEST(Mpi, ErrorsCarryMpiErrorString) {
