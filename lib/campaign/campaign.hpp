@@ -2,12 +2,13 @@
 // resources (jobs/*.yaml). One schema, checked completely before anything runs.
 //
 //   name: quick
-//   scenarios: [configs/scenarios/standard.yaml, ...]   # paths relative to the campaign file's
-//                                                       # folder, else to the source tree
+//   scenarios: [../configs/scenarios/standard.yaml, ...] # paths absolute or relative to the
+//                                                       # campaign file's folder
 //   stages: [lut, orbit, noise, gfr, report]            # default: all, in this order
 //   overrides: {span_days: 3, gfr: {max_degree: 30}}    # merged into every scenario
 //   gfr_ranks: all                                      # all: each GFR in turn on all ranks; group
-//   slurm: {partition: ..., account: ..., orbit: {time: "02:00:00", mem: 4G}, gfr: {ntasks: 8, ...}}
+//   slurm: {partition: ..., account: ..., prepare: {time: "02:00:00", mem: 4G}, gfr: {ntasks: 8, ...},
+//           report: {...}}                              # prepare: the lut + orbit + noise task
 #pragma once
 
 #include <yaml-cpp/yaml.h>
