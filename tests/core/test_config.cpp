@@ -64,14 +64,15 @@ TEST(Config, BadValueNamesValueAndExpectation) {
 }
 
 // Guards issue 22: `.inf` is a YAML number; a positive (or non-negative) key refuses it at
-// the key instead of passing it on (a controller rate of .inf gave a period of 0 s).
+// the key, naming file and line, instead of passing it on (a controller rate of .inf gave a
+// period of 0 s; .inf as srp.flux_w_m2 ended in an internal precondition).
 TEST(Config, InfinityIsNotPositive) {
   for (const char* value : {".inf", "-.inf", ".nan"}) {
     const std::string e = error_of(std::string("degree: 90\nspan_days: ") + value + "\n");
     EXPECT_NE(e.find("scenario.yaml:2"), std::string::npos) << e;
     EXPECT_NE(e.find("span_days"), std::string::npos) << e;
   }
-  EXPECT_NE(error_of("degree: 90\nspan_days: .inf\n").find("is not finite"), std::string::npos);
+  EXPECT_NE(error_of("degree: 90\nspan_days: .inf\n").find("is not finite: expected a finite number > 0"), std::string::npos);
   EXPECT_EQ(graceloop::config::non_negative(std::numeric_limits<double>::infinity()).value_or(""),
             "is not finite: expected a finite number >= 0");
   EXPECT_FALSE(graceloop::config::non_negative(0.0));
@@ -153,14 +154,4 @@ TEST(Config, RangesNameTheirBounds) {
   EXPECT_TRUE(step(std::nan("")));
   EXPECT_FALSE(graceloop::config::int_within(1, 20, "why")(20));
   EXPECT_EQ(graceloop::config::int_within(1, 20, "why")(1000000).value_or(""), "must be within 1..20 (why)");
-}
-
-// Guards finding 3 of issue 22: an infinity passed config::positive (.inf as srp.flux_w_m2
-// ended in an internal precondition); positive and non_negative now refuse it.
-TEST(Config, InfinityIsNoPositiveNumber) {
-  std::string e = error_of("degree: 90\nspan_days: .inf\n");
-  EXPECT_NE(e.find("scenario.yaml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("is not finite: expected a finite number > 0"), std::string::npos) << e;
-  EXPECT_TRUE(graceloop::config::non_negative(std::numeric_limits<double>::infinity()));
-  EXPECT_FALSE(graceloop::config::non_negative(0.0));
 }
