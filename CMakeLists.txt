@@ -19,9 +19,9 @@ option(GRACELOOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # -Wpsabi: the inline 4-double vector helpers of gravity/solid.hpp pass vectors by value,
-  # whose calling convention differs with and without AVX; they never cross a library
-  # boundary, so the note is moot.
+  # -Wpsabi: the 4-double vector helpers of gravity/kernels.cpp pass vectors by value, whose
+  # calling convention differs with and without AVX; they have internal linkage in each
+  # instruction-set copy and never cross a translation unit, so the note is moot.
   add_compile_options(-Wno-restrict -Wno-psabi)
 endif()
 # The C API of MPI only (OpenMPI would otherwise pull in its removed C++ bindings).

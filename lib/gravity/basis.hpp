@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "gravity/isa.hpp"
 #include "gravity/solid.hpp"
 
 namespace graceloop::gravity {
@@ -35,8 +36,9 @@ constexpr std::size_t tri_index(int n, int m) { return detail::tri(n, m); }
 /// per-thread and allocated on the first call only.
 class BasisGradient {
  public:
-  /// gm_m3_s2: GM [m^3/s^2]; radius_m: reference radius R [m]; nmax: maximum degree (>= 0).
-  BasisGradient(double gm_m3_s2, double radius_m, int nmax);
+  /// gm_m3_s2: GM [m^3/s^2]; radius_m: reference radius R [m]; nmax: maximum degree (>= 0);
+  /// isa: the kernel copy that runs (isa.hpp; the process's choice unless a test compares paths).
+  BasisGradient(double gm_m3_s2, double radius_m, int nmax, Isa isa = active_isa());
   /// r_itrf_m: point [m], Earth-fixed, |r| > 0; e_itrf: direction (any length; the result is
   /// linear in it) [1]; dc, ds: spans of size tri_index(nmax,nmax)+1 [m/s^2].
   void projected(const Eigen::Vector3d& r_itrf_m, const Eigen::Vector3d& e_itrf, std::span<double> dc,
@@ -48,6 +50,7 @@ class BasisGradient {
  private:
   double gm_m3_s2_, radius_m_;
   int nmax_;
+  const detail::Kernels* kernels_;  ///< the instruction set's kernels (static tables)
   detail::Recurrence rec_;
   std::vector<double> ap_, am_, az_;  ///< -alpha_plus/2, alpha_minus/2, -alpha_z per (n,m) times GM/R^2 [m/s^2]
 };

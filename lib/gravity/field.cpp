@@ -2,12 +2,11 @@
 #include "gravity/field.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <complex>
-#include <cstring>
 
 #include "core/error.hpp"
+#include "gravity/kernels.hpp"
 
 namespace graceloop::gravity {
 
@@ -16,8 +15,9 @@ namespace {
 using detail::HarmonicSeries;
 using detail::tri;
 
-constexpr int kLanes = 4;
-std::size_t padded(int count) { return static_cast<std::size_t>((count + kLanes - 1) / kLanes * kLanes); }
+using detail::kLanes;
+using detail::padded;
+using detail::weight_at;
 
 /// An empty table for `outputs` outputs with Ebar up to degree lmax.
 detail::WeightTable make_table(int outputs, const detail::Recurrence& rec, int lmax) {
@@ -37,13 +37,6 @@ detail::WeightTable make_table(int outputs, const detail::Recurrence& rec, int l
       t.a[at] = rec.a(n, m), t.b[at] = rec.b(n, m);
     }
   return t;
-}
-
-/// Position of the real weight of output q at padded position `at` (= row offset + m): the
-/// weights are interleaved per block of 4 orders, [Re G_0 (4), Im G_0 (4), Re G_1 (4), ...],
-/// so that the kernel reads one stream. The imaginary weight is kLanes further.
-std::size_t weight_at(int outputs, int q, std::size_t at) {
-  return (at / kLanes * 2 * static_cast<std::size_t>(outputs) + 2 * static_cast<std::size_t>(q)) * kLanes + at % kLanes;
 }
 
 /// Writes the weights of one series as output q of the table.
@@ -68,123 +61,26 @@ struct Scratch {
   }
 };
 
-using detail::load4;
-using detail::store4;
-using detail::v4;
+/// The kernel's view of a table.
+detail::TableView view(const detail::WeightTable& t, const detail::Recurrence& rec) {
+  return {t.lmax, t.row.data(), t.g.data(), t.a.data(), t.b.data(), rec.c_data()};
+}
 
-/// Weights that replace the rows 0..rows of a table: base + w rate (the time-variable field's
-/// interval, see TimeVariableField), in the table's layout.
-struct WeightPrefix {
-  const double* base = nullptr;
-  const double* rate = nullptr;
-  int rows = -1;
-  double w = 0;
-};
-
-/// out[q] = sum_{n<=lmax,k<=n} Re[G_q(n,k) Ebar_nk(point)] for the Q outputs of table t
-/// (with TV, the weights of rows n <= pre.rows are pre.base + pre.w pre.rate instead).
-/// Orders below the first extended-exponent sectorial run row by row, 4 orders per vector
-/// (V and W rows of degrees n, n-1, n-2 in scratch; recursion and accumulation fused, the
-/// accumulators in registers); the others column by column with rescaling (solid.hpp).
-template <int Q, bool TV = false>
-std::array<double, Q> synthesize(const detail::WeightTable& t, const detail::Recurrence& rec,
-                                 const detail::PointTerms& p, const WeightPrefix& pre = {}) {
+/// This thread's scratch for a table of degree lmax.
+detail::Workspace workspace(int lmax) {
   thread_local Scratch s;
-  const int lmax = t.lmax;
   s.fit(lmax);
-  const int split = detail::sectorials(rec, p, lmax, s.sre, s.sim, s.sexp);
-  const std::size_t width = padded(lmax + 1) + kLanes;
-  double* v[3] = {s.rows.data(), s.rows.data() + width, s.rows.data() + 2 * width};
-  double* w[3] = {s.rows.data() + 3 * width, s.rows.data() + 4 * width, s.rows.data() + 5 * width};
-  std::fill(s.rows.begin(), s.rows.begin() + static_cast<std::ptrdiff_t>(6 * width), 0.0);
-  const double* g = t.g.data();
-  v4 acc[Q];
-  for (int q = 0; q < Q; ++q) acc[q] = v4{0, 0, 0, 0};
-  const v4 trho = v4{1, 1, 1, 1} * p.trho, rho2 = v4{1, 1, 1, 1} * p.rho2;
-  const v4 lane = {0, 1, 2, 3};
-  for (int n = 0; n <= lmax; ++n) {
-    double* cv = v[n % 3];
-    double* cw = w[n % 3];
-    const double* pv = v[(n + 2) % 3];
-    const double* pw = w[(n + 2) % 3];
-    const double* ppv = v[(n + 1) % 3];
-    const double* ppw = w[(n + 1) % 3];
-    const std::size_t off = t.row[static_cast<std::size_t>(n)];
-    const double* a = t.a.data() + off;
-    const double* b = t.b.data() + off;
-    const double* gn = g + off * 2 * Q;
-    const int mrec = std::min(n, split);        // orders from the column recursion
-    const int mlim = std::min(n + 1, split);    // orders summed in this row
-    const int blocks = (mlim + kLanes - 1) / kLanes;
-    const double sect_v = n < split ? s.sre[static_cast<std::size_t>(n)] : 0.0;
-    const double sect_w = n < split ? s.sim[static_cast<std::size_t>(n)] : 0.0;
-    for (int bi = 0; bi < blocks; ++bi) {
-      const int m0 = bi * kLanes;
-      // Holmes & Featherstone 2002 eq. 11 for solid harmonics, 4 orders at once
-      const v4 fa = load4(a + m0) * trho, fb = load4(b + m0) * rho2;
-      v4 cvv = fa * load4(pv + m0) - fb * load4(ppv + m0);
-      v4 cww = fa * load4(pw + m0) - fb * load4(ppw + m0);
-      if (bi == blocks - 1) {  // the sectorial (m = n) and orders beyond the split
-        const v4 m = lane + static_cast<double>(m0);
-        const v4 zero = {0, 0, 0, 0};
-        cvv = m < static_cast<double>(mrec) ? cvv : (m == static_cast<double>(n) ? zero + sect_v : zero);
-        cww = m < static_cast<double>(mrec) ? cww : (m == static_cast<double>(n) ? zero + sect_w : zero);
-      }
-      store4(cv + m0, cvv);
-      store4(cw + m0, cww);
-      if constexpr (TV) {
-        if (n <= pre.rows) {
-          const std::size_t at = (off + static_cast<std::size_t>(m0)) * 2 * Q;
-          const double *bb = pre.base + at, *rb = pre.rate + at;
-          const v4 wv = v4{1, 1, 1, 1} * pre.w;
-          for (int q = 0; q < Q; ++q)
-            acc[q] += (load4(bb + 8 * q) + wv * load4(rb + 8 * q)) * cvv -
-                      (load4(bb + 8 * q + 4) + wv * load4(rb + 8 * q + 4)) * cww;
-          continue;
-        }
-      }
-      const double* gb = gn + static_cast<std::size_t>(m0) * 2 * Q;
-      for (int q = 0; q < Q; ++q) acc[q] += load4(gb + 8 * q) * cvv - load4(gb + 8 * q + 4) * cww;
-    }
-  }
-  std::array<double, Q> out{};
-  for (int q = 0; q < Q; ++q) out[q] = (acc[q][0] + acc[q][1]) + (acc[q][2] + acc[q][3]);
-  // Columns with extended-exponent sectorials (high orders near the poles).
-  for (int m = split; m <= lmax; ++m) {
-    const auto km = static_cast<std::size_t>(m);
-    const double mr = s.sre[km], mi = s.sim[km];
-    if (mr == 0.0 && mi == 0.0) continue;  // exactly on the axis: no contribution
-    int e = s.sexp[km];
-    double cr[Q] = {}, ci[Q] = {};
-    double r1 = 1.0, r2 = 0.0;
-    for (int n = m; n <= lmax; ++n) {
-      const std::size_t at = t.row[static_cast<std::size_t>(n)] + km;
-      if (n > m) {
-        const double r0 = t.a[at] * p.trho * r1 - t.b[at] * p.rho2 * r2;
-        r2 = r1, r1 = r0;
-        if (std::abs(r1) > detail::kScaleUp) {
-          r1 *= detail::kScaleDown, r2 *= detail::kScaleDown, e += detail::kScaleBits;
-          for (int q = 0; q < Q; ++q) cr[q] *= detail::kScaleDown, ci[q] *= detail::kScaleDown;
-        }
-      }
-      for (int q = 0; q < Q; ++q) {
-        const std::size_t k = weight_at(Q, q, at);
-        if (TV && n <= pre.rows) {
-          cr[q] += (pre.base[k] + pre.w * pre.rate[k]) * r1, ci[q] += (pre.base[k + kLanes] + pre.w * pre.rate[k + kLanes]) * r1;
-        } else {
-          cr[q] += g[k] * r1, ci[q] += g[k + kLanes] * r1;
-        }
-      }
-    }
-    for (int q = 0; q < Q; ++q) out[q] += std::ldexp(cr[q] * mr - ci[q] * mi, e);
-  }
-  return out;
+  return {s.sre.data(), s.sim.data(), s.sexp.data(), s.rows.data()};
 }
 
 }  // namespace
 
-SphericalHarmonicField::SphericalHarmonicField(const Coefficients& cf, Outputs outputs)
-    : degree_(cf.degree), gm_m3_s2_(cf.gm_m3_s2), radius_m_(cf.radius_m), rec_(cf.degree + 2) {
+SphericalHarmonicField::SphericalHarmonicField(const Coefficients& cf, Outputs outputs, Isa isa)
+    : degree_(cf.degree),
+      gm_m3_s2_(cf.gm_m3_s2),
+      radius_m_(cf.radius_m),
+      rec_(cf.degree + 2),
+      kernels_(&detail::kernels(isa)) {
   GRACELOOP_REQUIRE(cf.degree >= 0 && cf.c.size() == tri(cf.degree, cf.degree) + 1 && cf.s.size() == cf.c.size(),
                     "coefficient arrays must hold degree 0..N in triangular order");
   GRACELOOP_REQUIRE(cf.gm_m3_s2 > 0 && cf.radius_m > 0, "GM and R must be positive");
@@ -216,26 +112,30 @@ detail::PointTerms checked_terms(const Eigen::Vector3d& r, double radius_m, doub
 }  // namespace
 
 PotentialAcceleration SphericalHarmonicField::potential_acceleration(const Eigen::Vector3d& r_itrf_m) const {
-  const auto o = synthesize<4>(acc_, rec_, checked_terms(r_itrf_m, radius_m_, min_radius_m_));
+  const auto terms = checked_terms(r_itrf_m, radius_m_, min_radius_m_);
+  double o[4];
+  kernels_->acceleration(view(acc_, rec_), terms, workspace(acc_.lmax), o);
   return {o[0], {o[1], o[2], o[3]}};
 }
 
 GravityGradient SphericalHarmonicField::gravity_gradient(const Eigen::Vector3d& r_itrf_m) const {
   GRACELOOP_REQUIRE(full_.outputs == 10, "field built with Outputs::acceleration has no gradient tensor");
-  const auto o = synthesize<10>(full_, rec_, checked_terms(r_itrf_m, radius_m_, min_radius_m_));
+  const auto terms = checked_terms(r_itrf_m, radius_m_, min_radius_m_);
+  double o[10];
+  kernels_->gradient(view(full_, rec_), terms, workspace(full_.lmax), o);
   GravityGradient out{o[0], {o[1], o[2], o[3]}, Eigen::Matrix3d()};
   out.gradient_itrf_1_s2 << o[4], o[5], o[6], o[5], o[7], o[8], o[6], o[8], o[9];
   return out;
 }
 
 TimeVariableField::TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s,
-                                     double t_end_s)
+                                     double t_end_s, Isa isa)
     : model_(model),
       epoch_mjd_tt_(epoch_mjd_tt),
       step_s_(step_s),
       tv_degree_(model.time_variable_degree()),
       first_node_(0),
-      static_(model.at_epoch_mjd_tt(epoch_mjd_tt), SphericalHarmonicField::Outputs::acceleration) {
+      static_(model.at_epoch_mjd_tt(epoch_mjd_tt), SphericalHarmonicField::Outputs::acceleration, isa) {
   GRACELOOP_REQUIRE(std::isfinite(epoch_mjd_tt), "time-variable field: the epoch must be finite");
   GRACELOOP_REQUIRE(step_s > 0 && std::isfinite(step_s), "time-variable field: the node step must be > 0 s");
   GRACELOOP_REQUIRE(std::isfinite(t_begin_s) && std::isfinite(t_end_s) && t_begin_s <= t_end_s,
@@ -255,7 +155,7 @@ TimeVariableField::TimeVariableField(const IcgemModel& model, double epoch_mjd_t
     low.degree = truncate;
     low.c.resize(tri(truncate, truncate) + 1), low.s.resize(low.c.size());
     low.sigma_c.clear(), low.sigma_s.clear();
-    const SphericalHarmonicField f(low, SphericalHarmonicField::Outputs::acceleration);
+    const SphericalHarmonicField f(low, SphericalHarmonicField::Outputs::acceleration, isa);
     return std::vector<double>(f.acc_.g.begin(), f.acc_.g.begin() + static_cast<std::ptrdiff_t>(prefix_));
   };
   base_.resize(intervals_ * prefix_), rate_.resize(intervals_ * prefix_);
@@ -279,13 +179,11 @@ std::pair<std::size_t, double> TimeVariableField::interval(double t_s) const {
 
 PotentialAcceleration TimeVariableField::potential_acceleration(double t_s, const Eigen::Vector3d& r_itrf_m) const {
   const auto [j, w] = interval(t_s);
+  if (rows_ < 0) return static_.potential_acceleration(r_itrf_m);
   const auto terms = checked_terms(r_itrf_m, static_.radius_m_, static_.min_radius_m_);
-  if (rows_ < 0) {
-    const auto o = synthesize<4>(static_.acc_, static_.rec_, terms);
-    return {o[0], {o[1], o[2], o[3]}};
-  }
-  const WeightPrefix pre{base_.data() + j * prefix_, rate_.data() + j * prefix_, rows_, w};
-  const auto o = synthesize<4, true>(static_.acc_, static_.rec_, terms, pre);
+  const detail::PrefixView pre{base_.data() + j * prefix_, rate_.data() + j * prefix_, rows_, w};
+  double o[4];
+  static_.kernels_->acceleration_tv(view(static_.acc_, static_.rec_), pre, terms, workspace(static_.acc_.lmax), o);
   return {o[0], {o[1], o[2], o[3]}};
 }
 

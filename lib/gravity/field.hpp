@@ -9,7 +9,8 @@
 // evaluation is the recursion plus two FMAs per (n,k) and output, vectorised over the order k,
 // with no storage of Ebar and no allocation after a thread's first call. High-degree sectorials
 // near the poles are carried with extended exponents (Fukushima 2012), so the synthesis holds
-// at the poles (also exactly x = y = 0) and to degree 2190.
+// at the poles (also exactly x = y = 0) and to degree 2190. The loops are compiled once per
+// instruction set (gravity/isa.hpp, kernels.cpp); a field runs the copy chosen for the process.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,11 +18,13 @@
 #include <vector>
 
 #include "gravity/icgem.hpp"
+#include "gravity/isa.hpp"
 #include "gravity/solid.hpp"
 
 namespace graceloop::gravity {
 
 namespace detail {
+struct Kernels;
 /// Weights of sum Re[G_q(n,k) Ebar_nk] for a few outputs q, in rows n padded to a multiple of
 /// 4 orders (zeros in the padding), with the recursion coefficients in the same layout.
 struct WeightTable {
@@ -52,9 +55,10 @@ class SphericalHarmonicField {
   /// What the field is prepared for: acceleration only (half the memory; d/o 2190 tables take
   /// 0.15 GB for the acceleration and 0.4 GB more for the tensor) or also the gradient tensor.
   enum class Outputs { acceleration, acceleration_and_gradient };
-  /// The whole coefficient set (degree coefficients.degree).
+  /// The whole coefficient set (degree coefficients.degree); `isa` the kernel copy that
+  /// evaluates it (isa.hpp; the process's choice unless a test compares paths).
   explicit SphericalHarmonicField(const Coefficients& coefficients,
-                                  Outputs outputs = Outputs::acceleration_and_gradient);
+                                  Outputs outputs = Outputs::acceleration_and_gradient, Isa isa = active_isa());
   int degree() const { return degree_; }
   double gm_m3_s2() const { return gm_m3_s2_; }  ///< [m^3/s^2]
   double radius_m() const { return radius_m_; }  ///< [m]
@@ -73,6 +77,7 @@ class SphericalHarmonicField {
   double gm_m3_s2_, radius_m_, min_radius_m_;
   detail::Recurrence rec_;
   detail::WeightTable acc_, full_;  ///< (U, a) to degree N+1; (U, a, T) to degree N+2
+  const detail::Kernels* kernels_;  ///< the instruction set's kernels (static tables)
 };
 
 /// The field of an ICGEM model with its time-variable terms (trend, annual, semi-annual)
@@ -90,8 +95,10 @@ class SphericalHarmonicField {
 class TimeVariableField {
  public:
   /// model: the file's model (truncated to the degree wanted); epoch_mjd_tt: t = 0 [MJD TT];
-  /// step_s: h [s] > 0; the nodes cover [t_begin_s, t_end_s] [s since the epoch].
-  TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s, double t_end_s);
+  /// step_s: h [s] > 0; the nodes cover [t_begin_s, t_end_s] [s since the epoch]; isa: as
+  /// for SphericalHarmonicField.
+  TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s, double t_end_s,
+                    Isa isa = active_isa());
   int degree() const { return static_.degree(); }
   double gm_m3_s2() const { return static_.gm_m3_s2(); }  ///< [m^3/s^2]
   double radius_m() const { return static_.radius_m(); }  ///< [m]

@@ -1,11 +1,12 @@
-// Normalized Cartesian solid harmonics: recursion coefficients, sectorials with extended
-// exponents, all harmonics of a point, and derivatives of harmonic series (see solid.hpp).
+// Normalized Cartesian solid harmonics: recursion coefficients, all harmonics of a point (the
+// loops in kernels.cpp, one copy per instruction set) and derivatives of harmonic series (see
+// solid.hpp).
 #include "gravity/solid.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
+#include "gravity/kernels.hpp"
 
 namespace graceloop::gravity::detail {
 
@@ -31,29 +32,8 @@ PointTerms point_terms(double x_m, double y_m, double z_m, double radius_m) {
   return {radius_m / r, z_m * s, radius_m * s, x_m * s, y_m * s};
 }
 
-int sectorials(const Recurrence& rec, const PointTerms& p, int lmax, std::span<double> re, std::span<double> im,
-               std::span<int> exp2) {
-  double vr = p.rho, vi = 0.0;
-  int e = 0;
-  int split = lmax + 1;
-  re[0] = vr, im[0] = 0.0, exp2[0] = 0;
-  for (int m = 1; m <= lmax; ++m) {
-    const double c = rec.c(m);
-    const double nr = c * (p.wx * vr - p.wy * vi);
-    const double ni = c * (p.wx * vi + p.wy * vr);
-    vr = nr, vi = ni;
-    if (std::abs(vr) + std::abs(vi) < kScaleDown) {  // keep the mantissa a normal double
-      vr *= kScaleUp, vi *= kScaleUp, e -= kScaleBits;
-    }
-    if (e != 0 && split > lmax) split = m;
-    const auto k = static_cast<std::size_t>(m);
-    re[k] = vr, im[k] = vi, exp2[k] = e;
-  }
-  return split;
-}
-
 void solid_harmonics(const Recurrence& rec, double x_m, double y_m, double z_m, double radius_m, int lmax,
-                     std::span<double> v, std::span<double> w) {
+                     std::span<double> v, std::span<double> w, const Kernels& k) {
   GRACELOOP_REQUIRE(lmax <= rec.lmax(), "recurrence too short");
   GRACELOOP_REQUIRE(v.size() > tri(lmax, lmax) && w.size() > tri(lmax, lmax), "output spans too short");
   const PointTerms p = point_terms(x_m, y_m, z_m, radius_m);
@@ -61,55 +41,8 @@ void solid_harmonics(const Recurrence& rec, double x_m, double y_m, double z_m, 
   thread_local std::vector<double> sre, sim;
   thread_local std::vector<int> sexp;
   sre.resize(static_cast<std::size_t>(lmax) + 1), sim.resize(sre.size()), sexp.resize(sre.size());
-  const int split = sectorials(rec, p, lmax, sre, sim, sexp);
-  // Orders below the split: row by row (vectorisable over m), plain doubles.
-  for (int n = 0; n <= lmax; ++n) {
-    const int mrec = std::min(n, split);
-    double* __restrict cv = v.data() + tri(n, 0);
-    double* __restrict cw = w.data() + tri(n, 0);
-    if (mrec > 0) {
-      const double* __restrict pv = v.data() + tri(n - 1, 0);
-      const double* __restrict pw = w.data() + tri(n - 1, 0);
-      const double* __restrict ppv = v.data() + tri(std::max(n - 2, 0), 0);
-      const double* __restrict ppw = w.data() + tri(std::max(n - 2, 0), 0);
-      const double* __restrict a = rec.a_row(n);
-      const double* __restrict b = rec.b_row(n);
-      const int mfull = std::min(mrec, n - 1);  // orders with both previous rows (row n-2 has m <= n-2)
-      int m0 = 0;
-      const v4 trho = v4{1, 1, 1, 1} * p.trho, rho2 = v4{1, 1, 1, 1} * p.rho2;
-      for (; m0 + 4 <= mfull; m0 += 4) {  // 4 orders at once
-        const v4 fa = load4(a + m0) * trho, fb = load4(b + m0) * rho2;
-        store4(cv + m0, fa * load4(pv + m0) - fb * load4(ppv + m0));
-        store4(cw + m0, fa * load4(pw + m0) - fb * load4(ppw + m0));
-      }
-      for (int m = m0; m < mfull; ++m) {
-        const double fa = a[m] * p.trho, fb = b[m] * p.rho2;
-        cv[m] = fa * pv[m] - fb * ppv[m];
-        cw[m] = fa * pw[m] - fb * ppw[m];
-      }
-      if (mrec == n) {  // m = n-1: Ebar_{n,n-1} = a_{n,n-1} t rho Ebar_{n-1,n-1}
-        cv[n - 1] = a[n - 1] * p.trho * pv[n - 1];
-        cw[n - 1] = a[n - 1] * p.trho * pw[n - 1];
-      }
-    }
-    if (n < split) cv[n] = sre[static_cast<std::size_t>(n)], cw[n] = sim[static_cast<std::size_t>(n)];
-  }
-  // Orders from the split on: column by column with rescaled R_nm = Ebar_nm / Ebar_mm.
-  for (int m = split; m <= lmax; ++m) {
-    const auto km = static_cast<std::size_t>(m);
-    const double mr = sre[km], mi = sim[km];
-    int e = sexp[km];
-    double r1 = 1.0, r2 = 0.0;  // R_{n-1,m}, R_{n-2,m}
-    for (int n = m; n <= lmax; ++n) {
-      if (n > m) {
-        const double r0 = rec.a(n, m) * p.trho * r1 - rec.b(n, m) * p.rho2 * r2;
-        r2 = r1, r1 = r0;
-        if (std::abs(r1) > kScaleUp) r1 *= kScaleDown, r2 *= kScaleDown, e += kScaleBits;
-      }
-      v[tri(n, m)] = std::ldexp(mr * r1, e);
-      w[tri(n, m)] = std::ldexp(mi * r1, e);
-    }
-  }
+  const Workspace scratch{sre.data(), sim.data(), sexp.data(), nullptr};
+  k.solid_harmonics({rec.a_row(0), rec.b_row(0), rec.c_data()}, p, lmax, scratch, v.data(), w.data());
 }
 
 double alpha_plus(int n, int m) {

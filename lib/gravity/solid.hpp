@@ -13,7 +13,8 @@
 // would overflow; the sectorial is therefore carried as a mantissa and a power-of-two exponent
 // (the "extended exponent" idea of Fukushima 2012, J Geod 86:271), and R_nm is rescaled by
 // 2^-kScaleBits whenever it grows past 2^kScaleBits. Columns whose sectorial is a normal double
-// (exponent 0) need none of this and take the fast, vectorised row-wise path.
+// (exponent 0) need none of this and take the fast, vectorised row-wise path. The loops live in
+// kernels.cpp, compiled once per instruction set (gravity/isa.hpp).
 #pragma once
 
 #include <cmath>
@@ -25,17 +26,8 @@
 namespace graceloop::gravity::detail {
 
 constexpr int kScaleBits = 500;
-inline const double kScaleUp = std::ldexp(1.0, kScaleBits);     ///< 2^500
-inline const double kScaleDown = std::ldexp(1.0, -kScaleBits);  ///< 2^-500
-
-/// 4 doubles in a SIMD register (GCC/Clang vector extension), unaligned load/store.
-using v4 = double __attribute__((vector_size(32)));
-inline v4 load4(const double* p) {
-  v4 v;
-  __builtin_memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store4(double* p, v4 v) { __builtin_memcpy(p, &v, sizeof v); }
+constexpr double kScaleUp = 0x1p+500;    ///< 2^kScaleBits
+constexpr double kScaleDown = 0x1p-500;  ///< 2^-kScaleBits
 
 /// Row-major triangular index n*(n+1)/2 + m.
 constexpr std::size_t tri(int n, int m) {
@@ -52,6 +44,7 @@ class Recurrence {
   double c(int m) const { return c_[static_cast<std::size_t>(m)]; }
   const double* a_row(int n) const { return a_.data() + tri(n, 0); }
   const double* b_row(int n) const { return b_.data() + tri(n, 0); }
+  const double* c_data() const { return c_.data(); }
 
  private:
   int lmax_;
@@ -68,17 +61,13 @@ struct PointTerms {
 };
 PointTerms point_terms(double x_m, double y_m, double z_m, double radius_m);
 
-/// Sectorial Ebar_mm = (re + i im) * 2^exp2 for m = 0..lmax written into the spans (size lmax+1)
-/// (a kernel writing into caller buffers: it runs once per evaluation). Returns the first m
-/// whose exponent is not 0 (lmax+1 if none): columns below it are plain doubles.
-int sectorials(const Recurrence& rec, const PointTerms& p, int lmax, std::span<double> re,
-               std::span<double> im, std::span<int> exp2);
+struct Kernels;  // kernels.hpp
 
 /// All Ebar_nm, n <= lmax, as plain doubles (values below the double range become 0), written
 /// into v[tri(n,m)] (real part) and w[tri(n,m)] (imaginary part). Used where every harmonic is
-/// needed (the design-matrix kernel, reference sums).
+/// needed (the design-matrix kernel, reference sums); `k` the kernel copy that runs (kernels.hpp).
 void solid_harmonics(const Recurrence& rec, double x_m, double y_m, double z_m, double radius_m, int lmax,
-                     std::span<double> v, std::span<double> w);
+                     std::span<double> v, std::span<double> w, const Kernels& k);
 
 /// Ratios of normalisation factors Pi_nm = sqrt((2-delta_m0)(2n+1)(n-m)!/(n+m)!) that carry the
 /// derivative rules of eq. 3.33 in Montenbruck & Gill 2000 over to normalized harmonics:
