@@ -41,9 +41,11 @@ Isa decide() {
   std::string note;
   const Isa isa = choose_isa(request, supported, note);
   if (!note.empty()) spdlog::warn("{}", note);
-  const bool forced = request && *request && supported.front() != Isa::native;
-  spdlog::info("gravity kernels: {} ({}; this CPU runs {})", isa_name(isa),
-               forced ? "forced by GRACELOOP_ISA" : "the best this build and CPU have", names(supported));
+  if (isa == Isa::native)
+    spdlog::info("gravity kernels: native (the one copy of a native build)");
+  else
+    spdlog::info("gravity kernels: {} ({}; this CPU runs {})", isa_name(isa),
+                 request && *request ? "forced by GRACELOOP_ISA" : "the best this build and CPU have", names(supported));
   return isa;
 }
 
@@ -84,7 +86,7 @@ Isa choose_isa(const char* request, const std::vector<Isa>& supported, std::stri
     if (request == std::string(isa_name(p))) return p;
   const bool known = request == std::string("avx512") || request == std::string("avx2") || request == std::string("sse2");
   throw InputError({"environment variable GRACELOOP_ISA"},
-                   "'" + std::string(request) + "' " + (known ? "is above what this CPU supports" : "is not a path") +
+                   "'" + std::string(request) + "' " + (known ? "is above what this CPU supports" : "is not one of avx512, avx2, sse2") +
                        "; this CPU supports " + names(supported) + " (unset it for the best)");
 }
 

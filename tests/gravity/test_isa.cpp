@@ -179,7 +179,7 @@ TEST(GravityIsa, ChoiceFromGraceloopIsa) {
   for (const char* part : {"GRACELOOP_ISA", "'avx512'", "above", "avx2, sse2"})
     EXPECT_NE(above.find(part), std::string::npos) << above;
   const std::string unknown = error_of("avx", avx2_cpu);
-  EXPECT_NE(unknown.find("'avx' is not a path"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("'avx' is not one of avx512, avx2, sse2"), std::string::npos) << unknown;
   EXPECT_EQ(choose_isa("sse2", {Isa::native}, note), Isa::native);
   EXPECT_NE(note.find("ignored"), std::string::npos) << note;
   // the process's choice is one this build and CPU run, and stays the same

@@ -21,8 +21,10 @@ struct ProbeRun {
   std::string out;
 };
 ProbeRun run(const std::string& args) {
-  const std::string cmd = std::string(GRACELOOP_EXE) + " --data-dir " + graceloop::test::data().root().string() +
-                          " gravity " + args + " 2>&1";
+  // stderr joins stdout for the error messages; --log-level warn keeps the info lines (the
+  // gravity kernels' path) out of the output parsed.
+  const std::string cmd = std::string(GRACELOOP_EXE) + " --log-level warn --data-dir " +
+                          graceloop::test::data().root().string() + " gravity " + args + " 2>&1";
   FILE* f = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
