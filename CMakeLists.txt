@@ -9,9 +9,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Portable by default: the same binary runs on a cluster's login and compute nodes and gives the
-# same numbers on each. Native code (-march=native, e.g. AVX-512 kernels) only on request
-# (preset `native`); docs/performance.md says which build each figure comes from.
+# Portable by default: the same binary runs on a cluster's login and compute nodes; its gravity
+# kernels are compiled per instruction set and chosen at run time (lib/gravity/isa.hpp), so
+# nodes with different CPUs agree to round-off (GRACELOOP_ISA forces one path). Native code
+# everywhere (-march=native) only on request (preset `native`); docs/performance.md says which
+# build each figure comes from.
 option(GRACELOOP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 option(GRACELOOP_TESTS "Build the tests" ON)
 option(GRACELOOP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; preset fuzz, tools/run-fuzzers)" OFF)
