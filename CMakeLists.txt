@@ -9,9 +9,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# Portable by default: the same binary runs on a cluster's login and compute nodes and gives the
-# same numbers on each. Native code (-march=native, e.g. AVX-512 kernels) only on request
-# (preset `native`); docs/performance.md says which build each figure comes from.
+# Portable by default: the same binary runs on a cluster's login and compute nodes; its gravity
+# kernels are compiled per instruction set and chosen at run time (lib/gravity/isa.hpp), so
+# nodes with different CPUs agree to round-off (GRACELOOP_ISA forces one path). Native code
+# everywhere (-march=native) only on request (preset `native`); docs/performance.md says which
+# build each figure comes from.
 option(GRACELOOP_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
 option(GRACELOOP_TESTS "Build the tests" ON)
 option(GRACELOOP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; preset fuzz, tools/run-fuzzers)" OFF)
@@ -19,9 +21,9 @@ option(GRACELOOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  # -Wpsabi: the inline 4-double vector helpers of gravity/solid.hpp pass vectors by value,
-  # whose calling convention differs with and without AVX; they never cross a library
-  # boundary, so the note is moot.
+  # -Wpsabi: the 4-double vector helpers of gravity/kernels.cpp pass vectors by value, whose
+  # calling convention differs with and without AVX; they have internal linkage in each
+  # instruction-set copy and never cross a translation unit, so the note is moot.
   add_compile_options(-Wno-restrict -Wno-psabi)
 endif()
 # The C API of MPI only (OpenMPI would otherwise pull in its removed C++ bindings).
