@@ -13,19 +13,23 @@ set_tests_properties(gravity.bench PROPERTIES LABELS bench)
 # The kernel paths (gravity/isa.hpp) against each other, on synthetic fields (label unit).
 graceloop_test(test_gravity_isa SOURCES test_isa.cpp reference.cpp
   DEPS graceloop::gravity PkgConfig::GEOGRAPHICLIB GTest::gtest_main)
-# The kernel copies' object files share no symbol and run nothing at start-up.
-set(kernel_objects "")
-set(kernel_baseline "")
-foreach(isa avx512 avx2 sse2 native)
-  if(TARGET graceloop_gravity_kernels_${isa})
-    list(APPEND kernel_objects "$<TARGET_OBJECTS:graceloop_gravity_kernels_${isa}>")
+# The kernel copies' object files share no symbol and run nothing at start-up. Not in the
+# sanitizer builds: their instrumentation adds its own globals and a module constructor to
+# every object file.
+if(NOT GRACELOOP_SANITIZE AND NOT GRACELOOP_FUZZ)
+  set(kernel_objects "")
+  set(kernel_baseline "")
+  foreach(isa avx512 avx2 sse2 native)
+    if(TARGET graceloop_gravity_kernels_${isa})
+      list(APPEND kernel_objects "$<TARGET_OBJECTS:graceloop_gravity_kernels_${isa}>")
+    endif()
+  endforeach()
+  if(TARGET graceloop_gravity_kernels_sse2)
+    set(kernel_baseline "-DBASELINE=$<TARGET_OBJECTS:graceloop_gravity_kernels_sse2>")
   endif()
-endforeach()
-if(TARGET graceloop_gravity_kernels_sse2)
-  set(kernel_baseline "-DBASELINE=$<TARGET_OBJECTS:graceloop_gravity_kernels_sse2>")
+  string(JOIN "|" kernel_objects ${kernel_objects})
+  add_test(NAME gravity.kernel_symbols
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=${kernel_objects}" ${kernel_baseline}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.cmake)
+  set_tests_properties(gravity.kernel_symbols PROPERTIES LABELS unit)
 endif()
-string(JOIN "|" kernel_objects ${kernel_objects})
-add_test(NAME gravity.kernel_symbols
-  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} "-DOBJECTS=${kernel_objects}" ${kernel_baseline}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.cmake)
-set_tests_properties(gravity.kernel_symbols PROPERTIES LABELS unit)
