@@ -94,32 +94,34 @@ void add_recovery(ModelStatistics& st, const fs::path& file) {
   st.sigma0.push_back(values(G::sigma0).back());
 }
 
+/// The group of `model` in the summary (layout::montecarlo) from its statistics over `k` realisations.
+void write_model(io::Writer& w, const std::string& model, const ModelStatistics& st, double k) {
+  namespace M = layout::montecarlo;
+  auto write = [&](const layout::Dataset& d, const std::vector<double>& v) { w.write(layout::at(d, model), v, d.units, d.description); };
+  std::vector<double> degree, mc_true, formal, ratio;
+  for (std::size_t n = 0; n < st.true_sq.size(); ++n) {
+    degree.push_back(static_cast<double>(n));
+    mc_true.push_back(std::sqrt(st.true_sq[n] / k));
+    formal.push_back(std::sqrt(st.formal_sq[n] / k));
+    ratio.push_back(mc_true.back() > 0 ? formal.back() / mc_true.back() : 0.0);
+  }
+  write(M::degree, degree);
+  write(M::true_geoid_height_m, mc_true);
+  write(M::formal_geoid_height_m, formal);
+  write(M::formal_over_true, ratio);
+  write(M::sigma0, st.sigma0);
+  write(M::pooled_true_over_formal, {std::sqrt(st.ratio_sq / static_cast<double>(st.ratio_count))});
+}
+
 void write_summary(const fs::path& out, const MonteCarloSettings& s, const std::vector<ModelStatistics>& stats,
                    const std::string& resolved) {
+  namespace M = layout::montecarlo;
   io::Writer w(out, io::make_provenance("montecarlo", resolved));
-  w.write_strings("/models", s.models, "stochastic models, one group each");
+  w.write_strings(layout::path(M::models), s.models, M::models.description);
   const double k = s.realisations;
-  for (std::size_t m = 0; m < s.models.size(); ++m) {
-    const ModelStatistics& st = stats[m];
-    const std::string g = "/" + s.models[m];
-    std::vector<double> degree, mc_true, formal, ratio;
-    for (std::size_t n = 0; n < st.true_sq.size(); ++n) {
-      degree.push_back(static_cast<double>(n));
-      mc_true.push_back(std::sqrt(st.true_sq[n] / k));
-      formal.push_back(std::sqrt(st.formal_sq[n] / k));
-      ratio.push_back(mc_true.back() > 0 ? formal.back() / mc_true.back() : 0.0);
-    }
-    w.write(g + "/degree", degree, "1", "index of the per-degree datasets");
-    w.write(g + "/true_geoid_height_m", mc_true, "m",
-            "Monte-Carlo RMS over the realisations of the true-error degree RMS (zero below the lowest estimated degree)");
-    w.write(g + "/formal_geoid_height_m", formal, "m", "RMS over the realisations of the formal-error degree RMS");
-    w.write(g + "/formal_over_true", ratio, "1", "formal / Monte-Carlo true degree RMS (1: the formal errors tell the truth)");
-    w.write(g + "/sigma0", st.sigma0, "m/s^2", "last-iteration sigma0 of each realisation");
-    w.write(g + "/pooled_true_over_formal", std::vector<double>{std::sqrt(st.ratio_sq / static_cast<double>(st.ratio_count))},
-            "1", "RMS of true error / formal error over all coefficients and realisations");
-  }
-  w.attribute("/", "realisations", k);
-  w.attribute("/", "orbit_file", s.orbit.string());
+  for (std::size_t m = 0; m < s.models.size(); ++m) write_model(w, s.models[m], stats[m], k);
+  w.attribute(M::realisations.object, M::realisations.name, k);
+  w.attribute(M::orbit_file.object, M::orbit_file.name, s.orbit.string());
   w.commit();
 }
 

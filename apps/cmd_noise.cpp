@@ -85,6 +85,38 @@ void print_table(const SgrsBudget& budget, const OrbitConditions& oc, const Actu
   }
 }
 
+/// The SGRS part of the noise budget file (layout::noise_budget).
+void write_sgrs_budget(io::Writer& w, const std::vector<double>& f, const BudgetCurves& curves, const OrbitConditions& oc) {
+  namespace B = layout::noise_budget;
+  auto write = [&w](const layout::Dataset& d, const std::vector<double>& v) { w.write(layout::path(d), v, d.units, d.description); };
+  auto attribute = [&w](const layout::Attribute& a, double value) { w.attribute(a.object, a.name, value); };
+  write(B::frequency_hz, f);
+  write(B::sgrs_total_asd, curves.total);
+  for (std::size_t i = 0; i < curves.names.size(); ++i)
+    w.write(layout::at(B::sgrs_component, curves.names[i]), curves.components[i], B::sgrs_component.units, curves.sources[i]);
+  w.write_strings(layout::path(B::sgrs_component_names), curves.names, B::sgrs_component_names.description);
+  w.write_strings(layout::path(B::sgrs_component_sources), curves.sources, B::sgrs_component_sources.description);
+  attribute(B::drag_m_s2, curves.actuation.drag_m_s2);
+  attribute(B::actuation_voltage_v, curves.actuation.voltage_v);
+  attribute(B::electrostatic_stiffness_s2, curves.actuation.stiffness_s2);
+  attribute(B::area_m2, oc.area_m2);
+  attribute(B::c_d, oc.c_d);
+  attribute(B::density_kg_m3, oc.density_kg_m3);
+  attribute(B::height_m, oc.height_m);
+  attribute(B::mass_kg, oc.mass_kg);
+}
+
+/// The LRI part of the noise budget file (layout::noise_budget), at `separation` [m].
+void write_lri_budget(io::Writer& w, const LriCurves& lc, const LriModel& lri, double separation) {
+  namespace B = layout::noise_budget;
+  auto write = [&w](const layout::Dataset& d, const std::vector<double>& v) { w.write(layout::path(d), v, d.units, d.description); };
+  write(B::lri_range_asd, lc.total_range_m_rthz);
+  write(B::lri_range_acceleration_asd, lc.total_acceleration_m_s2_rthz);
+  for (std::size_t i = 0; i < lc.names.size(); ++i)
+    w.write(layout::at(B::lri_component, lc.names[i]), lc.range_m_rthz[i], B::lri_component.units, lri.sources[i]);
+  w.attribute(B::separation_m.object, B::separation_m.name, separation);
+}
+
 int run_budget(const BudgetOptions& o, const parallel::Comm& world) {
   const std::vector<std::filesystem::path> inputs = {o.instrument, o.orbit_file, o.lri};
   io::check_outputs({{o.output}}, inputs, "-o");
@@ -108,28 +140,8 @@ int run_budget(const BudgetOptions& o, const parallel::Comm& world) {
               std::to_string(oc.mass_kg) + ", c_d: " + std::to_string(oc.c_d) + "}\n";
   const io::OutputClaim claim({{o.output}}, inputs, "-o", "graceloop noise budget -o " + o.output);
   io::Writer w(o.output, io::make_provenance("noise-budget", resolved));
-  w.write("/frequency_hz", f, "Hz", "log frequency axis");
-  w.write("/sgrs/total_asd", curves.total, "m/s^2/sqrt(Hz)", "root sum of squares of the components");
-  for (std::size_t i = 0; i < curves.names.size(); ++i)
-    w.write("/sgrs/components/" + curves.names[i], curves.components[i], "m/s^2/sqrt(Hz)", curves.sources[i]);
-  w.write_strings("/sgrs/component_names", curves.names, "component names, in budget order");
-  w.write_strings("/sgrs/component_sources", curves.sources, "source of each component");
-  w.attribute("/sgrs", "drag_m_s2", curves.actuation.drag_m_s2);
-  w.attribute("/sgrs", "actuation_voltage_v", curves.actuation.voltage_v);
-  w.attribute("/sgrs", "electrostatic_stiffness_s2", curves.actuation.stiffness_s2);
-  w.attribute("/sgrs", "area_m2", oc.area_m2);
-  w.attribute("/sgrs", "c_d", oc.c_d);
-  w.attribute("/sgrs", "density_kg_m3", oc.density_kg_m3);
-  w.attribute("/sgrs", "height_m", oc.height_m);
-  w.attribute("/sgrs", "mass_kg", oc.mass_kg);
-  if (lri) {
-    const LriCurves lc = evaluate_lri(*lri, separation, f);
-    w.write("/lri/range_asd", lc.total_range_m_rthz, "m/sqrt(Hz)", "LRI range noise");
-    w.write("/lri/range_acceleration_asd", lc.total_acceleration_m_s2_rthz, "m/s^2/sqrt(Hz)", "(2 pi f)^2 range noise");
-    for (std::size_t i = 0; i < lc.names.size(); ++i)
-      w.write("/lri/components/" + lc.names[i], lc.range_m_rthz[i], "m/sqrt(Hz)", lri->sources[i]);
-    w.attribute("/lri", "separation_m", separation);
-  }
+  write_sgrs_budget(w, f, curves, oc);
+  if (lri) write_lri_budget(w, evaluate_lri(*lri, separation, f), *lri, separation);
   w.commit();
 
   print_table(budget, oc, curves.actuation, lri, separation);

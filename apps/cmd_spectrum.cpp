@@ -6,6 +6,7 @@
 #include "command.hpp"
 #include "io/guard.hpp"
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 #include "spectra/lpsd.hpp"
 #include "spectra/welch.hpp"
 
@@ -24,11 +25,34 @@ struct Options {
 /// needs (docs/faults.md).
 constexpr long max_frequencies = 100000;
 
+/// The sampling interval [s] of series `name`: --dt, else its `sampling_s` attribute, else the
+/// file's (as a noise series carries them: layout::noise::sampling_s).
 double sampling_interval(const io::Reader& r, const std::string& name, double dt_option) {
   if (dt_option > 0) return dt_option;
-  if (r.has_attribute(name, "sampling_s")) return r.attribute_number(name, "sampling_s");
-  if (r.has_attribute("/", "sampling_s")) return r.attribute_number("/", "sampling_s");
-  throw InputError({r.path().string(), 0, name}, "no sampling_s attribute on the dataset or file: give --dt");
+  const std::string sampling = layout::noise::sampling_s.name;
+  if (r.has_attribute(name, sampling)) return r.attribute_number(name, sampling);
+  if (r.has_attribute("/", sampling)) return r.attribute_number("/", sampling);
+  throw InputError({r.path().string(), 0, name}, "no " + sampling + " attribute on the dataset or file: give --dt");
+}
+
+/// The spectrum file (layout::spectrum): `spectra` one per column of the input, in units `u`.
+void write_spectrum(io::Writer& w, const std::vector<spectra::Spectrum>& spectra, const std::string& u) {
+  namespace S = layout::spectrum;
+  const std::size_t nf = spectra[0].frequency_hz.size(), cols = spectra.size();
+  std::vector<double> asd(nf * cols), psd(nf * cols);
+  for (std::size_t c = 0; c < cols; ++c)
+    for (std::size_t k = 0; k < nf; ++k) {
+      psd[k * cols + c] = spectra[c].psd[k];
+      asd[k * cols + c] = std::sqrt(spectra[c].psd[k]);
+    }
+  std::vector<hsize_t> dims = {nf};
+  if (cols > 1) dims.push_back(cols);
+  w.write(layout::path(S::frequency_hz), spectra[0].frequency_hz, S::frequency_hz.units, S::frequency_hz.description);
+  w.write(layout::path(S::asd), asd, dims, u + "/sqrt(Hz)", S::asd.description);
+  w.write(layout::path(S::psd), psd, dims, "(" + u + ")^2/Hz", S::psd.description);
+  w.write_int(layout::path(S::segment_length), spectra[0].segment_length, {nf}, S::segment_length.units, S::segment_length.description);
+  w.write_int(layout::path(S::averages), spectra[0].averages, {nf}, S::averages.units, S::averages.description);
+  w.write(layout::path(S::enbw_hz), spectra[0].enbw_hz, S::enbw_hz.units, S::enbw_hz.description);
 }
 
 int run(const Options& o, const parallel::Comm& world) {
@@ -42,7 +66,8 @@ int run(const Options& o, const parallel::Comm& world) {
     throw InputError({"command line", 0, "--frequencies"}, std::to_string(o.lpsd.frequencies) + " frequencies; at most " +
                                                                std::to_string(max_frequencies) + " are accepted (docs/faults.md)");
   const io::Reader r(file);
-  if (r.has_attribute("/", "complete")) r.require_complete();  // a graceloop output must be finished
+  const layout::Attribute& complete = layout::every_file::complete;
+  if (r.has_attribute(complete.object, complete.name)) r.require_complete();  // a graceloop output must be finished
   if (!r.has(name)) throw InputError({file, 0, name}, "no dataset " + name + " in the file");
   const io::Dataset d = r.read(name);
   const double dt = sampling_interval(r, name, o.dt);
@@ -62,25 +87,12 @@ int run(const Options& o, const parallel::Comm& world) {
                                               : spectra::lpsd(x, dt, o.lpsd));
   }
   const std::size_t nf = spectra_out[0].frequency_hz.size();
-  std::vector<double> asd(nf * cols), psd(nf * cols);
-  for (std::size_t c = 0; c < cols; ++c)
-    for (std::size_t k = 0; k < nf; ++k) {
-      psd[k * cols + c] = spectra_out[c].psd[k];
-      asd[k * cols + c] = std::sqrt(spectra_out[c].psd[k]);
-    }
-  const std::string u = d.units.empty() ? "1" : d.units;
-  std::vector<hsize_t> dims = {nf};
-  if (cols > 1) dims.push_back(cols);
+  namespace S = layout::spectrum;
   io::Writer w(o.output, io::make_provenance("spectrum", "input: " + o.input + "\nmethod: " + o.method + "\n"));
-  w.write("/frequency_hz", spectra_out[0].frequency_hz, "Hz", "Fourier frequencies");
-  w.write("/asd", asd, dims, u + "/sqrt(Hz)", "one-sided amplitude spectral density (column per input column)");
-  w.write("/psd", psd, dims, "(" + u + ")^2/Hz", "one-sided power spectral density");
-  w.write_int("/segment_length", spectra_out[0].segment_length, {nf}, "1", "samples per segment");
-  w.write_int("/averages", spectra_out[0].averages, {nf}, "1", "segments averaged");
-  w.write("/enbw_hz", spectra_out[0].enbw_hz, "Hz", "equivalent noise bandwidth of the segment window");
-  w.attribute("/", "method", o.method);
-  w.attribute("/", "input", o.input);
-  w.attribute("/", "sampling_s", dt);
+  write_spectrum(w, spectra_out, d.units.empty() ? "1" : d.units);
+  w.attribute(S::method.object, S::method.name, o.method);
+  w.attribute(S::input.object, S::input.name, o.input);
+  w.attribute(S::sampling_s.object, S::sampling_s.name, dt);
   w.commit();
   std::printf("wrote %s: %s of %s, %zu frequencies x %zu columns\n", o.output.c_str(), o.method.c_str(), o.input.c_str(),
               nf, cols);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "io/hdf5.hpp"
+#include "io/layout.hpp"
 
 namespace graceloop::app {
 
@@ -36,7 +37,8 @@ std::string input_identity(const std::vector<std::filesystem::path>& inputs) {
   std::string out;
   for (const auto& p : inputs) {
     io::Reader r(p);
-    out += "# input " + p.filename().string() + " config_sha256 " + r.attribute("/", "config_sha256") + "\n";
+    const layout::Attribute& config = layout::every_file::config_sha256;
+    out += "# input " + p.filename().string() + " " + config.name + " " + r.attribute(config.object, config.name) + "\n";
   }
   return out;
 }

@@ -64,7 +64,8 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   r.require_complete();
   PairOrbit o;
   o.source = path;
-  if (r.has_attribute("/", "config_sha256")) o.config_sha256 = r.attribute("/", "config_sha256");
+  const layout::Attribute& config = layout::every_file::config_sha256;
+  if (r.has_attribute(config.object, config.name)) o.config_sha256 = r.attribute(config.object, config.name);
   if (r.has_attribute(L::epoch_utc.object, L::epoch_utc.name)) o.epoch_utc = r.attribute(L::epoch_utc.object, L::epoch_utc.name);
   o.t_tt_s = read_time(r);
   std::size_t n = o.t_tt_s.size();
@@ -103,7 +104,7 @@ NoisePsd read_target_psd(const io::Reader& r, const std::string& path,
   psd.psd.assign(psd.frequency_hz.size(), 0.0);
   for (const auto& [name, target] : series) {
     if (!r.has(name)) continue;
-    if (!r.has(target)) throw InputError({path, 0, target}, "missing: the file has /targets but no target of " + name);
+    if (!r.has(target)) throw InputError({path, 0, target}, "missing: the file has " + std::string(N::f_floor_hz.object) + " but no target of " + name);
     const std::vector<double> asd = r.read(target).values;
     if (asd.size() != psd.frequency_hz.size())
       throw InputError({path, 0, target}, std::to_string(asd.size()) + " values, expected one per " + frequency + " (" +
@@ -112,7 +113,7 @@ NoisePsd read_target_psd(const io::Reader& r, const std::string& path,
   }
   for (std::size_t i = 0; i < psd.psd.size(); ++i)
     if (!(psd.psd[i] > 0) || !(psd.frequency_hz[i] > 0) || (i > 0 && !(psd.frequency_hz[i] > psd.frequency_hz[i - 1])))
-      throw InputError({path, 0, "/targets"}, "target spectrum at index " + std::to_string(i) +
+      throw InputError({path, 0, N::f_floor_hz.object}, "target spectrum at index " + std::to_string(i) +
                                                   ": expected increasing frequencies > 0 and ASDs > 0");
   psd.floor_hz = r.has_attribute(N::f_floor_hz.object, N::f_floor_hz.name) ? r.attribute_number(N::f_floor_hz.object, N::f_floor_hz.name)
                                                                            : psd.frequency_hz.front();
@@ -222,7 +223,7 @@ std::vector<double> line_of_sight_noise(const PairOrbit& orbit, const NoiseSerie
   check_same_epochs(orbit, noise);
   const bool acc = !noise.acc_a_srf_m_s2.empty() || !noise.acc_b_srf_m_s2.empty();
   if (acc && (orbit.r_a_gcrf_m.empty() || orbit.q_a_srf_gcrf.empty() || orbit.q_b_srf_gcrf.empty()))
-    throw InputError({orbit.source, 0, "/satellites/{A,B}/q_srf_gcrf"},
+    throw InputError({orbit.source, 0, layout::orbit::q_srf_gcrf.path},
                      "the accelerometer noise of " + noise.source +
                          " is in SRF axes: the orbit file needs the GCRF positions and attitudes to project it");
   const std::size_t n = orbit.size();

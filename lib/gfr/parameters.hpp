@@ -1,6 +1,6 @@
 // The unknowns of the gravity field recovery: fully normalised spherical-harmonic
 // coefficients C_nm, S_nm for degrees n = min_degree..max_degree, in an explicit order that is
-// written to the output ("/parameters/names").
+// written to the output (layout::gfr::parameter_names).
 //
 // Order (degree-wise, as in GROOPS's "degree" numbering): for n = min..max: C_n0, then for
 // m = 1..n: C_nm, S_nm. S_n0 does not exist. With min 2 and max 90 there are 8,277 unknowns.

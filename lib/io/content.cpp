@@ -31,7 +31,7 @@ class Hasher {
   }
 
  private:
-  /// Every hard link's path ("/a/b"); soft and external links name no content of this file.
+  /// Every hard link's path ("/" and its name); soft and external links name no content of this file.
   static herr_t collect(hid_t, const char* name, const H5L_info_t* info, void* data) {
     if (info->type == H5L_TYPE_HARD) static_cast<std::vector<std::string>*>(data)->push_back("/" + std::string(name));
     return 0;
@@ -117,7 +117,7 @@ class Hasher {
     need(H5Aiterate2(obj.get(), H5_INDEX_NAME, H5_ITER_INC, &at, &Hasher::attribute_name, &names) >= 0, "H5Aiterate2 '" + path + "'");
     std::sort(names.begin(), names.end());
     for (const std::string& n : names)
-      if (path != "/" || (n != "complete" && n != layout::content_attribute)) attribute(obj.get(), path, n);
+      if (path != "/" || (n != layout::every_file::complete.name && n != layout::content_attribute)) attribute(obj.get(), path, n);
   }
 
   void dataset(hid_t ds, const std::string& path) {

@@ -133,13 +133,15 @@ void Writer::open(const Provenance& p) {
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     file_ = Handle(checked(H5Fcreate(tmp_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), "H5Fcreate", tmp_));
   });
-  attribute("/", "graceloop_version", p.version);
-  attribute("/", "git_commit", p.git_commit);
-  attribute("/", "config_sha256", p.config_hash);
-  attribute("/", "config", p.config_yaml);
-  attribute("/", "created_utc", p.created_utc);
-  attribute("/", "stage", p.stage);
-  attribute("/", "complete", "no");
+  namespace E = layout::every_file;
+  auto root = [this](const layout::Attribute& a, const std::string& value) { attribute(a.object, a.name, value); };
+  root(E::graceloop_version, p.version);
+  root(E::git_commit, p.git_commit);
+  root(E::config_sha256, p.config_hash);
+  root(E::config, p.config_yaml);
+  root(E::created_utc, p.created_utc);
+  root(E::stage, p.stage);
+  root(E::complete, E::complete_no);
   // Which declared layout (io/layout.hpp) the file follows; an integer attribute.
   step([&] {
     Handle space(H5Screate(H5S_SCALAR));
@@ -219,8 +221,8 @@ Handle Writer::make_dataset(const std::string& name, hid_t type, const std::vect
   Handle lcpl = link_creation_with_groups();
   Handle ds(checked(H5Dcreate2(file_.get(), name.c_str(), type, space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT),
                     ("H5Dcreate2 '" + name + "'").c_str(), tmp_));
-  set_string_attribute(ds.get(), "units", units, tmp_);
-  if (!description.empty()) set_string_attribute(ds.get(), "description", description, tmp_);
+  set_string_attribute(ds.get(), layout::every_file::units.name, units, tmp_);
+  if (!description.empty()) set_string_attribute(ds.get(), layout::every_file::description.name, description, tmp_);
   return ds;
 }
 
@@ -360,7 +362,7 @@ void Writer::seal() {
   // Serially, with everything every rank wrote in it; an error leaves file_ open for discard().
   file_ = Handle(checked(H5Fopen(tmp_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "H5Fopen", tmp_));
   set_string_attribute(file_.get(), layout::content_attribute, content_sha256(file_.get(), tmp_), tmp_);
-  set_string_attribute(file_.get(), "complete", "yes", tmp_);
+  set_string_attribute(file_.get(), layout::every_file::complete.name, layout::every_file::complete_yes, tmp_);
   reserve_blocks(file_.get(), tmp_);
   checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush", tmp_);
   checked_status(H5Fclose(file_.release()), "H5Fclose", tmp_);
@@ -392,11 +394,13 @@ void Reader::require_finite(const std::string& name, const std::vector<double>& 
 }
 
 void Reader::require_complete() const {
-  if (!has_attribute("/", "complete"))
-    throw InputError({path_.string(), 0, "complete"}, "root attribute 'complete' missing: not a finished graceloop output");
-  const std::string c = attribute("/", "complete");
-  if (c != "yes")
-    throw InputError({path_.string(), 0, "complete"}, "root attribute complete = '" + c +
+  const layout::Attribute& complete = layout::every_file::complete;
+  const std::string name = complete.name;
+  if (!has_attribute(complete.object, name))
+    throw InputError({path_.string(), 0, name}, "root attribute '" + name + "' missing: not a finished graceloop output");
+  const std::string c = attribute(complete.object, name);
+  if (c != layout::every_file::complete_yes)
+    throw InputError({path_.string(), 0, name}, "root attribute " + name + " = '" + c +
                                                          "': the file is not finished (left by a crash?); run its stage again");
   const char* key = layout::content_attribute;
   if (!has_attribute("/", key))
@@ -442,7 +446,8 @@ Dataset Reader::read(const std::string& name) const {
   if (n > 0 && H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.values.data()) < 0)
     fail("cannot read dataset '" + name + "' as numbers");
   require_finite(name, out.values, out.dims);
-  if (has_attribute(name, "units")) out.units = attribute(name, "units");
+  const char* units = layout::every_file::units.name;
+  if (has_attribute(name, units)) out.units = attribute(name, units);
   return out;
 }
 
@@ -522,9 +527,10 @@ std::vector<double> Reader::read_slab(const std::string& name, const std::vector
 }
 
 Provenance Reader::provenance() const {
-  auto get = [&](const char* k) { return has_attribute("/", k) ? attribute("/", k) : std::string(); };
-  return {get("stage"), get("config"), get("config_sha256"), get("graceloop_version"), get("git_commit"),
-          get("created_utc")};
+  namespace E = layout::every_file;
+  auto get = [&](const layout::Attribute& a) { return has_attribute(a.object, a.name) ? attribute(a.object, a.name) : std::string(); };
+  return {get(E::stage), get(E::config), get(E::config_sha256), get(E::graceloop_version), get(E::git_commit),
+          get(E::created_utc)};
 }
 
 bool is_complete_output(const std::filesystem::path& path, const std::string& hash) {
@@ -532,7 +538,8 @@ bool is_complete_output(const std::filesystem::path& path, const std::string& ha
   try {
     Reader r(path);
     // A file of another layout version has other dataset names: written anew, never misread.
-    if (r.attribute("/", "config_sha256") != hash || !r.has_attribute("/", layout::version_attribute) ||
+    const layout::Attribute& config = layout::every_file::config_sha256;
+    if (r.attribute(config.object, config.name) != hash || !r.has_attribute("/", layout::version_attribute) ||
         r.attribute_number("/", layout::version_attribute) != layout::version)
       return false;
     r.require_complete();  // last: it reads the whole file

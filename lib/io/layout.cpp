@@ -1,13 +1,14 @@
 // The file layout catalogue and its JSON/Markdown forms (see layout.hpp).
 #include "io/layout.hpp"
 
+#include <initializer_list>
+#include <utility>
+
 #include "core/error.hpp"
 
 namespace graceloop::layout {
 
 namespace {
-
-constexpr std::string_view kSat = "{sat}";
 
 std::string json_string(std::string_view s) {
   std::string out = "\"";
@@ -28,90 +29,63 @@ std::string cell(std::string_view s) {
   return out;
 }
 
-}  // namespace
-
-std::string at(std::string_view path, std::string_view satellite) {
-  std::string p(path);
-  const auto i = p.find(kSat);
-  GRACELOOP_REQUIRE(i != std::string::npos, "layout: " + p + " does not repeat per satellite");
-  return p.replace(i, kSat.size(), satellite);
+/// The placeholder `{...}` of `path`: its position and length (npos when there is none).
+std::pair<std::size_t, std::size_t> placeholder(std::string_view path) {
+  const auto open = path.find('{');
+  if (open == std::string_view::npos) return {open, 0};
+  const auto close = path.find('}', open);
+  return {open, close == std::string_view::npos ? path.size() - open : close + 1 - open};
 }
 
-std::string at(const Dataset& d, std::string_view satellite) { return at(std::string_view(d.path), satellite); }
+/// The kind `k` with the declarations of `datasets` (in that order) and `attributes`.
+FileKind file_kind(const Kind& k, std::initializer_list<std::span<const Dataset>> datasets,
+                   std::span<const Attribute> attributes) {
+  FileKind f{k.name, k.produced_by, k.description, {}, {}};
+  for (std::span<const Dataset> list : datasets)
+    for (const Dataset& d : list) f.datasets.push_back(&d);
+  for (const Attribute& a : attributes) f.attributes.push_back(&a);
+  return f;
+}
+
+}  // namespace
+
+std::string at(std::string_view path, std::string_view value) {
+  std::string p(path);
+  const auto [i, n] = placeholder(p);
+  GRACELOOP_REQUIRE(i != std::string::npos, "layout: " + p + " does not repeat (no placeholder)");
+  return p.replace(i, n, value);
+}
+
+std::string at(const Dataset& d, std::string_view value) { return at(std::string_view(d.path), value); }
 
 std::string path(const Dataset& d) {
-  GRACELOOP_REQUIRE(std::string_view(d.path).find(kSat) == std::string_view::npos,
-                    std::string("layout: ") + d.path + " repeats per satellite: name one (layout::at)");
+  GRACELOOP_REQUIRE(placeholder(d.path).first == std::string_view::npos,
+                    std::string("layout: ") + d.path + " repeats: name one (layout::at)");
   return d.path;
 }
 
 namespace orbit {
 const std::vector<const Dataset*>& row_columns() {
-  static const std::vector<const Dataset*> columns{
-      &r_gcrf_m, &v_gcrf_m_s, &r_itrf_m, &v_itrf_m_s, &q_srf_gcrf, &omega_srf_rad_s, &a_drag_srf_m_s2,
-      &a_srp_srf_m_s2, &torque_control_srf_N_m, &torque_drag_srf_N_m, &torque_srp_srf_N_m,
-      &torque_gravity_gradient_srf_N_m, &wheel_momentum_srf_N_m_s, &wheel_unloadings, &pointing_error_srf_rad,
-      &density_kg_m3, &latitude_rad, &longitude_rad, &height_m, &cross_section_area_m2, &sunlight_fraction, &eclipse};
+  static const std::vector<const Dataset*> columns = [] {
+    std::vector<const Dataset*> c;
+    for (const Dataset& d : rows) c.push_back(&d);
+    return c;
+  }();
   return columns;
 }
 }  // namespace orbit
 
 const std::vector<FileKind>& kinds() {
-  static const std::vector<FileKind> all = [] {
-    std::vector<FileKind> k;
-    k.push_back({"lut", "graceloop lut", "drag and SRP force and torque coefficients of a shape over the directions of the SRF",
-                 {&lut::theta_rad, &lut::phi_rad, &lut::projected_area, &lut::drag_force, &lut::drag_torque, &lut::srp_force,
-                  &lut::srp_torque, &lut::mass, &lut::center_of_mass, &lut::inertia, &lut::drag_coefficient, &lut::triangles,
-                  &lut::triangle_facet, &lut::facet_names},
-                 {&lut::format, &lut::shape_name, &lut::direction_convention, &lut::drag_convention, &lut::srp_convention,
-                  &lut::grid, &lut::resolution_deg, &lut::sample_spacing_m, &lut::wall_time_s}});
-    {
-      FileKind f{"orbit", "graceloop orbit", "the two satellites' states, attitude, forces and per-revolution diagnostics at the output times",
-                 {&orbit::t_tt_s, &orbit::mjd_tt, &orbit::mjd_utc, &orbit::tai_minus_utc_s}, {}};
-      for (const Dataset* c : orbit::row_columns()) f.datasets.push_back(c);
-      for (const Dataset* d : {&orbit::mass_kg, &orbit::c_d, &orbit::inertia_kg_m2, &orbit::revolution_start_t_s,
-                               &orbit::revolution_end_t_s, &orbit::max_height_m, &orbit::max_height_t_s,
-                               &orbit::mean_cross_section_area_m2, &orbit::max_wheel_momentum_N_m_s,
-                               &orbit::total_wheel_unloadings, &orbit::max_pointing_error_rad,
-                               &orbit::distance_revolution_start_t_s, &orbit::distance_min_m, &orbit::distance_max_m})
-        f.datasets.push_back(d);
-      f.attributes = {&orbit::scenario, &orbit::gravity_time_variable, &orbit::gravity_time_variable_step_s,
-                      &orbit::epoch_utc, &orbit::epoch_mjd_tt, &orbit::epoch_mjd_utc, &orbit::time_scale,
-                      &orbit::epoch_tai_minus_utc_s, &orbit::surface, &orbit::steps, &orbit::rhs_evaluations,
-                      &orbit::error_test_failures, &orbit::integrator_wall_time_s, &orbit::wall_time_s};
-      k.push_back(std::move(f));
-    }
-    k.push_back({"noise", "graceloop noise series",
-                 "instrument noise series at the orbit's epochs (epoch i at i * sampling_s) and their target spectra",
-                 {&noise::accelerometer, &noise::lri, &noise::target_frequency_hz, &noise::target_accelerometer, &noise::target_lri},
-                 {&noise::sampling_s, &noise::samples, &noise::scenario, &noise::orbit_config_sha256,
-                  &noise::orbit_epoch_utc, &noise::f_floor_hz, &noise::wall_time_s}});
-    k.push_back({"gfr", "graceloop gfr", "the recovered gravity field, its errors per degree, the iterations' stochastic models, "
-                 "observations, residuals and normal equations",
-                 {&gfr::parameter_names, &gfr::parameter_degree, &gfr::parameter_order, &gfr::parameter_is_sine,
-                  &gfr::solution_x, &gfr::solution_C, &gfr::solution_S, &gfr::reference_C, &gfr::reference_S,
-                  &gfr::difference_C, &gfr::difference_S, &gfr::formal_x, &gfr::formal_C, &gfr::formal_S, &gfr::degree,
-                  &gfr::geoid_height_m, &gfr::formal_geoid_height_m, &gfr::reference_geoid_height_m,
-                  &gfr::monthly_signal_geoid_height_m, &gfr::sigma0, &gfr::filter_order, &gfr::redundancy,
-                  &gfr::iteration_max_degree, &gfr::refinement_dx, &gfr::stochastic_frequency_hz, &gfr::model_asd,
-                  &gfr::residual_asd, &gfr::target_asd, &gfr::arc_parameters, &gfr::t_tt_s, &gfr::reduced_m_s2,
-                  &gfr::noise_m_s2, &gfr::centrifugal_m_s2, &gfr::residuals_m_s2, &gfr::normals_N, &gfr::normals_w,
-                  &gfr::normals_lPl},
-                 {&gfr::functional_model, &gfr::min_degree, &gfr::max_degree, &gfr::gm_m3_s2, &gfr::radius_m, &gfr::ranks,
-                  &gfr::refinement_steps, &gfr::stochastic_model, &gfr::arc_polynomial_degree, &gfr::signal_year,
-                  &gfr::reference_field, &gfr::reference_time, &gfr::orbit_file, &gfr::noise_file, &gfr::wall_time_s}});
-    return k;
-  }();
+  static const std::vector<FileKind> all{
+      file_kind(lut::kind, {lut::datasets}, lut::attributes),
+      file_kind(orbit::kind, {orbit::epochs, orbit::rows, orbit::summaries}, orbit::attributes),
+      file_kind(noise::kind, {noise::datasets}, noise::attributes),
+      file_kind(gfr::kind, {gfr::datasets}, gfr::attributes),
+      file_kind(noise_budget::kind, {noise_budget::datasets}, noise_budget::attributes),
+      file_kind(spectrum::kind, {spectrum::datasets}, spectrum::attributes),
+      file_kind(montecarlo::kind, {montecarlo::datasets}, montecarlo::attributes)};
   return all;
 }
-
-namespace run {
-const std::vector<const RunEntry*>& entries() {
-  static const std::vector<const RunEntry*> all{&campaign, &scenario, &lock, &lut_table, &lut_tables, &orbit,
-                                                &orbit_checkpoint, &noise, &gfr, &report, &slurm_logs};
-  return all;
-}
-}  // namespace run
 
 const FileKind& kind(std::string_view name) {
   for (const FileKind& k : kinds())
@@ -120,60 +94,97 @@ const FileKind& kind(std::string_view name) {
   return kinds().front();
 }
 
+namespace {
+
+std::string json_dataset(const Dataset& d) {
+  return json_string(d.key) + ": {\"path\": " + json_string(d.path) + ", \"units\": " + json_string(d.units) +
+         ", \"shape\": " + json_string(d.shape) + ", \"width\": " + std::to_string(d.width) +
+         ", \"description\": " + json_string(d.description) + "}";
+}
+
+std::string json_attribute(const Attribute& a) {
+  return json_string(a.key) + ": {\"object\": " + json_string(a.object) + ", \"name\": " + json_string(a.name) +
+         ", \"units\": " + json_string(a.units) + ", \"description\": " + json_string(a.description) + "}";
+}
+
+std::string json_run_entry(const RunEntry& r) {
+  return json_string(r.key) + ": {\"scope\": " + json_string(r.scope) + ", \"path\": " + json_string(r.path) +
+         ", \"produced_by\": " + json_string(r.produced_by) + ", \"description\": " + json_string(r.description) + "}";
+}
+
+/// `items` formatted by `format`, one per line at `indent`, as the members of a JSON object.
+template <class Items, class Format>
+std::string json_members(const Items& items, const std::string& indent, Format format) {
+  std::string out;
+  for (const auto& item : items) out += std::string(out.empty() ? "" : ",") + "\n" + indent + format(item);
+  return out;
+}
+
+std::string json_kind(const FileKind& k) {
+  return json_string(k.name) + ": {\n      \"produced_by\": " + json_string(k.produced_by) +
+         ",\n      \"description\": " + json_string(k.description) + ",\n      \"datasets\": {" +
+         json_members(k.datasets, "        ", [](const Dataset* d) { return json_dataset(*d); }) +
+         "\n      },\n      \"attributes\": {" +
+         json_members(k.attributes, "        ", [](const Attribute* a) { return json_attribute(*a); }) + "\n      }\n    }";
+}
+
+std::string json_every_file() {
+  return "{\n    \"description\": " + json_string(every_file::summary) + ",\n    \"attributes\": {" +
+         json_members(every_file::attributes, "      ", json_attribute) + "\n    },\n    \"complete_yes\": " +
+         json_string(every_file::complete_yes) + ",\n    \"complete_no\": " + json_string(every_file::complete_no) +
+         "\n  }";
+}
+
+std::string markdown_attribute(const Attribute& a) {
+  return "| `" + std::string(a.name) + "` | `" + a.object + "` | " + cell(a.units) + " | " + cell(a.description) + " |\n";
+}
+
+const char* kAttributeTable = "| attribute | on | units | description |\n|---|---|---|---|\n";
+
+std::string markdown_kind(const FileKind& k) {
+  std::string out = "\n## " + k.name + "\n\nWritten by `" + k.produced_by + "`: " + k.description + ".\n\n";
+  out += "| dataset | units | shape | description |\n|---|---|---|---|\n";
+  for (const Dataset* d : k.datasets)
+    out += "| `" + std::string(d->path) + "` | " + cell(d->units) + " | " + cell(d->shape) + " | " + cell(d->description) + " |\n";
+  out += std::string("\n") + kAttributeTable;
+  out += std::string("| `") + version_attribute + "` | `/` | 1 | layout version (integer, " + std::to_string(version) + ") |\n";
+  out += std::string("| `") + content_attribute + "` | `/` |  | SHA-256 of the file's content (every dataset and attribute but this one and `" +
+         every_file::complete.name + "`; io/content.hpp) |\n";
+  for (const Attribute* a : k.attributes) out += markdown_attribute(*a);
+  return out;
+}
+
+std::string markdown_every_file() {
+  std::string out = std::string("\n## every file\n\nWritten by every command into each file (io::Writer): ") +
+                    every_file::summary + "; `{dataset}` is any dataset.\n\n" + kAttributeTable;
+  for (const Attribute& a : every_file::attributes) out += markdown_attribute(a);
+  return out;
+}
+
+std::string markdown_run() {
+  std::string out = "\n## run directory\n\nWhat `graceloop run -o RUN` writes; `<scenario>/` is one folder per scenario.\n\n";
+  out += "| path | written by | description |\n|---|---|---|\n";
+  for (const RunEntry& r : run::entries)
+    out += "| `" + std::string(std::string_view(r.scope) == "run" ? "" : "<scenario>/") + r.path + "` | " +
+           r.produced_by + " | " + cell(r.description) + " |\n";
+  return out;
+}
+
+}  // namespace
+
 std::string json() {
-  std::string out = "{\n  \"layout_version\": " + std::to_string(version) + ",\n  \"content_attribute\": " +
-                    json_string(content_attribute) + ",\n  \"kinds\": {";
-  bool first_kind = true;
-  for (const FileKind& k : kinds()) {
-    out += std::string(first_kind ? "" : ",") + "\n    " + json_string(k.name) + ": {\n      \"produced_by\": " +
-           json_string(k.produced_by) + ",\n      \"description\": " + json_string(k.description) + ",\n      \"datasets\": {";
-    first_kind = false;
-    for (std::size_t i = 0; i < k.datasets.size(); ++i) {
-      const Dataset& d = *k.datasets[i];
-      out += std::string(i ? "," : "") + "\n        " + json_string(d.key) + ": {\"path\": " + json_string(d.path) +
-             ", \"units\": " + json_string(d.units) + ", \"shape\": " + json_string(d.shape) +
-             ", \"width\": " + std::to_string(d.width) + ", \"description\": " + json_string(d.description) + "}";
-    }
-    out += "\n      },\n      \"attributes\": {";
-    for (std::size_t i = 0; i < k.attributes.size(); ++i) {
-      const Attribute& a = *k.attributes[i];
-      out += std::string(i ? "," : "") + "\n        " + json_string(a.key) + ": {\"object\": " + json_string(a.object) +
-             ", \"name\": " + json_string(a.name) + ", \"units\": " + json_string(a.units) +
-             ", \"description\": " + json_string(a.description) + "}";
-    }
-    out += "\n      }\n    }";
-  }
-  out += "\n  },\n  \"run_directory\": {";
-  for (std::size_t i = 0; i < run::entries().size(); ++i) {
-    const RunEntry& r = *run::entries()[i];
-    out += std::string(i ? "," : "") + "\n    " + json_string(r.key) + ": {\"scope\": " + json_string(r.scope) +
-           ", \"path\": " + json_string(r.path) + ", \"produced_by\": " + json_string(r.produced_by) +
-           ", \"description\": " + json_string(r.description) + "}";
-  }
-  return out + "\n  }\n}\n";
+  return "{\n  \"layout_version\": " + std::to_string(version) + ",\n  \"content_attribute\": " +
+         json_string(content_attribute) + ",\n  \"kinds\": {" +
+         json_members(kinds(), "    ", json_kind) + "\n  },\n  \"every_file\": " + json_every_file() +
+         ",\n  \"run_directory\": {" + json_members(run::entries, "    ", json_run_entry) + "\n  }\n}\n";
 }
 
 std::string markdown(const std::string& kind) {
   std::string out;
-  for (const FileKind& k : kinds()) {
-    if (!kind.empty() && k.name != kind) continue;
-    out += "\n## " + k.name + "\n\nWritten by `" + k.produced_by + "`: " + k.description + ".\n\n";
-    out += "| dataset | units | shape | description |\n|---|---|---|---|\n";
-    for (const Dataset* d : k.datasets)
-      out += "| `" + std::string(d->path) + "` | " + cell(d->units) + " | " + cell(d->shape) + " | " + cell(d->description) + " |\n";
-    out += "\n| attribute | on | units | description |\n|---|---|---|---|\n";
-    out += std::string("| `") + version_attribute + "` | `/` | 1 | layout version (integer, " + std::to_string(version) + ") |\n";
-    out += std::string("| `") + content_attribute + "` | `/` |  | SHA-256 of the file's content (every dataset and attribute but this one and `complete`; io/content.hpp) |\n";
-    for (const Attribute* a : k.attributes)
-      out += "| `" + std::string(a->name) + "` | `" + a->object + "` | " + cell(a->units) + " | " + cell(a->description) + " |\n";
-  }
-  if (kind.empty() || kind == "run") {
-    out += "\n## run directory\n\nWhat `graceloop run -o RUN` writes; `<scenario>/` is one folder per scenario.\n\n";
-    out += "| path | written by | description |\n|---|---|---|\n";
-    for (const RunEntry* r : run::entries())
-      out += "| `" + std::string(std::string_view(r->scope) == "run" ? "" : "<scenario>/") + r->path + "` | " +
-             r->produced_by + " | " + cell(r->description) + " |\n";
-  }
+  for (const FileKind& k : kinds())
+    if (kind.empty() || k.name == kind) out += markdown_kind(k);
+  if (kind.empty() || kind == "every_file") out += markdown_every_file();
+  if (kind.empty() || kind == "run") out += markdown_run();
   return out;
 }
 

@@ -120,7 +120,9 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
   w.attribute(N::scenario.object, N::scenario.name, s.scenario);
   if (s.orbit) {  // the orbit the series belongs to: gfr refuses it with another orbit
     const io::Reader orbit(*s.orbit);
-    if (orbit.has_attribute("/", "config_sha256")) w.attribute(N::orbit_config_sha256.object, N::orbit_config_sha256.name, orbit.attribute("/", "config_sha256"));
+    const layout::Attribute& config = layout::every_file::config_sha256;
+    if (orbit.has_attribute(config.object, config.name))
+      w.attribute(N::orbit_config_sha256.object, N::orbit_config_sha256.name, orbit.attribute(config.object, config.name));
     const layout::Attribute& epoch = layout::orbit::epoch_utc;
     if (orbit.has_attribute(epoch.object, epoch.name)) w.attribute(N::orbit_epoch_utc.object, N::orbit_epoch_utc.name, orbit.attribute(epoch.object, epoch.name));
   }
