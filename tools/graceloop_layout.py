@@ -4,8 +4,11 @@ tools/layout.json is the output of `graceloop layout --json` (the declarations o
 lib/io/layout.hpp), committed next to this module and installed with it; a CTest fails when
 it is stale. A dataset is named by its kind and key, e.g. path("orbit", "height_m", "A")
 gives /satellites/A/height_m: a renamed dataset changes here with its writer, a renamed key
-fails with a KeyError instead of reading the wrong data.
+fails with a KeyError instead of reading the wrong data. A path's placeholder in braces
+({sat}, {model}, {component}) is filled by the third argument. The attributes every file
+carries (provenance, `complete`) are every_file(key).
 """
+import re
 import json
 import os
 
@@ -22,19 +25,36 @@ def dataset(kind, key):
     return LAYOUT["kinds"][kind]["datasets"][key]
 
 
-def path(kind, key, sat=None):
-    """The HDF5 path of dataset `key` of `kind`; `sat` fills {sat} (required exactly when the path repeats per satellite)."""
+_PLACEHOLDER = re.compile(r"\{[^{}]*\}")
+
+
+def _fill(p, at):
+    return _PLACEHOLDER.sub(lambda _: at, p, count=1)
+
+
+def path(kind, key, at=None):
+    """The HDF5 path of dataset `key` of `kind`; `at` fills its placeholder ({sat}, {model},
+    {component}; required exactly when the path has one)."""
     p = dataset(kind, key)["path"]
-    if ("{sat}" in p) != (sat is not None):
-        raise ValueError(f"layout {kind}/{key}: {p} " + ("needs a satellite" if sat is None else "does not repeat per satellite"))
-    return p.replace("{sat}", sat) if sat is not None else p
+    if bool(_PLACEHOLDER.search(p)) != (at is not None):
+        raise ValueError(f"layout {kind}/{key}: {p} " + ("needs a value for its placeholder" if at is None else "does not repeat"))
+    return _fill(p, at) if at is not None else p
 
 
-def attribute(kind, key, sat=None):
-    """(object, name) of attribute `key` of `kind`."""
+def attribute(kind, key, at=None):
+    """(object, name) of attribute `key` of `kind`; `at` fills a placeholder of the object."""
     a = LAYOUT["kinds"][kind]["attributes"][key]
-    obj = a["object"].replace("{sat}", sat) if sat is not None else a["object"]
+    obj = _fill(a["object"], at) if at is not None else a["object"]
     return obj, a["name"]
+
+
+def every_file(key):
+    """The name of attribute `key` that every file carries (provenance, `complete`; on the root
+    or, for units and description, on each dataset)."""
+    return LAYOUT["every_file"]["attributes"][key]["name"]
+
+
+COMPLETE_YES = LAYOUT["every_file"]["complete_yes"]
 
 
 def run_path(key, run_dir, scenario=None):
@@ -50,7 +70,7 @@ def run_path(key, run_dir, scenario=None):
 
 CONTENT_ATTRIBUTE = LAYOUT["content_attribute"]
 _CONTENT_HEADER = b"graceloop content sha256 v1\n"
-_UNHASHED_ROOT_ATTRIBUTES = ("complete", CONTENT_ATTRIBUTE)
+_UNHASHED_ROOT_ATTRIBUTES = (every_file("complete"), CONTENT_ATTRIBUTE)
 _ROWS_PER_READ = 1 << 21  # values per read of a large dataset
 
 

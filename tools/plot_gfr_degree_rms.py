@@ -31,6 +31,9 @@ def text_attr(value):
 
 MIN_DEGREE = layout.attribute("gfr", "min_degree")[1]
 SIGNAL_DATASET = layout.path("gfr", "monthly_signal_geoid_height_m")
+REFERENCE_FIELD = layout.attribute("gfr", "reference_field")[1]
+SIGNAL_YEAR = layout.attribute("gfr", "signal_year")[1]
+FUNCTIONAL_MODEL = layout.attribute("gfr", "functional_model")[1]
 PROXY_COLOURS = ("black", "0.4", "0.65")  # one per calendar year drawn, in order
 
 
@@ -45,9 +48,9 @@ def signal_proxy(f):
     values = d[:]
     deg = list(range(len(values)))
     keep = [n for n in deg if n >= int(f.attrs[MIN_DEGREE]) and values[n] > 0]
-    ref = text_attr(f.attrs.get("reference_field", ""))
+    ref = text_attr(f.attrs.get(REFERENCE_FIELD, ""))
     model = os.path.splitext(os.path.basename(ref))[0].upper() or "reference model"
-    year = float(d.attrs["year"]) if "year" in d.attrs else None
+    year = float(d.attrs[SIGNAL_YEAR]) if SIGNAL_YEAR in d.attrs else None
     return keep, [float(values[n]) for n in keep], year, model
 
 
@@ -93,7 +96,7 @@ def draw_degree_rms(ax, runs, signal=True, proxy=True):
             if signal and i == 0:
                 sig = f[layout.path("gfr", "reference_geoid_height_m")][:]
                 ax.semilogy(deg[keep], sig[keep], "-", color="0.6", label="reference signal")
-            model = text_attr(f.attrs.get("functional_model", ""))
+            model = text_attr(f.attrs.get(FUNCTIONAL_MODEL, ""))
     if proxy:
         draw_signal_proxy(ax, [run[1] for run in runs])
     return model

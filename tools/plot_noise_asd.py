@@ -9,6 +9,7 @@ Usage: tools/plot_noise_asd.py GRACELOOP OUT.png [--series noise.h5 --lpsd lpsd.
 import argparse
 import os
 import subprocess
+import sys
 import tempfile
 
 import h5py
@@ -16,6 +17,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import graceloop_layout as layout  # noqa: E402
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sgrs = os.path.join(root, "configs/instruments/sgrs.yaml")
@@ -52,19 +56,21 @@ def main():
             subprocess.run([args.graceloop, "noise", "budget", sgrs, "--lri", lri, "-o", out] + opts, check=True,
                            stdout=subprocess.DEVNULL)
             with h5py.File(out) as f:
-                fr = f["/frequency_hz"][...]
-                ax1.loglog(fr, f["/sgrs/total_asd"][...], color=colour, label="SGRS " + label)
+                def budget(key, at=None):
+                    return f[layout.path("noise_budget", key, at)][...]
+                fr = budget("frequency_hz")
+                ax1.loglog(fr, budget("sgrs_total_asd"), color=colour, label="SGRS " + label)
                 if i == 0:
-                    ax1.loglog(fr, f["/lri/range_acceleration_asd"][...], color="grey", ls=":", lw=2,
+                    ax1.loglog(fr, budget("lri_range_acceleration_asd"), color="grey", ls=":", lw=2,
                                label="LRI 2033, 200 km (range acceleration)")
-                    names = [n.decode() if isinstance(n, bytes) else n for n in f["/sgrs/component_names"][...]]
+                    names = [n.decode() if isinstance(n, bytes) else n for n in budget("sgrs_component_names")]
                     for n in names:
-                        ax2.loglog(fr, f["/sgrs/components/" + n][...], label=n)
-                    ax2.loglog(fr, f["/sgrs/total_asd"][...], color="black", lw=2, label="total (RSS)")
+                        ax2.loglog(fr, budget("sgrs_component", n), label=n)
+                    ax2.loglog(fr, budget("sgrs_total_asd"), color="black", lw=2, label="total (RSS)")
         if args.lpsd:
             with h5py.File(args.lpsd) as f:
-                a = f["/asd"][...]
-                ax2.loglog(f["/frequency_hz"][...], a[:, 0] if a.ndim > 1 else a, color="0.5", lw=0.8,
+                a = f[layout.path("spectrum", "asd")][...]
+                ax2.loglog(f[layout.path("spectrum", "frequency_hz")][...], a[:, 0] if a.ndim > 1 else a, color="0.5", lw=0.8,
                            label="LPSD of a generated series (x axis)")
     style_asd_axes(ax1, "SGRS total noise for three shapes and LRI")
     style_asd_axes(ax2, "SGRS budget components, standard shape", ylabel=False)

@@ -132,11 +132,13 @@ def scenario_dirs(run_dir, listed, out_dir):
     return names
 
 
-def provenance(f):
+def provenance(f, stage):
+    """The provenance attributes of `stage`'s file (layout.every_file) and its wall time."""
     a = f.attrs
-    return {"graceloop_version": text(a.get("graceloop_version", "")), "git_commit": text(a.get("git_commit", "")),
-            "config_sha256": text(a.get("config_sha256", "")), "created_utc": text(a.get("created_utc", "")),
-            "wall_time_s": float(a["wall_time_s"]) if "wall_time_s" in a else None}
+    out = {k: text(a.get(layout.every_file(k), "")) for k in ("graceloop_version", "git_commit", "config_sha256", "created_utc")}
+    wall = layout.attribute(stage, "wall_time_s")[1]
+    out["wall_time_s"] = float(a[wall]) if wall in a else None
+    return out
 
 
 def load_lut(path):
@@ -159,7 +161,7 @@ def load_orbit(path):
                              "area_m2": area, "mean_area_m2": scalar(mean) if mean.size else float(area.mean()),
                              "c_d": scalar(f[orbit("c_d", s)]) if orbit("c_d", s) in f else None}
         out["distance"] = {k: f[orbit("distance_" + k)][:] for k in ("revolution_start_t_s", "min_m", "max_m")}
-        out["config"] = text(f.attrs.get("config", ""))
+        out["config"] = text(f.attrs.get(layout.every_file("config"), ""))
         epoch = layout.attribute("orbit", "epoch_utc")
         out["epoch_utc"] = text(f[epoch[0]].attrs[epoch[1]]) if epoch[1] in f[epoch[0]].attrs else None
     return out
@@ -367,14 +369,14 @@ def load_scenario(run_dir, name):
             continue
         try:
             with h5py.File(path, "r") as f:
-                if text(f.attrs.get("complete", "yes")) != "yes":
+                if text(f.attrs.get(layout.every_file("complete"), layout.COMPLETE_YES)) != layout.COMPLETE_YES:
                     raise ValueError("not marked complete")
                 # A file changed after it was written is not drawn; one without a checksum
                 # (an older graceloop's, a tools/slim-gfr copy) is read as it is.
                 content = layout.content_problem(f)
                 if content not in (None, "no checksum"):
                     raise ValueError(content)
-                sc["provenance"][stage] = provenance(f)
+                sc["provenance"][stage] = provenance(f, stage)
             sc["data"][stage] = LOADERS[stage](path)
         except (OSError, KeyError, ValueError, IndexError) as e:  # a partial or foreign file: skip it
             sc["problems"].append(f"{rel}: unreadable ({e})")

@@ -1,17 +1,22 @@
 #!/usr/bin/python3
 """Checks a `graceloop montecarlo` summary against issue 12's acceptance (montecarlo_test.sh)."""
+import os
 import sys
 
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import graceloop_layout as layout  # noqa: E402
+
+PER_MODEL = ("degree", "true_geoid_height_m", "formal_geoid_height_m", "formal_over_true", "pooled_true_over_formal")
+
 
 def main(path):
     failures = []
     with h5py.File(path, "r") as f:
-        models = [m.decode() if isinstance(m, bytes) else m for m in f["/models"][:]]
-        res = {m: {k: f[f"/{m}/{k}"][:] for k in ("degree", "true_geoid_height_m", "formal_geoid_height_m",
-                                                   "formal_over_true", "pooled_true_over_formal")} for m in models}
+        models = [m.decode() if isinstance(m, bytes) else m for m in f[layout.path("montecarlo", "models")][:]]
+        res = {m: {k: f[layout.path("montecarlo", k, m)][:] for k in PER_MODEL} for m in models}
     deg = res[models[0]]["degree"].astype(int)
     band = deg >= 2
     for m in models:

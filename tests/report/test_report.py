@@ -90,13 +90,12 @@ def close(a, b, what, rtol=1e-9):
 
 
 def provenance(f, stage, wall):
-    f.attrs["graceloop_version"] = "0.1.0"
-    f.attrs["git_commit"] = "synthetic-commit"
-    f.attrs["config_sha256"] = f"sha-{stage}-0123456789abcdef"
-    f.attrs["config"] = "synthetic: true\n"
-    f.attrs["complete"] = "yes"
+    for key, value in (("graceloop_version", "0.1.0"), ("git_commit", "synthetic-commit"),
+                       ("config_sha256", f"sha-{stage}-0123456789abcdef"), ("config", "synthetic: true\n"),
+                       ("complete", layout.COMPLETE_YES)):
+        f.attrs[layout.every_file(key)] = value
     if wall is not None:
-        f.attrs["wall_time_s"] = wall
+        f.attrs[layout.attribute(stage, "wall_time_s")[1]] = wall
 
 
 def write_lut(path, shape, scale, wall):
