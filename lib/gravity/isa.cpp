@@ -38,8 +38,7 @@ std::string names(const std::vector<Isa>& paths) {
 Isa decide() {
   const char* request = std::getenv("GRACELOOP_ISA");
   const std::vector<Isa> supported = supported_isas();
-  std::string note;
-  const Isa isa = choose_isa(request, supported, note);
+  const auto [isa, note] = choose_isa(request, supported);
   if (!note.empty()) spdlog::warn("{}", note);
   if (isa == Isa::native)
     spdlog::info("gravity kernels: native (the one copy of a native build)");
@@ -74,17 +73,16 @@ std::vector<Isa> supported_isas() {
 #endif
 }
 
-Isa choose_isa(const char* request, const std::vector<Isa>& supported, std::string& note) {
+IsaChoice choose_isa(const char* request, const std::vector<Isa>& supported) {
   GRACELOOP_REQUIRE(!supported.empty(), "no kernel path supported");
-  note.clear();
-  if (!request || !*request) return supported.front();
-  if (supported.front() == Isa::native) {
-    note = "GRACELOOP_ISA=" + std::string(request) + " ignored: this is a native build (GRACELOOP_NATIVE), with one path";
-    return Isa::native;
-  }
+  if (!request || !*request) return {supported.front(), ""};
+  if (supported.front() == Isa::native)
+    return {Isa::native,
+            "GRACELOOP_ISA=" + std::string(request) + " ignored: this is a native build (GRACELOOP_NATIVE), with one path"};
   for (Isa p : supported)
-    if (request == std::string(isa_name(p))) return p;
-  const bool known = request == std::string("avx512") || request == std::string("avx2") || request == std::string("sse2");
+    if (request == std::string(isa_name(p))) return {p, ""};
+  bool known = false;
+  for (Isa p : {Isa::avx512, Isa::avx2, Isa::sse2}) known = known || request == std::string(isa_name(p));
   throw InputError({"environment variable GRACELOOP_ISA"},
                    "'" + std::string(request) + "' " + (known ? "is above what this CPU supports" : "is not one of avx512, avx2, sse2") +
                        "; this CPU supports " + names(supported) + " (unset it for the best)");

@@ -26,8 +26,12 @@ std::vector<Isa> supported_isas();
 /// `supported`, which lists the paths best first). A request for a path that is not in
 /// `supported` (above the CPU, or unknown) is an InputError naming GRACELOOP_ISA, the value
 /// and the paths the CPU supports. A native build has one path: any request is ignored
-/// (`note` says so; otherwise it is left empty).
-Isa choose_isa(const char* request, const std::vector<Isa>& supported, std::string& note);
+/// (`note` says so; otherwise it is empty).
+struct IsaChoice {
+  Isa isa;
+  std::string note;  ///< a warning for the log, or empty
+};
+IsaChoice choose_isa(const char* request, const std::vector<Isa>& supported);
 
 /// The process's path: choose_isa(getenv("GRACELOOP_ISA"), supported_isas()), decided and
 /// logged (spdlog, info) at the first call; later calls return the same path.

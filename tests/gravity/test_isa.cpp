@@ -155,9 +155,8 @@ TEST(GravityIsa, TimeVariableFieldAgreesOnEveryPath) {
 }
 
 std::string error_of(const char* request, const std::vector<Isa>& supported) {
-  std::string note;
   try {
-    choose_isa(request, supported, note);
+    choose_isa(request, supported);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -169,19 +168,20 @@ std::string error_of(const char* request, const std::vector<Isa>& supported) {
 // the CPU supports; a native build ignores requests and says so.
 TEST(GravityIsa, ChoiceFromGraceloopIsa) {
   const std::vector<Isa> avx2_cpu{Isa::avx2, Isa::sse2};
-  std::string note;
-  EXPECT_EQ(choose_isa(nullptr, avx2_cpu, note), Isa::avx2);
-  EXPECT_EQ(choose_isa("", avx2_cpu, note), Isa::avx2);
-  EXPECT_EQ(choose_isa("sse2", avx2_cpu, note), Isa::sse2);
-  EXPECT_EQ(choose_isa("avx512", {Isa::avx512, Isa::avx2, Isa::sse2}, note), Isa::avx512);
-  EXPECT_TRUE(note.empty());
+  EXPECT_EQ(choose_isa(nullptr, avx2_cpu).isa, Isa::avx2);
+  EXPECT_EQ(choose_isa("", avx2_cpu).isa, Isa::avx2);
+  EXPECT_EQ(choose_isa("sse2", avx2_cpu).isa, Isa::sse2);
+  const IsaChoice best = choose_isa("avx512", {Isa::avx512, Isa::avx2, Isa::sse2});
+  EXPECT_EQ(best.isa, Isa::avx512);
+  EXPECT_TRUE(best.note.empty());
   const std::string above = error_of("avx512", avx2_cpu);
   for (const char* part : {"GRACELOOP_ISA", "'avx512'", "above", "avx2, sse2"})
     EXPECT_NE(above.find(part), std::string::npos) << above;
   const std::string unknown = error_of("avx", avx2_cpu);
   EXPECT_NE(unknown.find("'avx' is not one of avx512, avx2, sse2"), std::string::npos) << unknown;
-  EXPECT_EQ(choose_isa("sse2", {Isa::native}, note), Isa::native);
-  EXPECT_NE(note.find("ignored"), std::string::npos) << note;
+  const IsaChoice native = choose_isa("sse2", {Isa::native});
+  EXPECT_EQ(native.isa, Isa::native);
+  EXPECT_NE(native.note.find("ignored"), std::string::npos) << native.note;
   // the process's choice is one this build and CPU run, and stays the same
   const auto supported = supported_isas();
   EXPECT_NE(std::find(supported.begin(), supported.end(), active_isa()), supported.end());
