@@ -37,11 +37,14 @@ std::vector<io::Output> outputs_for(const std::string& out, const std::vector<dy
   return files;
 }
 
-void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) {
-  spdlog::info("orbit {}: done in {:.1f} s; {} steps, {} f-evals; gravity {:.1f} s, density {:.1f} s, surface {:.1f} s, "
-               "rotation {:.1f} s, attitude {:.1f} s, output {:.1f} s",
-               sc.name, sum.wall_s, sum.integrator.steps, sum.integrator.rhs_evaluations, sum.forces.gravity_s,
-               sum.forces.density_s, sum.forces.surface_s, sum.forces.rotation_s, sum.attitude_s, sum.output_s);
+void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum, const dynamics::ForceModel& forces) {
+  std::string terms;
+  const auto names = forces.term_names();
+  for (std::size_t i = 0; i < names.size() && i < sum.forces.term_s.size(); ++i)
+    terms += fmt::format("{} {:.1f} s, ", names[i], sum.forces.term_s[i]);
+  spdlog::info("orbit {}: done in {:.1f} s; {} steps, {} f-evals; {}rotation and Sun {:.1f} s, attitude {:.1f} s, output {:.1f} s",
+               sc.name, sum.wall_s, sum.integrator.steps, sum.integrator.rhs_evaluations, terms, sum.forces.rotation_s,
+               sum.attitude_s, sum.output_s);
   const auto& d = sum.diagnostics;
   for (int k = 0; k < 2; ++k)
     spdlog::info("orbit {} {}: mean cross-section {:.4f} m^2; max height per revolution {:.1f} m (first) -> {:.1f} m "
@@ -97,7 +100,7 @@ campaign::StageOutcome orbit_stage(const campaign::StageContext& c) {
     spdlog::warn("orbit {}: {} is of another configuration of the scenario: starting the orbit over", sc.name,
                  checkpoint.string());
   dynamics::ForceModel forces = dynamics::prepare_models(sc);
-  log_summary(sc, dynamics::run_simulation(sc, forces, opt));
+  log_summary(sc, dynamics::run_simulation(sc, forces, opt), forces);
   return {opt.output, false};
 }
 
@@ -165,7 +168,7 @@ app::Registration reg("orbit", "Orbit and attitude simulation of the satellite p
           status = 3;
           continue;
         }
-        log_summary(sc, sum);
+        log_summary(sc, sum, forces);
       }
     });
     return status;

@@ -48,4 +48,9 @@ const DataDir& default_data_dir() {
   return *g_dir;
 }
 
+std::filesystem::path data_file(const std::string& f) {
+  std::filesystem::path p(f);
+  return p.is_absolute() ? p : default_data_dir().file(f);
+}
+
 }  // namespace graceloop

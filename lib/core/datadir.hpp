@@ -41,4 +41,8 @@ class DataDir {
 void set_default_data_dir(const DataDir& dir);
 const DataDir& default_data_dir();
 
+/// A data file named in a config: an absolute path as it is, else default_data_dir().file(f)
+/// (InputError when it is missing there).
+std::filesystem::path data_file(const std::string& f);
+
 }  // namespace graceloop

@@ -1,26 +1,19 @@
-// Forces on the pair (see forces.hpp).
+// The force model of the pair (see forces.hpp).
 #include "dynamics/forces.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
 
 #include "attitude/pointing.hpp"
-#include "core/constants.hpp"
 #include "core/error.hpp"
-#include "ephemeris/sun_moon.hpp"
 
 namespace graceloop::dynamics {
 
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-Eigen::Vector3d third_body(const Eigen::Vector3d& r, const Eigen::Vector3d& s, double gm) {
-  Eigen::Vector3d d = s - r;
-  double dn = d.norm(), sn = s.norm();
-  return gm * (d / (dn * dn * dn) - s / (sn * sn * sn));
-}
 }  // namespace
 
 PairState PairState::from_array(const double* y) {
@@ -40,98 +33,107 @@ void PairState::to_array(double* y) const {
     }
 }
 
-ForceModel::ForceModel(Epoch epoch, ForceSettings settings, EarthRotationModel rotation, GravityModel gravity,
-                       std::optional<DensityModel> density, std::array<SatelliteBody, 2> bodies, double t_begin,
-                       double t_end)
-    : epoch_(epoch),
-      settings_(settings),
-      rotation_(std::move(rotation)),
-      gravity_(std::move(gravity)),
-      density_(std::move(density)),
-      bodies_(std::move(bodies)),
-      sun_moon_(epoch.tt_at(t_begin), epoch.tt_at(t_end)) {
-  GRACELOOP_REQUIRE(!settings_.drag || density_, "drag needs a density model");
-  GRACELOOP_REQUIRE(gravity_.gm_m3_s2 > 0 && std::isfinite(gravity_.gm_m3_s2),
-                    "the gravity model '" + gravity_.name + "' has no positive GM (" + std::to_string(gravity_.gm_m3_s2) +
-                        " m^3/s^2); it is also the GM of the attitude reference and the gravity-gradient torque");
+ForceContribution ForceDetail::term(std::string_view name) const {
+  for (const auto& [n, c] : terms)
+    if (n == name) return c;
+  return {};
 }
 
-Eigen::Vector3d ForceModel::sun_gcrf_m(double t) const { return sun_moon_.sun_gcrf_m(epoch_.tt_at(t)); }
+ForceModel::ForceModel(Epoch epoch, EarthRotationModel rotation, GravityModel central,
+                       std::vector<std::unique_ptr<const ForceTerm>> terms, EclipseModel shadow,
+                       std::array<SatelliteBody, 2> bodies, std::shared_ptr<const ephemeris::SunMoonTable> sun_moon)
+    : epoch_(epoch),
+      rotation_(std::move(rotation)),
+      central_(std::move(central)),
+      terms_(std::move(terms)),
+      shadow_(shadow),
+      bodies_(std::move(bodies)),
+      sun_moon_(std::move(sun_moon)) {
+  GRACELOOP_REQUIRE(central_.gm_m3_s2 > 0 && std::isfinite(central_.gm_m3_s2),
+                    "the gravity model '" + central_.name + "' has no positive GM (" + std::to_string(central_.gm_m3_s2) +
+                        " m^3/s^2); it is also the GM of the attitude reference and the gravity-gradient torque");
+  GRACELOOP_REQUIRE(sun_moon_ != nullptr, "the force model needs the Sun and Moon table");
+  for (const auto& t : terms_) GRACELOOP_REQUIRE(t != nullptr, "a force term is missing");
+  timing_.term_s.assign(terms_.size(), 0.0);
+}
 
-std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s,
-                                                const std::array<Eigen::Quaterniond, 2>& error) const {
+std::vector<std::string_view> ForceModel::term_names() const {
+  std::vector<std::string_view> n;
+  for (const auto& t : terms_) n.push_back(t->name());
+  return n;
+}
+
+Eigen::Vector3d ForceModel::sun_gcrf_m(double t) const { return sun_moon_->sun_gcrf_m(epoch_.tt_at(t)); }
+
+PairInstant ForceModel::instant(double t, const PairState& s, const std::array<Eigen::Quaterniond, 2>& error) const {
   auto t0 = Clock::now();
-  frames::EarthRotation rot = rotation_.at(t);
-  timing_.rotation_s += since(t0);
-  t0 = Clock::now();
-  const bool need_sun = settings_.sun || settings_.srp;
-  Eigen::Vector3d r_sun = need_sun ? sun_gcrf_m(t) : Eigen::Vector3d::Zero();
-  Eigen::Vector3d r_moon = settings_.moon ? sun_moon_.moon_gcrf_m(epoch_.tt_at(t)) : Eigen::Vector3d::Zero();
-  std::optional<time::TimeUTC> utc;
-  if (settings_.drag) utc = epoch_.utc_at(t);
-  timing_.other_s += since(t0);
-
-  std::array<ForceDetail, 2> out;
+  PairInstant x;
+  x.t_s = t;
+  x.epoch = &epoch_;
+  x.rotation = rotation_.at(t);
+  x.r_sun_gcrf_m = sun_gcrf_m(t);
   for (int k = 0; k < 2; ++k) {
-    const SatelliteBody& body = bodies_[k];
-    const Eigen::Vector3d& r = s.r_gcrf_m[k];
-    const Eigen::Vector3d& v = s.v_gcrf_m_s[k];
-    ForceDetail& d = out[k];
-    d.r_itrf_m = rot.R_itrf_gcrf * r;
-    d.v_itrf_m_s = rot.R_itrf_gcrf * v + rot.dR_itrf_gcrf * r;
-    Eigen::Vector3d a = Eigen::Vector3d::Zero();
-    if (settings_.gravity) {
-      t0 = Clock::now();
-      a += rot.R_itrf_gcrf.transpose() * gravity_.evaluate(t, d.r_itrf_m).acceleration_itrf_m_s2;
-      timing_.gravity_s += since(t0);
-    }
-    t0 = Clock::now();
-    if (settings_.sun) a += third_body(r, r_sun, constants::gm_sun_m3_s2);
-    if (settings_.moon) a += third_body(r, r_moon, constants::gm_moon_m3_s2);
-    Eigen::Matrix3d R_srf = (error[k] * Eigen::Quaterniond(attitude::los_frame(r, s.r_gcrf_m[1 - k]))).toRotationMatrix();
-    d.q_srf_gcrf = Eigen::Quaterniond(R_srf);
-    timing_.other_s += since(t0);
-    if (settings_.drag) {
-      t0 = Clock::now();
-      if (density_->needs_geodetic) d.geodetic = frames::to_geodetic(d.r_itrf_m);
-      d.density_kg_m3 = density_->evaluate(*utc, d.r_itrf_m, d.geodetic);
-      timing_.density_s += since(t0);
-    }
-    if (body.surface.drag) {
-      t0 = Clock::now();
-      Eigen::Vector3d v_rel_srf = R_srf * (rot.R_itrf_gcrf.transpose() * d.v_itrf_m_s);
-      double vr = v_rel_srf.norm();
-      SurfaceCoefficients c = body.surface.drag(v_rel_srf / vr);
-      d.cross_section_area_m2 = c.projected_area_m2;
-      if (settings_.drag) {
-        double q = 0.5 * body.c_d * d.density_kg_m3 * vr * vr;
-        d.a_drag_srf_m_s2 = q * c.force_srf_m2 / body.mass_kg;
-        d.torque_drag_srf_N_m = q * c.torque_srf_m3;
-      }
-      timing_.surface_s += since(t0);
-    }
-    if (settings_.srp) {
-      t0 = Clock::now();
-      d.sunlight_fraction = sunlight_fraction(settings_.eclipse, r, r_sun);
-      if (d.sunlight_fraction > 0) {
-        Eigen::Vector3d to_sun = r_sun - r;
-        double dist = to_sun.norm();
-        double w = settings_.srp_flux_w_m2;
-        if (settings_.srp_scale_with_distance) w *= (constants::au_m / dist) * (constants::au_m / dist);
-        double p = d.sunlight_fraction * w / constants::speed_of_light_m_s;
-        SurfaceCoefficients c = body.surface.srp(R_srf * (to_sun / dist));
-        d.a_srp_srf_m_s2 = p * c.force_srf_m2 / body.mass_kg;
-        d.torque_srp_srf_N_m = p * c.torque_srf_m3;
-      }
-      timing_.surface_s += since(t0);
-    } else {
-      d.sunlight_fraction = sunlight_fraction(settings_.eclipse, r, sun_gcrf_m(t));
-    }
-    a += R_srf.transpose() * (d.a_drag_srf_m_s2 + d.a_srp_srf_m_s2);
-    d.a_total_gcrf_m_s2 = a;
+    SatelliteInstant& si = x.satellites[k];
+    si.body = &bodies_[k];
+    si.r_gcrf_m = s.r_gcrf_m[k];
+    si.v_gcrf_m_s = s.v_gcrf_m_s[k];
+    si.r_itrf_m = x.rotation.R_itrf_gcrf * si.r_gcrf_m;
+    si.v_itrf_m_s = x.rotation.R_itrf_gcrf * si.v_gcrf_m_s + x.rotation.dR_itrf_gcrf * si.r_gcrf_m;
+    si.R_srf_gcrf = (error[k] * Eigen::Quaterniond(attitude::los_frame(si.r_gcrf_m, s.r_gcrf_m[1 - k]))).toRotationMatrix();
+    si.sunlight_fraction = sunlight_fraction(shadow_, si.r_gcrf_m, x.r_sun_gcrf_m);
   }
+  timing_.rotation_s += since(t0);
+  return x;
+}
+
+std::array<ForceDetail, 2> ForceModel::sum(const PairInstant& x) const {
+  std::array<ForceDetail, 2> d;
+  std::array<Eigen::Vector3d, 2> a_srf{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  for (std::size_t i = 0; i < terms_.size(); ++i) {
+    auto t0 = Clock::now();
+    const std::array<ForceContribution, 2> c = terms_[i]->at(x);
+    for (int k = 0; k < 2; ++k) {
+      d[k].a_total_gcrf_m_s2 += c[k].a_gcrf_m_s2;
+      a_srf[k] += c[k].a_srf_m_s2;
+      d[k].terms.emplace_back(terms_[i]->name(), c[k]);
+    }
+    timing_.term_s[i] += since(t0);
+  }
+  for (int k = 0; k < 2; ++k) d[k].a_total_gcrf_m_s2 += x.satellites[k].R_srf_gcrf.transpose() * a_srf[k];
   ++timing_.evaluations;
-  return out;
+  return d;
+}
+
+std::array<Eigen::Vector3d, 2> ForceModel::accelerations(double t, const PairState& s,
+                                                         const std::array<Eigen::Quaterniond, 2>& error) const {
+  const auto d = sum(instant(t, s, error));
+  return {d[0].a_total_gcrf_m_s2, d[1].a_total_gcrf_m_s2};
+}
+
+std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s, const std::array<Eigen::Quaterniond, 2>& error) const {
+  const PairInstant x = instant(t, s, error);
+  std::array<ForceDetail, 2> d = sum(x);
+  for (int k = 0; k < 2; ++k) {
+    const SatelliteInstant& si = x.satellites[k];
+    d[k].r_itrf_m = si.r_itrf_m;
+    d[k].v_itrf_m_s = si.v_itrf_m_s;
+    d[k].q_srf_gcrf = Eigen::Quaterniond(si.R_srf_gcrf);
+    d[k].sunlight_fraction = si.sunlight_fraction;
+    if (si.body->surface.drag) {
+      Eigen::Vector3d v_rel_srf = si.R_srf_gcrf * (x.rotation.R_itrf_gcrf.transpose() * si.v_itrf_m_s);
+      d[k].cross_section_area_m2 = si.body->surface.drag(v_rel_srf / v_rel_srf.norm()).projected_area_m2;
+    }
+  }
+  return d;
+}
+
+std::vector<TickTorque> ForceModel::tick_torques(const PairInstant& x, int k, std::span<const std::string> off) const {
+  std::vector<TickTorque> torques;
+  for (const auto& t : terms_) {
+    if (std::find(off.begin(), off.end(), t->name()) != off.end()) continue;
+    if (TickTorque f = t->tick_torque(x, k)) torques.push_back(std::move(f));
+  }
+  return torques;
 }
 
 }  // namespace graceloop::dynamics

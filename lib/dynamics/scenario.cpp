@@ -6,19 +6,15 @@
 #include <cmath>
 #include <cstdio>
 
-#include "atmosphere/nrlmsise00.hpp"
-#include "atmosphere/space_weather.hpp"
 #include "core/constants.hpp"
 #include "core/datadir.hpp"
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "core/inertia.hpp"
-#include "time/leap_seconds.hpp"
+#include "frames/eop.hpp"
 #include "geometry/lut.hpp"
 #include "geometry/shape.hpp"
-#include "gravity/field.hpp"
-#include "gravity/icgem.hpp"
-#include "core/hash.hpp"
-#include "frames/eop.hpp"
+#include "time/leap_seconds.hpp"
 
 namespace graceloop::dynamics {
 
@@ -173,55 +169,18 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
 }
 
 
+/// The central field, then each registered kind from its section forces.<name>.
 void read_forces(const config::Node& f, Scenario& sc) {
   auto g = f.child_or_empty("gravity", "Earth's gravity field");
-  sc.forces.gravity = g.get<bool>("enabled", true, "", "gravity field on");
-  sc.gravity.model = g.get<std::string>("model", "spherical_harmonics", "", "spherical_harmonics (ICGEM file), point_mass or low_degree (J2, C22, S22)",
-                                        config::one_of({"spherical_harmonics", "point_mass", "low_degree"}));
-  sc.gravity.file = g.get<std::string>("file", "gravity/eigen-6s.gfc", "", "ICGEM .gfc file (relative to the data directory, or absolute)");
-  sc.gravity.degree = g.get<int>("degree", 90, "1", "maximum degree and order", config::non_negative_int);
-  sc.gravity.gm_m3_s2 = g.get<double>("gm_m3_s2", constants::gm_earth_egm2008_m3_s2, "m^3/s^2", "GM (point_mass, low_degree; EGM2008 and EIGEN-6S header value)", config::positive);
-  sc.gravity.radius_m = g.get<double>("radius_m", constants::radius_earth_egm2008_m, "m", "reference radius (low_degree; EGM2008 header value)", config::positive);
-  sc.gravity.j2 = g.get<double>("j2", constants::j2_earth_egm2008, "1", "unnormalised J2 = -C20 (low_degree; EGM2008 tide-free: -sqrt(5) C20bar)");
-  sc.gravity.c22 = g.get<double>("c22", 0.0, "1", "unnormalised C22 (low_degree)");
-  sc.gravity.s22 = g.get<double>("s22", 0.0, "1", "unnormalised S22 (low_degree)");
-  sc.gravity.time_variable =
-      g.get<std::string>("time_variable", "interpolated", "",
-                         "the file's time-variable terms (trend, periodic): interpolated (evaluated every time_variable_step_h "
-                         "from the epoch, linear in time between) or epoch (evaluated at the epoch and held)",
-                         config::one_of({"interpolated", "epoch"}));
-  sc.gravity.time_variable_step_s =
-      g.get<double>("time_variable_step_h", 24.0, "h", "node spacing of time_variable: interpolated", config::positive) * 3600.0;
+  sc.gravity = GravityConfig::read(g);
   g.finish();
-
-  auto sun = f.child_or_empty("sun", "Sun as a point mass (direct and indirect term)");
-  sc.forces.sun = sun.get<bool>("enabled", true, "", "Sun's attraction on");
-  sun.finish();
-  auto moon = f.child_or_empty("moon", "Moon as a point mass (direct and indirect term)");
-  sc.forces.moon = moon.get<bool>("enabled", true, "", "Moon's attraction on");
-  moon.finish();
-
-  auto d = f.child_or_empty("drag", "atmospheric drag (co-rotating atmosphere)");
-  sc.forces.drag = d.get<bool>("enabled", true, "", "drag on");
-  sc.density.model = d.get<std::string>("density", "nrlmsise00", "", "density model: nrlmsise00 (gtd7d, observed space weather), exponential or constant",
-                                        config::one_of({"nrlmsise00", "exponential", "constant"}));
-  sc.density.rho_kg_m3 = d.get<double>("rho_kg_m3", 1e-12, "kg/m^3", "density of the constant model", config::non_negative);
-  sc.density.rho0_kg_m3 = d.get<double>("rho0_kg_m3", 1e-12, "kg/m^3", "exponential model: density at h0", config::positive);
-  sc.density.h0_m = d.get<double>("h0_m", 450e3, "m", "exponential model: reference height");
-  sc.density.scale_height_m = d.get<double>("scale_height_m", 60e3, "m", "exponential model: scale height", config::positive);
-  sc.density.space_weather_file = d.get<std::string>("space_weather_file", "spaceweather/SpaceWeather-All-v1.2.txt", "",
-                                                     "CelesTrak space weather file for nrlmsise00 (data directory relative)");
-  d.finish();
-
-  auto p = f.child_or_empty("srp", "solar radiation pressure");
-  sc.forces.srp = p.get<bool>("enabled", true, "", "SRP on");
-  sc.forces.srp_flux_w_m2 = p.get<double>("flux_w_m2", 1368.0, "W/m^2", "solar flux W (Leipner et al.: 1368 constant; 0..1e4, the solar constant is 1361)",
-                                          config::within(0.0, 1e4, "W/m^2; the solar constant is 1361"));
-  sc.forces.srp_scale_with_distance = p.get<bool>("scale_with_distance", false, "", "scale W by (1 AU / r_sun)^2");
-  std::string ecl = p.get<std::string>("eclipse", "cylindrical", "", "Earth shadow: cylindrical (Leipner et al.), conical (penumbra) or none",
-                                       config::one_of({"cylindrical", "conical", "none"}));
-  sc.forces.eclipse = ecl == "conical" ? EclipseModel::conical : ecl == "none" ? EclipseModel::none : EclipseModel::cylindrical;
-  p.finish();
+  for (const ForceKind& kind : force_kinds()) {
+    auto section = f.child_or_empty(std::string(kind.name), std::string(kind.description));
+    ForceDescription d = kind.read(section);
+    section.finish();
+    if (d.shadow) sc.shadow = *d.shadow;
+    if (d.build) sc.forces.emplace_back(std::string(kind.name), std::move(d.build));
+  }
   f.finish();
 }
 
@@ -248,8 +207,9 @@ Scenario read_scenario(const config::Node& root) {
   sc.attitude.enabled = att.get<bool>("enabled", true, "", "integrate the attitude (off: exact LoS reference attitude)");
   auto ctrl = att.child_or_empty("controller", "PID controller of the LoS pointing");
   auto torques = att.child_or_empty("torques", "disturbance torques");
-  sc.attitude.drag_torque = torques.get<bool>("drag", true, "", "drag torque (LUT)");
-  sc.attitude.srp_torque = torques.get<bool>("srp", true, "", "SRP torque (LUT)");
+  for (const ForceKind& kind : force_kinds())
+    if (!kind.torque_description.empty() && !torques.get<bool>(std::string(kind.name), true, "", std::string(kind.torque_description)))
+      sc.attitude.torques_off.emplace_back(kind.name);
   sc.attitude.gravity_gradient_torque = torques.get<bool>("gravity_gradient", true, "", "gravity-gradient torque");
   torques.finish();
   sc.attitude.couple_to_orbit = att.get<bool>("couple_to_orbit", true, "", "orbit drag/SRP use the latest pointing error (else the pure LoS reference)");
@@ -343,87 +303,6 @@ Scenario read_scenario(const config::Node& root) {
 
 namespace {
 
-std::filesystem::path data_file(const std::string& f) {
-  std::filesystem::path p(f);
-  return p.is_absolute() ? p : default_data_dir().file(f);
-}
-
-/// The ICGEM field over [t_begin_s, t_end_s]: time-variable terms interpolated between nodes
-/// (gravity::TimeVariableField) or held at the epoch; a file without them is static.
-GravityModel make_gravity(const Scenario& sc, const Epoch& epoch, double t_begin_s, double t_end_s) {
-  const GravityConfig& g = sc.gravity;
-  if (g.model == "point_mass") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, 0.0);
-  if (g.model == "low_degree") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, g.j2, g.c22, g.s22);
-  auto file = data_file(g.file);
-  auto icgem = gravity::IcgemModel::read(file, g.degree);
-  GravityModel m;
-  m.name = "spherical_harmonics " + icgem.header().model_name + " d/o " + std::to_string(g.degree);
-  if (icgem.time_variable() && g.time_variable == "interpolated") {
-    auto field = std::make_shared<const gravity::TimeVariableField>(icgem, epoch.tt.mjd(), g.time_variable_step_s, t_begin_s, t_end_s);
-    m.gm_m3_s2 = field->gm_m3_s2();
-    m.radius_m = field->radius_m();
-    m.time_variable = "interpolated";
-    m.time_variable_step_s = g.time_variable_step_s;
-    m.evaluate = [field](double t, const Eigen::Vector3d& r) {
-      auto pa = field->potential_acceleration(t, r);
-      return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2};
-    };
-    return m;
-  }
-  auto field = std::make_shared<const gravity::SphericalHarmonicField>(icgem.at_epoch_mjd_tt(epoch.tt.mjd()),
-                                                                       gravity::SphericalHarmonicField::Outputs::acceleration);
-  m.gm_m3_s2 = field->gm_m3_s2();
-  m.radius_m = field->radius_m();
-  m.time_variable = icgem.time_variable() ? "epoch" : "none";
-  m.evaluate = [field](double, const Eigen::Vector3d& r) {
-    auto pa = field->potential_acceleration(r);
-    return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2};
-  };
-  return m;
-}
-
-DensityModel nrlmsise(const Scenario& sc, const Epoch& epoch) {
-  auto msis = std::make_shared<const atmosphere::Nrlmsise00>(atmosphere::Nrlmsise00::load_default());
-  auto sw = std::make_shared<const atmosphere::SpaceWeather>(atmosphere::SpaceWeather::load(data_file(sc.density.space_weather_file)));
-  // Coverage: the days of the span and three days before (Ap history), checked now.
-  long first = static_cast<long>(std::floor(sc.epoch_utc.mjd())) - 3;
-  long last = static_cast<long>(std::floor(epoch.utc_at(sc.span_s).mjd()));
-  for (long d = first; d <= last; ++d)
-    if (!sw->day(d))
-      throw InputError(sc.epoch_location, "the span needs space weather for MJD " + std::to_string(d) + ", which " +
-                                              sw->file() + " does not cover (MJD " + std::to_string(sw->first_mjd()) +
-                                              " to " + std::to_string(sw->last_mjd()) + ")");
-  auto sw_switches = std::make_shared<const atmosphere::Nrlmsise00Switches>(atmosphere::Nrlmsise00Switches().with(9, -1));
-  DensityModel m;
-  m.name = "nrlmsise00 gtd7d";
-  m.needs_geodetic = true;
-  m.evaluate = [msis, sw, sw_switches](const time::TimeUTC& utc, const Eigen::Vector3d&, const frames::Geodetic& g) {
-    atmosphere::SpaceWeatherIndices ix = sw->at(utc.mjd());
-    time::DayOfYear doy = time::day_of_year(utc);
-    atmosphere::Nrlmsise00Input in;
-    in.day_of_year = doy.day_of_year;
-    in.ut_s = doy.seconds_of_day;
-    in.alt_km = g.height_m / 1000.0;
-    in.lat_deg = g.latitude_rad * 180.0 / M_PI;
-    in.lon_deg = g.longitude_rad * 180.0 / M_PI;
-    double lst = in.ut_s / 3600.0 + in.lon_deg / 15.0;
-    in.lst_h = lst - 24.0 * std::floor(lst / 24.0);
-    in.f107a_sfu = ix.f107a_sfu;
-    in.f107_sfu = ix.f107_prev_day_sfu;
-    in.ap = ix.ap;
-    return msis->gtd7d(in, *sw_switches).rho_kg_m3;
-  };
-  return m;
-}
-
-std::optional<DensityModel> make_density(const Scenario& sc, const Epoch& epoch) {
-  if (!sc.forces.drag) return std::nullopt;
-  const DensityConfig& d = sc.density;
-  if (d.model == "constant") return DensityModel::constant(d.rho_kg_m3);
-  if (d.model == "exponential") return DensityModel::exponential(d.rho0_kg_m3, d.h0_m, d.scale_height_m);
-  return nrlmsise(sc, epoch);
-}
-
 /// TAI-UTC of the leap-second file at both ends of the span must equal ERFA's built-in table
 /// (which the time scales use): a library older than the file would put UTC a second off.
 void check_leap_seconds(const std::filesystem::path& file, const time::TimeUTC& start, const time::TimeUTC& end) {
@@ -473,9 +352,14 @@ ForceModel prepare_models(const Scenario& sc) {
                                                                sc.rotation.subdaily_eop);
     rotation = EarthRotationModel::iers(eo, epoch);
   }
+  auto sun_moon = std::make_shared<const ephemeris::SunMoonTable>(epoch.tt_at(t_begin_s), epoch.tt_at(t_end_s));
+  const ForceBuildContext context{epoch, sc.span_s, t_begin_s, t_end_s, sun_moon, sc.epoch_location};
+  GravityModel central = build_gravity(sc.gravity, epoch, t_begin_s, t_end_s);
+  std::vector<std::unique_ptr<const ForceTerm>> terms;
+  if (sc.gravity.enabled) terms.push_back(central_field_term(central));
+  for (const auto& [name, build] : sc.forces) terms.push_back(build(context));
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
-  return ForceModel(epoch, sc.forces, rotation, make_gravity(sc, epoch, t_begin_s, t_end_s), make_density(sc, epoch), bodies,
-                    t_begin_s, t_end_s);
+  return ForceModel(epoch, rotation, std::move(central), std::move(terms), sc.shadow, bodies, std::move(sun_moon));
 }
 
 }  // namespace graceloop::dynamics

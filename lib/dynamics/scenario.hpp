@@ -15,11 +15,14 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "attitude/controller.hpp"
 #include "core/config.hpp"
 #include "core/constants.hpp"
 #include "dynamics/forces.hpp"
+#include "dynamics/forces/gravity.hpp"
 #include "dynamics/integrator.hpp"
 #include "time/time.hpp"
 
@@ -34,27 +37,6 @@ struct SatelliteConfig {
   attitude::PidSettings pid;             ///< controller (gains from this satellite's inertia)
 };
 
-struct GravityConfig {
-  std::string model = "spherical_harmonics";  ///< spherical_harmonics | point_mass | low_degree
-  std::string file = "gravity/eigen-6s.gfc";  ///< ICGEM file (data directory relative or absolute)
-  int degree = 90;                            ///< maximum degree and order
-  double gm_m3_s2 = constants::gm_earth_egm2008_m3_s2;  ///< GM for point_mass / low_degree [m^3/s^2]
-  double radius_m = constants::radius_earth_egm2008_m;  ///< reference radius [m]
-  double j2 = constants::j2_earth_egm2008;             ///< unnormalised J2 (low_degree) [1]
-  double c22 = 0, s22 = 0;                    ///< unnormalised C22, S22 (low_degree) [1]
-  /// The file's time-variable terms: "interpolated" (nodes every time_variable_step_s from
-  /// the epoch, linear in between) or "epoch" (evaluated at the epoch and held).
-  std::string time_variable = "interpolated";
-  double time_variable_step_s = 86400.0;      ///< node spacing of "interpolated" [s]
-};
-
-struct DensityConfig {
-  std::string model = "nrlmsise00";            ///< nrlmsise00 | exponential | constant
-  double rho_kg_m3 = 1e-12;                    ///< constant density [kg/m^3]
-  double rho0_kg_m3 = 1e-12, h0_m = 450e3, scale_height_m = 60e3;  ///< exponential model
-  std::string space_weather_file = "spaceweather/SpaceWeather-All-v1.2.txt";  ///< for nrlmsise00
-};
-
 struct RotationConfig {
   std::string model = "iers";                 ///< iers | uniform
   std::string eop_file = "eop/finals2000A.all";
@@ -66,7 +48,8 @@ struct RotationConfig {
 
 struct AttitudeConfig {
   bool enabled = true;              ///< integrate attitude (off: satellites follow the LoS reference exactly)
-  bool drag_torque = true, srp_torque = true, gravity_gradient_torque = true;
+  std::vector<std::string> torques_off;  ///< force terms whose torque is switched off (attitude.torques.<name>: false)
+  bool gravity_gradient_torque = true;
   bool couple_to_orbit = true;      ///< drag/SRP of the orbit use the latest pointing error
   int substeps = 1;                 ///< RK4 steps per controller period
   double unload_threshold_N_m_s = 4.0;  ///< wheel momentum at which it is dumped (thrusters, ideal impulse) [N m s]; 0: never
@@ -83,9 +66,10 @@ struct Scenario {
   double span_s = 0;              ///< simulated span [s]
   double output_step_s = 5;       ///< output sampling [s]
   std::array<SatelliteConfig, 2> satellites;
-  ForceSettings forces;
-  GravityConfig gravity;
-  DensityConfig density;
+  GravityConfig gravity;          ///< the central field (forces.gravity)
+  /// The registered force models that are on, in the order of the sum: name and builder.
+  std::vector<std::pair<std::string, ForceBuilder>> forces;
+  EclipseModel shadow = EclipseModel::cylindrical;  ///< the pair's Earth-shadow model (forces.srp.eclipse)
   RotationConfig rotation;
   AttitudeConfig attitude;
   IntegratorSettings integrator;

@@ -192,14 +192,6 @@ attitude::PointMotion motion(const PairState& s, int k, double gm) {
   return {s.r_gcrf_m[k], s.v_gcrf_m_s[k], -gm / (rn * rn * rn) * s.r_gcrf_m[k]};
 }
 
-/// The environment the attitude torques hold over one environment step.
-struct TickEnvironment {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();  ///< R^T dR: v_rel = v + M r [1/s]
-  Eigen::Vector3d r_sun_gcrf_m = Eigen::Vector3d::Zero();
-  std::array<double, 2> density_kg_m3{0, 0};
-  std::array<double, 2> srp_pressure_N_m2{0, 0};  ///< nu W / c
-};
-
 class Loop {
  public:
   Loop(const Scenario& sc, const ForceModel& f, const RunOptions& opt)
@@ -318,7 +310,7 @@ class Loop {
         throw Error("orbit " + sc_.name + ": the orbit integrator failed at t = " + std::to_string(integ.time()) + " s: " + st.message);
       if (sc_.attitude.enabled) {
         auto t0 = Clock::now();
-        step_attitude(k, t, PairState::from_array(y_prev.data()), PairState::from_array(integ.state().data()), control);
+        step_attitude(t, PairState::from_array(y_prev.data()), PairState::from_array(integ.state().data()), control);
         sum.attitude_s += since(t0);
       }
     }
@@ -363,11 +355,11 @@ class Loop {
   void rhs(double t, const double* y, double* yd) {
     PairState s = PairState::from_array(y);
     static const std::array<Eigen::Quaterniond, 2> identity{Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity()};
-    auto d = f_.evaluate(t, s, sc_.attitude.couple_to_orbit ? errors_ : identity);
+    auto a = f_.accelerations(t, s, sc_.attitude.couple_to_orbit ? errors_ : identity);
     for (int k = 0; k < 2; ++k)
       for (int i = 0; i < 3; ++i) {
         yd[6 * k + i] = y[6 * k + 3 + i];
-        yd[6 * k + 3 + i] = d[k].a_total_gcrf_m_s2[i];
+        yd[6 * k + 3 + i] = a[k][i];
       }
   }
 
@@ -384,63 +376,33 @@ class Loop {
     }
   }
 
-  TickEnvironment environment(double t, const PairState& s) const {
-    TickEnvironment e;
-    const ForceSettings& fs = f_.settings();
-    frames::EarthRotation rot = f_.rotation().at(t);
-    e.M = rot.R_itrf_gcrf.transpose() * rot.dR_itrf_gcrf;
-    e.r_sun_gcrf_m = f_.sun_gcrf_m(t);
-    for (int i = 0; i < 2; ++i) {
-      if (fs.drag && sc_.attitude.drag_torque) {
-        Eigen::Vector3d r_itrf = rot.R_itrf_gcrf * s.r_gcrf_m[i];
-        frames::Geodetic g{0, 0, 0};
-        if (f_.density()->needs_geodetic) g = frames::to_geodetic(r_itrf);
-        e.density_kg_m3[i] = f_.density()->evaluate(f_.epoch().utc_at(t), r_itrf, g);
-      }
-      if (fs.srp && sc_.attitude.srp_torque) {
-        double nu = sunlight_fraction(fs.eclipse, s.r_gcrf_m[i], e.r_sun_gcrf_m);
-        double w = fs.srp_flux_w_m2;
-        if (fs.srp_scale_with_distance) {
-          double d = (e.r_sun_gcrf_m - s.r_gcrf_m[i]).norm();
-          w *= (constants::au_m / d) * (constants::au_m / d);
-        }
-        e.srp_pressure_N_m2[i] = nu * w / constants::speed_of_light_m_s;
-      }
-    }
-    return e;
+  /// The surface torques of both satellites over the tick that starts at (t, s): each term's
+  /// held values (density, radiation pressure) at the tick's start.
+  std::array<std::vector<TickTorque>, 2> tick_torques(double t, const PairState& s) const {
+    const PairInstant x = f_.instant(t, s, errors_);
+    return {f_.tick_torques(x, 0, sc_.attitude.torques_off), f_.tick_torques(x, 1, sc_.attitude.torques_off)};
   }
 
-  Eigen::Vector3d disturbance(int i, const attitude::PointMotion& p, const Eigen::Matrix3d& R_srf, const TickEnvironment& e) const {
-    const SatelliteBody& b = f_.bodies()[i];
+  Eigen::Vector3d disturbance(int i, const attitude::PointMotion& p, const Eigen::Matrix3d& R_srf) const {
     Eigen::Vector3d T = Eigen::Vector3d::Zero();
     if (sc_.attitude.gravity_gradient_torque) T += attitude::gravity_gradient_torque_srf(R_srf * p.r_gcrf_m, inertia_[i], gm_);
-    if (e.density_kg_m3[i] > 0) {
-      Eigen::Vector3d v_rel = R_srf * (p.v_gcrf_m_s + e.M * p.r_gcrf_m);
-      double vr = v_rel.norm();
-      T += 0.5 * b.c_d * e.density_kg_m3[i] * vr * vr * b.surface.drag(v_rel / vr).torque_srf_m3;
-    }
-    if (e.srp_pressure_N_m2[i] > 0) {
-      Eigen::Vector3d sdir = R_srf * (e.r_sun_gcrf_m - p.r_gcrf_m).normalized();
-      T += e.srp_pressure_N_m2[i] * b.surface.srp(sdir).torque_srf_m3;
-    }
+    for (const TickTorque& torque : torques_[i]) T += torque(p.r_gcrf_m, p.v_gcrf_m_s, R_srf);
     return T;
   }
 
-  void step_attitude(long k, double t, const PairState& s0, const PairState& s1, const std::array<Eigen::Vector3d, 2>& control) {
-    if (k % env_ticks() == 0 || !env_) env_ = environment(t, s0);
+  void step_attitude(double t, const PairState& s0, const PairState& s1, const std::array<Eigen::Vector3d, 2>& control) {
+    torques_ = tick_torques(t, s0);
     int n = sc_.attitude.substeps;
     double h = period_ / n;
     for (int i = 0; i < 2; ++i) {
       auto external = [&, i](double tau, const attitude::AttitudeState& st) {
         double sfrac = (tau - t) / period_;
         attitude::PointMotion p = hermite(s0.r_gcrf_m[i], s0.v_gcrf_m_s[i], s1.r_gcrf_m[i], s1.v_gcrf_m_s[i], period_, sfrac, gm_);
-        return disturbance(i, p, st.q_srf_gcrf.toRotationMatrix(), *env_);
+        return disturbance(i, p, st.q_srf_gcrf.toRotationMatrix());
       };
       for (int j = 0; j < n; ++j) attitude_[i] = attitude::rk4_step(attitude_[i], t + j * h, h, inertia_[i], control[i], external);
     }
   }
-
-  long env_ticks() const { return 1; }
 
   void sample(double t, const PairState& s, const std::array<Eigen::Vector3d, 2>& theta,
               const std::array<Eigen::Vector3d, 2>& control, std::vector<double>& row) {
@@ -454,17 +416,18 @@ class Loop {
       x.v_itrf_m_s = d[i].v_itrf_m_s;
       x.q_srf_gcrf = attitude_[i].q_srf_gcrf;
       x.omega_srf_rad_s = attitude_[i].omega_srf_rad_s;
-      x.a_drag_srf_m_s2 = d[i].a_drag_srf_m_s2;
-      x.a_srp_srf_m_s2 = d[i].a_srp_srf_m_s2;
+      const ForceContribution drag = d[i].term("drag"), srp = d[i].term("srp");
+      x.a_drag_srf_m_s2 = drag.a_srf_m_s2;
+      x.a_srp_srf_m_s2 = srp.a_srf_m_s2;
       x.torque_control_srf_N_m = control[i];
-      x.torque_drag_srf_N_m = d[i].torque_drag_srf_N_m;
-      x.torque_srp_srf_N_m = d[i].torque_srp_srf_N_m;
+      x.torque_drag_srf_N_m = drag.torque_srf_N_m;
+      x.torque_srp_srf_N_m = srp.torque_srf_N_m;
       Eigen::Matrix3d R = attitude_[i].q_srf_gcrf.toRotationMatrix();
       x.torque_gravity_gradient_srf_N_m = attitude::gravity_gradient_torque_srf(R * s.r_gcrf_m[i], inertia_[i], gm_);
       x.wheel_momentum_srf_N_m_s = attitude_[i].wheel_momentum_srf_N_m_s;
       x.pointing_error_srf_rad = theta[i];
       x.wheel_unloadings = static_cast<double>(unloadings_[i]);
-      x.density_kg_m3 = d[i].density_kg_m3;
+      x.density_kg_m3 = drag.density_kg_m3;
       frames::Geodetic g = frames::to_geodetic(d[i].r_itrf_m);
       x.latitude_rad = g.latitude_rad;
       x.longitude_rad = g.longitude_rad;
@@ -486,7 +449,7 @@ class Loop {
   std::array<attitude::AttitudeState, 2> attitude_;
   std::array<attitude::PidState, 2> pid_;
   std::array<Eigen::Quaterniond, 2> errors_;
-  std::optional<TickEnvironment> env_;
+  std::array<std::vector<TickTorque>, 2> torques_;  // the surface torques of the current tick
   IntegratorStats stats_acc_;
   std::array<long, 2> unloadings_{0, 0};
 };

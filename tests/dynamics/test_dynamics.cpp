@@ -744,7 +744,9 @@ TEST(Environment, GravityModelWithoutGmIsRefused) {
   GravityModel none;
   none.name = "empty";
   try {
-    (void)ForceModel(Epoch(sc.epoch_utc), sc.forces, EarthRotationModel::uniform(), none, std::nullopt, bodies, 0.0, 600.0);
+    const Epoch epoch(sc.epoch_utc);
+    (void)ForceModel(epoch, EarthRotationModel::uniform(), none, {}, EclipseModel::cylindrical, bodies,
+                     std::make_shared<const ephemeris::SunMoonTable>(epoch.tt_at(0.0), epoch.tt_at(600.0)));
     FAIL() << "a gravity model with GM = 0 was accepted";
   } catch (const PreconditionError& e) {
     EXPECT_NE(std::string(e.what()).find("gravity model 'empty' has no positive GM"), std::string::npos) << e.what();

@@ -1,0 +1,41 @@
+// The central body's field: the section forces.gravity read into a GravityConfig, built into a
+// GravityModel (ICGEM spherical harmonics, point mass or low degree), and its term of the force
+// sum. The central field is not a registered kind: the attitude reference and the
+// gravity-gradient torque take their GM from it even when its term is off.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "core/config.hpp"
+#include "core/constants.hpp"
+#include "dynamics/force_term.hpp"
+
+namespace graceloop::dynamics {
+
+struct GravityConfig {
+  bool enabled = true;                        ///< the field accelerates the orbits
+  std::string model = "spherical_harmonics";  ///< spherical_harmonics | point_mass | low_degree
+  std::string file = "gravity/eigen-6s.gfc";  ///< ICGEM file (data directory relative or absolute)
+  int degree = 90;                            ///< maximum degree and order
+  double gm_m3_s2 = constants::gm_earth_egm2008_m3_s2;  ///< GM for point_mass / low_degree [m^3/s^2]
+  double radius_m = constants::radius_earth_egm2008_m;  ///< reference radius [m]
+  double j2 = constants::j2_earth_egm2008;             ///< unnormalised J2 (low_degree) [1]
+  double c22 = 0, s22 = 0;                    ///< unnormalised C22, S22 (low_degree) [1]
+  /// The file's time-variable terms: "interpolated" (nodes every time_variable_step_s from
+  /// the epoch, linear in between) or "epoch" (evaluated at the epoch and held).
+  std::string time_variable = "interpolated";
+  double time_variable_step_s = 86400.0;      ///< node spacing of "interpolated" [s]
+
+  /// Reads the keys of forces.gravity.
+  static GravityConfig read(const config::Node& section);
+};
+
+/// The field over [t_begin_s, t_end_s] (TT s since the epoch): an ICGEM file's time-variable
+/// terms interpolated between nodes (gravity::TimeVariableField) or held at the epoch.
+GravityModel build_gravity(const GravityConfig& config, const Epoch& epoch, double t_begin_s, double t_end_s);
+
+/// The field's term of the force sum (named "gravity"): R^T grad U(R r) in GCRF.
+std::unique_ptr<const ForceTerm> central_field_term(GravityModel field);
+
+}  // namespace graceloop::dynamics

@@ -1,0 +1,18 @@
+// The registered force models, in the order of the sum after the central field. Adding a
+// model: its file under lib/dynamics/forces/ defines `ForceKind <name>_kind()`; declare it
+// here and list it below (docs/README.md, "Adding a force model").
+#include "dynamics/force_term.hpp"
+
+namespace graceloop::dynamics {
+
+ForceKind sun_kind();
+ForceKind moon_kind();
+ForceKind drag_kind();
+ForceKind srp_kind();
+
+std::span<const ForceKind> force_kinds() {
+  static const ForceKind kinds[] = {sun_kind(), moon_kind(), drag_kind(), srp_kind()};
+  return kinds;
+}
+
+}  // namespace graceloop::dynamics
