@@ -82,6 +82,7 @@ struct ForceBuildContext {
   const Epoch& epoch;                                         ///< the scenario epoch
   double span_s;                                              ///< the simulated span [s]
   double t_begin_s, t_end_s;                                  ///< the force model's time span (margins included) [s]
+  double central_gm_m3_s2;                                    ///< GM of the central field [m^3/s^2]
   std::shared_ptr<const ephemeris::SunMoonTable> sun_moon;    ///< Sun and Moon over [t_begin_s, t_end_s]
   InputLocation epoch_location;                               ///< for coverage errors found while building
 };

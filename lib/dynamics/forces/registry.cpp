@@ -9,9 +9,10 @@ ForceKind sun_kind();
 ForceKind moon_kind();
 ForceKind drag_kind();
 ForceKind srp_kind();
+ForceKind relativity_kind();
 
 std::span<const ForceKind> force_kinds() {
-  static const ForceKind kinds[] = {sun_kind(), moon_kind(), drag_kind(), srp_kind()};
+  static const ForceKind kinds[] = {sun_kind(), moon_kind(), drag_kind(), srp_kind(), relativity_kind()};
   return kinds;
 }
 
