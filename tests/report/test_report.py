@@ -330,13 +330,13 @@ def check_shapes(tmp, report):
 def check_functions(report):
     """signal_crossing's cases not in the campaigns: error below the proxy up to max_degree."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(report)))
-    import report as rp
+    from graceloop_report.table import signal_crossing  # the package report.py runs
     deg = np.arange(11)
     gfr = {"degree": deg, "rms_m": 1e-6 * deg, "min_degree": 2, "max_degree": 10, "signal_m": 1e-3 / np.maximum(deg, 1)}
-    check(rp.signal_crossing(gfr) == (10, "max_degree"), f"crossing to max_degree: {rp.signal_crossing(gfr)}")
+    check(signal_crossing(gfr) == (10, "max_degree"), f"crossing to max_degree: {signal_crossing(gfr)}")
     gfr["rms_m"] = np.where(deg == 7, 1.0, 1e-6 * deg)  # error above the proxy at 7 only: stops at 6
-    check(rp.signal_crossing(gfr) == (6, "error"), f"crossing stops at 6: {rp.signal_crossing(gfr)}")
-    check(rp.signal_crossing(dict(gfr, signal_m=None)) == (None, None), "no proxy: no crossing")
+    check(signal_crossing(gfr) == (6, "error"), f"crossing stops at 6: {signal_crossing(gfr)}")
+    check(signal_crossing(dict(gfr, signal_m=None)) == (None, None), "no proxy: no crossing")
 
 
 def main():

@@ -1,0 +1,129 @@
+"""Reading the stage files (lut, orbit, noise, gfr) into plain arrays, by the declared layout."""
+import h5py
+import numpy as np
+import scipy.signal
+
+import graceloop_layout as layout
+import plot_gfr_degree_rms
+import plot_lut
+
+from .decay import window_means
+
+
+def text(value):
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def scalar(dataset):
+    return float(np.asarray(dataset[()]).reshape(-1)[0])
+
+
+def finite(f, name):
+    """The dataset's values; a ValueError naming it and the first bad index when one is NaN or infinite."""
+    v = f[name][:]
+    bad = np.flatnonzero(~np.isfinite(np.asarray(v, dtype=float)))
+    if bad.size:
+        raise ValueError(f"dataset {name} has a non-finite value at index {int(bad[0])}")
+    return v
+
+
+def provenance(f, stage):
+    """The provenance attributes of `stage`'s file (layout.every_file) and its wall time."""
+    a = f.attrs
+    out = {k: text(a.get(layout.every_file(k), "")) for k in ("graceloop_version", "git_commit", "config_sha256", "created_utc")}
+    wall = layout.attribute(stage, "wall_time_s")[1]
+    out["wall_time_s"] = float(a[wall]) if wall in a else None
+    return out
+
+
+def load_lut(path):
+    t = plot_lut.load(path)
+    return {"table": t}
+
+
+def load_orbit(path):
+    with h5py.File(path, "r") as f:
+        def orbit(key, s=None):
+            return layout.path("orbit", key, s)
+        out = {"t_s": finite(f, orbit("t_tt_s")), "sat": {}}
+        for s in ("A", "B"):
+            area = finite(f, orbit("cross_section_area_m2", s))
+            if orbit("r_gcrf_m", s) in f:
+                finite(f, orbit("r_gcrf_m", s))
+            mean = f[orbit("mean_cross_section_area_m2", s)]
+            # FALLBACK: an empty mean_cross_section_area_m2 gives the mean of the area series.
+            out["sat"][s] = {"max_height_m": f[orbit("max_height_m", s)][:], "max_height_t_s": f[orbit("max_height_t_s", s)][:],
+                             **mean_height_per_revolution(f, s, out["t_s"]),
+                             "area_m2": area, "mean_area_m2": scalar(mean) if mean.size else float(area.mean()),
+                             "c_d": scalar(f[orbit("c_d", s)]) if orbit("c_d", s) in f else None}
+        out["distance"] = {k: f[orbit("distance_" + k)][:] for k in ("revolution_start_t_s", "min_m", "max_m")}
+        out["config"] = text(f.attrs.get(layout.every_file("config"), ""))
+        epoch = layout.attribute("orbit", "epoch_utc")
+        out["epoch_utc"] = text(f[epoch[0]].attrs[epoch[1]]) if epoch[1] in f[epoch[0]].attrs else None
+    return out
+
+
+def mean_height_per_revolution(f, s, t_s):
+    """{"mean_height_m", "mean_height_t_s"} per revolution from the orbit's height_m of
+    satellite s and its revolution bounds, or {} when the file lacks them."""
+    names = tuple(layout.path("orbit", k, s) for k in ("height_m", "revolution_start_t_s", "revolution_end_t_s"))
+    if not all(n in f for n in names):
+        return {}
+    h, start, end = (f[n][:] for n in names)
+    integral = np.concatenate([[0.0], np.cumsum(0.5 * (h[1:] + h[:-1]) * np.diff(t_s))])
+    keep = (start >= t_s[0]) & (end <= t_s[-1]) & (end > start)
+    windows = (start[keep], end[keep])
+    return {"mean_height_m": window_means(t_s, integral, windows), "mean_height_t_s": 0.5 * (windows[0] + windows[1]),
+            "height_t_s": t_s, "height_integral": integral, "windows": windows}
+
+
+def welch_asd(x, dt_s):
+    """One-sided ASD by Welch (Hann, 50 % overlap, mean removed); segments of the largest power
+    of two <= N/4, at most 2^16 samples."""
+    n = 2 ** int(np.floor(np.log2(max(len(x) // 4, 16))))
+    f, p = scipy.signal.welch(x, fs=1.0 / dt_s, window="hann", nperseg=min(n, 2 ** 16), detrend="constant")
+    return f[1:], np.sqrt(p[1:])
+
+
+def load_noise(path):
+    with h5py.File(path, "r") as f:
+        lri = f[layout.path("noise", "lri")]
+        sampling = layout.attribute("noise", "sampling_s")[1]
+        # FALLBACK: the sampling of the LRI series, else the file's root attribute.
+        dt = float(lri.attrs[sampling]) if sampling in lri.attrs else float(f.attrs[sampling])
+        out = {"frequency_hz": f[layout.path("noise", "target_frequency_hz")][:], "sat": {},
+               "lri_target": f[layout.path("noise", "target_lri")][:], "lri_welch": welch_asd(lri[:], dt)}
+        for s in ("A", "B"):
+            series = layout.path("noise", "accelerometer", s)
+            out["sat"][s] = {"target": f[layout.path("noise", "target_accelerometer", s)][:],
+                             "welch_x": welch_asd(f[series][:, 0], dt)}
+    return out
+
+
+SIGNAL = plot_gfr_degree_rms.SIGNAL_DATASET  # time-variable signal proxy, one value per degree 0..max
+
+
+def load_gfr(path):
+    with h5py.File(path, "r") as f:
+        def gfr(key):
+            return layout.path("gfr", key)
+
+        def root(key):
+            return layout.attribute("gfr", key)[1]
+        year = layout.attribute("gfr", "signal_year")[1]
+        formal = gfr("formal_geoid_height_m")
+        stochastic = {"frequency_hz": "stochastic_frequency_hz", "model_asd": "model_asd", "residual_asd": "residual_asd",
+                      "target_asd": "target_asd"}
+        # FALLBACK: a gfr file from before the stochastic models has no stochastic_model: "paper".
+        return {"degree": f[gfr("degree")][:].astype(int), "rms_m": finite(f, gfr("geoid_height_m")),
+                "min_degree": int(f.attrs[root("min_degree")]), "max_degree": int(f.attrs[root("max_degree")]),
+                "sigma0": [float(v) for v in np.atleast_1d(finite(f, gfr("sigma0")))],
+                "formal_m": f[formal][:] if formal in f else None,
+                "model": text(f.attrs.get(root("functional_model"), "")),
+                "stochastic_model": text(f.attrs.get(root("stochastic_model"), "paper")),
+                "signal_m": finite(f, SIGNAL) if SIGNAL in f else None,
+                "signal_year": float(f[SIGNAL].attrs[year]) if SIGNAL in f and year in f[SIGNAL].attrs else None,
+                "stochastic": {k: f[gfr(key)][:] for k, key in stochastic.items() if gfr(key) in f}}
+
+
+LOADERS = {"lut": load_lut, "orbit": load_orbit, "noise": load_noise, "gfr": load_gfr}
