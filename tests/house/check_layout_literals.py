@@ -15,7 +15,7 @@ not reach. This check fails for each such literal, naming file:line:
   or so on a name the same file binds to attributes (`a = f.attrs`, then `a.get("name")`).
 
 Scanned: lib/ and apps/ (*.cpp, *.hpp), the Python of tools/ (*.py and the scripts with a python
-shebang) and tests/ (*.py). Not scanned, and why:
+shebang; *.py in its folders too, e.g. the package tools/graceloop_report/) and tests/ (*.py). Not scanned, and why:
 - lib/io/layout.hpp and lib/io/layout.cpp: the declarations themselves;
 - tests/house/: this check (its docstring names examples) and the other house checks;
 - tests/faults/h5edit.py: a tool that damages a file at the path its caller gives; the shell
@@ -72,6 +72,8 @@ def sources(src):
         if f.is_file() and (f.suffix == ".py" or (not f.suffix and f.read_bytes()[:40].startswith(b"#!") and
                                                    b"python" in f.read_bytes()[:40])):
             yield f, "py"
+    for f in sorted((src / "tools").glob("*/**/*.py")):  # the packages, e.g. tools/graceloop_report/
+        yield f, "py"
     for f in sorted((src / "tests").rglob("*.py")):
         yield f, "py"
 
