@@ -21,6 +21,9 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/report.py ${PROJECT_SOURCE_DIR}/too
                  ${PROJECT_SOURCE_DIR}/tools/compare-runs ${PROJECT_SOURCE_DIR}/tools/slim-gfr
                  ${PROJECT_SOURCE_DIR}/tools/fetch-data
         DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop/tools)
+# The report's package, which tools/report.py runs (its modules; no byte-code caches).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/graceloop_report DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop/tools
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 # The declared file layout the Python tools read (`graceloop layout --json`, io/layout.hpp).
 install(FILES ${PROJECT_SOURCE_DIR}/tools/layout.json DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop/tools)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/configs ${PROJECT_SOURCE_DIR}/jobs DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop)

@@ -14,7 +14,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work" && mkdir -p "$work/empty" || exit 1
 prefix=$work/prefix
 "$cmake" --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { cat "$work/install.log"; fail "cmake --install"; }
-for f in bin/graceloop share/graceloop/tools/report.py share/graceloop/tools/plot_lut.py \
+for f in bin/graceloop share/graceloop/tools/report.py share/graceloop/tools/graceloop_report/__init__.py \
+         share/graceloop/tools/graceloop_report/cli.py share/graceloop/tools/plot_lut.py \
          share/graceloop/tools/layout.json share/graceloop/tools/graceloop_layout.py \
          share/graceloop/configs/scenarios/standard.yaml share/graceloop/jobs/quick.yaml; do
   [ -e "$prefix/$f" ] || fail "the prefix lacks $f"
