@@ -10,7 +10,7 @@ file in grey; the time-variable signal proxy (/degree_rms/monthly_signal_geoid_h
 files since it exists) black dash-dot over the degrees where it is positive, once per calendar
 year among the files. Log scale, geoid height [m] against degree. Degrees not estimated are
 skipped. draw_degree_rms(), draw_signal_proxy() and style_degree_rms_axes() are also used by
-tools/report.py.
+the report (tools/graceloop_report/figures_degree_rms.py).
 """
 import os
 import sys

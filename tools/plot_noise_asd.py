@@ -5,7 +5,7 @@ masses of the shapes) with the LRI 2033 range-acceleration curve; and the compon
 standard budget. Optionally a generated series' LPSD over its target.
 
 Usage: tools/plot_noise_asd.py GRACELOOP OUT.png [--series noise.h5 --lpsd lpsd.h5]
-(Debian python3 with matplotlib and h5py.) style_asd_axes() is also used by tools/report.py."""
+(Debian python3 with matplotlib and h5py.) style_asd_axes() is also used by the report (tools/graceloop_report/figures_asd.py)."""
 import argparse
 import os
 import subprocess
