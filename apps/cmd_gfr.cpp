@@ -56,17 +56,12 @@ struct GfrInputs {
   int signal_year = 0;                   ///< the calendar year it is for
 };
 
-/// The reference field's file: reference_field as given when absolute, else in the data directory.
-fs::path reference_path(const gfr::Settings& settings) {
-  const fs::path ref(settings.reference_field);
-  return ref.is_absolute() ? ref : default_data_dir().file(settings.reference_field);
-}
 
 GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, const fs::path& noise,
                       const parallel::Comm& world) {
   GfrInputs in;
   parallel::collective(world, [&] {
-    in.reference_path = reference_path(settings).string();
+    in.reference_path = data_file(settings.reference_field).string();
     in.orbit = gfr::read_pair_orbit(orbit, settings.model == gfr::FunctionalModel::with_centrifugal);
     const gravity::IcgemModel model = gravity::IcgemModel::read(in.reference_path);
     gfr::Reference ref_field = gfr::reference_for_orbit(model, in.orbit);
@@ -194,7 +189,7 @@ int icgem_header_degree(const fs::path& file) {
 /// field's header and unknowns against observations) on the epochs the orbit stage will write.
 void gfr_check(const campaign::StageContext& c) {
   const GfrJob job = gfr_job(gfr_section(c), "");
-  const fs::path ref = reference_path(job.settings);
+  const fs::path ref = data_file(job.settings.reference_field);
   const int degree = icgem_header_degree(ref);
   const app::PlannedEpochs epochs = app::planned_epochs(c);
   const gfr::ObservationPlan plan{epochs.count, epochs.step_s, "the scenario's output_step_s",
