@@ -1,7 +1,7 @@
 // The seam of the orbit's force sum: one force model is one ForceTerm, declared as a ForceKind
 // (its config section forces.<name>, read into a builder: describe, then build) in its own file
 // under lib/dynamics/forces/, and listed once in forces/registry.cpp, which also fixes the
-// order of the sum. docs/README.md, "Adding a force model", walks through one.
+// order of the sum. docs/README.md, "A new force model", walks through one.
 //
 // How the terms are summed (ForceModel::evaluate): the body forces in GCRF, term by term in
 // registry order after the central field; the surface forces in SRF, term by term; then

@@ -3,8 +3,8 @@
 
 A library's `DEPS graceloop::X` in lib/NAME/CMakeLists.txt is what gives it X's include folder;
 a header reached through another library's public link compiles today but breaks when that link
-changes. This check fails for each `#include "X/..."` in lib/NAME/ whose X (another domain of
-lib/) is not among NAME's direct DEPS, naming the file and line.
+changes. This check fails for each `#include "X/..."` in lib/NAME/ and its subfolders (lib/dynamics/forces/)
+whose X (another domain of lib/) is not among NAME's direct DEPS, naming the file and line.
 Usage: check_includes.py SOURCE_DIR
 """
 import pathlib
@@ -18,7 +18,7 @@ def main(src):
     problems = []
     for name in sorted(domains):
         declared = set(re.findall(r"graceloop::([a-z_]+)", (lib / name / "CMakeLists.txt").read_text()))
-        for f in sorted((lib / name).glob("*.[ch]pp")):
+        for f in sorted((lib / name).rglob("*.[ch]pp")):
             for no, line in enumerate(f.read_text().splitlines(), 1):
                 m = re.match(r'\s*#\s*include\s+"([a-z_]+)/', line)
                 if m and m.group(1) in domains and m.group(1) != name and m.group(1) not in declared:

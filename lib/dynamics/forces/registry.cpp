@@ -1,6 +1,6 @@
 // The registered force models, in the order of the sum after the central field. Adding a
 // model: its file under lib/dynamics/forces/ defines `ForceKind <name>_kind()`; declare it
-// here and list it below (docs/README.md, "Adding a force model").
+// here and list it below (docs/README.md, "A new force model").
 #include "dynamics/force_term.hpp"
 
 namespace graceloop::dynamics {
