@@ -37,11 +37,9 @@ std::vector<io::Output> outputs_for(const std::string& out, const std::vector<dy
   return files;
 }
 
-void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum, const dynamics::ForceModel& forces) {
+void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) {
   std::string terms;
-  const auto names = forces.term_names();
-  for (std::size_t i = 0; i < names.size() && i < sum.forces.term_s.size(); ++i)
-    terms += fmt::format("{} {:.1f} s, ", names[i], sum.forces.term_s[i]);
+  for (const auto& [name, seconds] : sum.forces.terms) terms += fmt::format("{} {:.1f} s, ", name, seconds);
   spdlog::info("orbit {}: done in {:.1f} s; {} steps, {} f-evals; {}rotation and Sun {:.1f} s, attitude {:.1f} s, output {:.1f} s",
                sc.name, sum.wall_s, sum.integrator.steps, sum.integrator.rhs_evaluations, terms, sum.forces.rotation_s,
                sum.attitude_s, sum.output_s);
@@ -100,7 +98,7 @@ campaign::StageOutcome orbit_stage(const campaign::StageContext& c) {
     spdlog::warn("orbit {}: {} is of another configuration of the scenario: starting the orbit over", sc.name,
                  checkpoint.string());
   dynamics::ForceModel forces = dynamics::prepare_models(sc);
-  log_summary(sc, dynamics::run_simulation(sc, forces, opt), forces);
+  log_summary(sc, dynamics::run_simulation(sc, forces, opt));
   return {opt.output, false};
 }
 
@@ -168,7 +166,7 @@ app::Registration reg("orbit", "Orbit and attitude simulation of the satellite p
           status = 3;
           continue;
         }
-        log_summary(sc, sum, forces);
+        log_summary(sc, sum);
       }
     });
     return status;

@@ -69,7 +69,8 @@ using TickTorque =
 class ForceTerm {
  public:
   virtual ~ForceTerm() = default;
-  /// Its kind's name (the config section forces.<name>; logs, timings, the orbit file's columns).
+  /// Its kind's name (the config section forces.<name>; logs, timings, the orbit file's
+  /// columns), a literal: the records and timings keep views of it beyond the term's life.
   virtual std::string_view name() const = 0;
   /// Its contribution to both satellites at one instant.
   virtual std::array<ForceContribution, 2> at(const PairInstant& x) const = 0;
@@ -81,9 +82,8 @@ class ForceTerm {
 struct ForceBuildContext {
   const Epoch& epoch;                                         ///< the scenario epoch
   double span_s;                                              ///< the simulated span [s]
-  double t_begin_s, t_end_s;                                  ///< the force model's time span (margins included) [s]
   double central_gm_m3_s2;                                    ///< GM of the central field [m^3/s^2]
-  std::shared_ptr<const ephemeris::SunMoonTable> sun_moon;    ///< Sun and Moon over [t_begin_s, t_end_s]
+  std::shared_ptr<const ephemeris::SunMoonTable> sun_moon;    ///< Sun and Moon over the span and its margins
   InputLocation epoch_location;                               ///< for coverage errors found while building
 };
 

@@ -54,13 +54,7 @@ ForceModel::ForceModel(Epoch epoch, EarthRotationModel rotation, GravityModel ce
                         " m^3/s^2); it is also the GM of the attitude reference and the gravity-gradient torque");
   GRACELOOP_REQUIRE(sun_moon_ != nullptr, "the force model needs the Sun and Moon table");
   for (const auto& t : terms_) GRACELOOP_REQUIRE(t != nullptr, "a force term is missing");
-  timing_.term_s.assign(terms_.size(), 0.0);
-}
-
-std::vector<std::string_view> ForceModel::term_names() const {
-  std::vector<std::string_view> n;
-  for (const auto& t : terms_) n.push_back(t->name());
-  return n;
+  for (const auto& t : terms_) timing_.terms.emplace_back(t->name(), 0.0);
 }
 
 Eigen::Vector3d ForceModel::sun_gcrf_m(double t) const { return sun_moon_->sun_gcrf_m(epoch_.tt_at(t)); }
@@ -86,8 +80,10 @@ PairInstant ForceModel::instant(double t, const PairState& s, const std::array<E
   return x;
 }
 
-std::array<ForceDetail, 2> ForceModel::sum(const PairInstant& x) const {
+std::array<ForceDetail, 2> ForceModel::sum(const PairInstant& x, bool keep_terms) const {
   std::array<ForceDetail, 2> d;
+  if (keep_terms)
+    for (ForceDetail& dk : d) dk.terms.reserve(terms_.size());
   std::array<Eigen::Vector3d, 2> a_srf{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   for (std::size_t i = 0; i < terms_.size(); ++i) {
     auto t0 = Clock::now();
@@ -95,9 +91,9 @@ std::array<ForceDetail, 2> ForceModel::sum(const PairInstant& x) const {
     for (int k = 0; k < 2; ++k) {
       d[k].a_total_gcrf_m_s2 += c[k].a_gcrf_m_s2;
       a_srf[k] += c[k].a_srf_m_s2;
-      d[k].terms.emplace_back(terms_[i]->name(), c[k]);
+      if (keep_terms) d[k].terms.emplace_back(terms_[i]->name(), c[k]);
     }
-    timing_.term_s[i] += since(t0);
+    timing_.terms[i].second += since(t0);
   }
   for (int k = 0; k < 2; ++k) d[k].a_total_gcrf_m_s2 += x.satellites[k].R_srf_gcrf.transpose() * a_srf[k];
   ++timing_.evaluations;
@@ -106,13 +102,13 @@ std::array<ForceDetail, 2> ForceModel::sum(const PairInstant& x) const {
 
 std::array<Eigen::Vector3d, 2> ForceModel::accelerations(double t, const PairState& s,
                                                          const std::array<Eigen::Quaterniond, 2>& error) const {
-  const auto d = sum(instant(t, s, error));
+  const auto d = sum(instant(t, s, error), false);
   return {d[0].a_total_gcrf_m_s2, d[1].a_total_gcrf_m_s2};
 }
 
 std::array<ForceDetail, 2> ForceModel::evaluate(double t, const PairState& s, const std::array<Eigen::Quaterniond, 2>& error) const {
   const PairInstant x = instant(t, s, error);
-  std::array<ForceDetail, 2> d = sum(x);
+  std::array<ForceDetail, 2> d = sum(x, true);
   for (int k = 0; k < 2; ++k) {
     const SatelliteInstant& si = x.satellites[k];
     d[k].r_itrf_m = si.r_itrf_m;

@@ -12,6 +12,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "dynamics/environment.hpp"
@@ -45,8 +46,8 @@ struct ForceDetail {
 
 /// Accumulated wall time of the Earth rotation and of each term (s), and the call count.
 struct ForceTiming {
-  double rotation_s = 0;            ///< GCRF <-> ITRF and the Sun [s]
-  std::vector<double> term_s;       ///< per term, in the order of the sum [s]
+  double rotation_s = 0;            ///< GCRF <-> ITRF, the Sun, the attitude and the shadow of each instant [s]
+  std::vector<std::pair<std::string_view, double>> terms;  ///< each term's name and time, in the order of the sum [s]
   long evaluations = 0;
 };
 
@@ -73,13 +74,12 @@ class ForceModel {
   const std::array<SatelliteBody, 2>& bodies() const { return bodies_; }
   const EarthRotationModel& rotation() const { return rotation_; }
   const Epoch& epoch() const { return epoch_; }
-  /// The terms' names in the order of the sum.
-  std::vector<std::string_view> term_names() const;
   ForceTiming timing() const { return timing_; }
 
  private:
-  /// Total accelerations and each term's contribution at x (the record's other fields unset).
-  std::array<ForceDetail, 2> sum(const PairInstant& x) const;
+  /// Total accelerations at x, with each term's contribution when `keep_terms` (the
+  /// record's other fields unset).
+  std::array<ForceDetail, 2> sum(const PairInstant& x, bool keep_terms) const;
   Epoch epoch_;
   EarthRotationModel rotation_;
   GravityModel central_;

@@ -354,7 +354,7 @@ ForceModel prepare_models(const Scenario& sc) {
   }
   auto sun_moon = std::make_shared<const ephemeris::SunMoonTable>(epoch.tt_at(t_begin_s), epoch.tt_at(t_end_s));
   GravityModel central = build_gravity(sc.gravity, epoch, t_begin_s, t_end_s);
-  const ForceBuildContext context{epoch, sc.span_s, t_begin_s, t_end_s, central.gm_m3_s2, sun_moon, sc.epoch_location};
+  const ForceBuildContext context{epoch, sc.span_s, central.gm_m3_s2, sun_moon, sc.epoch_location};
   std::vector<std::unique_ptr<const ForceTerm>> terms;
   if (sc.gravity.enabled) terms.push_back(central_field_term(central));
   for (const auto& [name, build] : sc.forces) terms.push_back(build(context));
