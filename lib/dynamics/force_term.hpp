@@ -3,6 +3,11 @@
 // under lib/dynamics/forces/, and listed once in forces/registry.cpp, which also fixes the
 // order of the sum. docs/README.md, "A new force model", walks through one.
 //
+// A model that changes the central field's coefficients along time (the tides) is a
+// FieldCorrection instead: its kind's read gives a correction builder, and the central field's
+// term adds every correction's coefficients to its own once per instant and synthesises both
+// in one pass (forces/gravity.cpp).
+//
 // How the terms are summed (ForceModel::evaluate): the body forces in GCRF, term by term in
 // registry order after the central field; the surface forces in SRF, term by term; then
 //   a_gcrf = sum a_body + R_srf^T sum a_surface,
@@ -49,6 +54,7 @@ struct PairInstant {
   const Epoch* epoch = nullptr;                   ///< the scenario epoch
   frames::EarthRotation rotation;                 ///< GCRF -> ITRF and its derivative at t_s
   Eigen::Vector3d r_sun_gcrf_m;                   ///< the Sun (tabulated ephemeris) [m]
+  Eigen::Vector3d r_moon_gcrf_m;                  ///< the Moon (tabulated ephemeris) [m]
   std::array<SatelliteInstant, 2> satellites;
 };
 
@@ -78,11 +84,23 @@ class ForceTerm {
   virtual TickTorque tick_torque(const PairInstant&, int) const { return {}; }
 };
 
+/// A time-variable change of the central field's coefficients (tides).
+class FieldCorrection {
+ public:
+  virtual ~FieldCorrection() = default;
+  /// Its kind's name (a literal, as ForceTerm::name).
+  virtual std::string_view name() const = 0;
+  /// dCbar, dSbar (fully normalized, in the central field's GM and R) at the instant.
+  virtual gravity::Coefficients at(const PairInstant& x) const = 0;
+};
+
 /// What building a term may use besides its own description.
 struct ForceBuildContext {
   const Epoch& epoch;                                         ///< the scenario epoch
   double span_s;                                              ///< the simulated span [s]
   double central_gm_m3_s2;                                    ///< GM of the central field [m^3/s^2]
+  double central_radius_m;                                    ///< its reference radius [m]
+  std::string_view central_tide_system;                       ///< its permanent tide (GravityModel::tide_system)
   std::shared_ptr<const ephemeris::SunMoonTable> sun_moon;    ///< Sun and Moon over the span and its margins
   InputLocation epoch_location;                               ///< for coverage errors found while building
 };
@@ -90,9 +108,13 @@ struct ForceBuildContext {
 /// A read description, ready to be built (models and data are loaded only then).
 using ForceBuilder = std::function<std::unique_ptr<const ForceTerm>(const ForceBuildContext&)>;
 
+/// A read description of a correction of the central field, ready to be built.
+using CorrectionBuilder = std::function<std::unique_ptr<const FieldCorrection>(const ForceBuildContext&)>;
+
 /// What reading a kind's config section gives.
 struct ForceDescription {
-  ForceBuilder build;                   ///< empty when the model is switched off
+  ForceBuilder build;                   ///< empty when the model is switched off (or is a correction)
+  CorrectionBuilder correction;         ///< a correction of the central field instead of a term
   /// A radiation kind names the Earth-shadow model of the pair's environment, which the
   /// orbit file's sunlight fraction uses too (forces.srp.eclipse).
   std::optional<EclipseModel> shadow;

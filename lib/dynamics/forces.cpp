@@ -66,6 +66,7 @@ PairInstant ForceModel::instant(double t, const PairState& s, const std::array<E
   x.epoch = &epoch_;
   x.rotation = rotation_.at(t);
   x.r_sun_gcrf_m = sun_gcrf_m(t);
+  x.r_moon_gcrf_m = sun_moon_->moon_gcrf_m(epoch_.tt_at(t));
   for (int k = 0; k < 2; ++k) {
     SatelliteInstant& si = x.satellites[k];
     si.body = &bodies_[k];

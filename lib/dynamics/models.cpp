@@ -31,6 +31,7 @@ GravityModel GravityModel::low_degree(double gm, double R, double j2, double c22
   m.name = "low_degree";
   m.gm_m3_s2 = gm;
   m.radius_m = R;
+  m.tide_system = "tide_free";
   double c20 = -j2;
   m.evaluate = [gm, R, c20, c22, s22](double, const Eigen::Vector3d& p) {
     double x = p.x(), y = p.y(), z = p.z();

@@ -15,6 +15,7 @@
 #include "core/constants.hpp"
 #include "frames/earth_rotation.hpp"
 #include "frames/geodetic.hpp"
+#include "gravity/field.hpp"
 #include "time/time.hpp"
 
 namespace graceloop::dynamics {
@@ -58,6 +59,15 @@ struct GravityModel {
   double time_variable_step_s = 0;  ///< node spacing of "interpolated" [s]
   /// Potential and acceleration at t_s (TT s since the epoch) and an Earth-fixed point.
   std::function<GravityValue(double t_s, const Eigen::Vector3d& r_itrf_m)> evaluate;
+  /// The permanent tide in the coefficients: the file's tide_system ("tide_free",
+  /// "zero_tide", "mean_tide", "unknown"); "tide_free" for point_mass and low_degree (whose
+  /// default J2 is EGM2008's tide-free value).
+  std::string tide_system = "unknown";
+  /// Spherical-harmonic models only (empty otherwise): the weights at t_s with a coefficient
+  /// correction added (tides; gravity::SphericalHarmonicField::corrected), and the synthesis
+  /// with them, so that the corrected field costs one pass.
+  std::function<gravity::WeightPrefix(double t_s, const gravity::Coefficients& delta)> corrected;
+  std::function<GravityValue(const Eigen::Vector3d& r_itrf_m, const gravity::WeightPrefix& prefix)> evaluate_corrected;
   /// Point mass plus unnormalised J2 (= -C20), C22, S22 (Montenbruck & Gill 2000 eq. 3.13
   /// with Cartesian V_nm of sec. 3.2.4: U_20 = GM R^2 C20 (3z^2 - r^2)/(2 r^5),
   /// U_22 = 3 GM R^2 (C22 (x^2 - y^2) + 2 S22 x y)/r^5).

@@ -180,6 +180,7 @@ void read_forces(const config::Node& f, Scenario& sc) {
     section.finish();
     if (d.shadow) sc.shadow = *d.shadow;
     if (d.build) sc.forces.emplace_back(std::string(kind.name), std::move(d.build));
+    if (d.correction) sc.corrections.emplace_back(std::string(kind.name), std::move(d.correction));
   }
   f.finish();
 }
@@ -354,9 +355,12 @@ ForceModel prepare_models(const Scenario& sc) {
   }
   auto sun_moon = std::make_shared<const ephemeris::SunMoonTable>(epoch.tt_at(t_begin_s), epoch.tt_at(t_end_s));
   GravityModel central = build_gravity(sc.gravity, epoch, t_begin_s, t_end_s);
-  const ForceBuildContext context{epoch, sc.span_s, central.gm_m3_s2, sun_moon, sc.epoch_location};
+  const ForceBuildContext context{epoch, sc.span_s, central.gm_m3_s2, central.radius_m, central.tide_system, sun_moon, sc.epoch_location};
+  std::vector<std::unique_ptr<const FieldCorrection>> corrections;
+  for (const auto& [name, build] : sc.corrections) corrections.push_back(build(context));
   std::vector<std::unique_ptr<const ForceTerm>> terms;
-  if (sc.gravity.enabled) terms.push_back(central_field_term(central));
+  if (sc.gravity.enabled || !corrections.empty())
+    terms.push_back(central_field_term(central, std::move(corrections), sc.gravity.enabled));
   for (const auto& [name, build] : sc.forces) terms.push_back(build(context));
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
   return ForceModel(epoch, rotation, std::move(central), std::move(terms), sc.shadow, bodies, std::move(sun_moon));

@@ -69,6 +69,8 @@ struct Scenario {
   GravityConfig gravity;          ///< the central field (forces.gravity)
   /// The registered force models that are on, in the order of the sum: name and builder.
   std::vector<std::pair<std::string, ForceBuilder>> forces;
+  /// The registered corrections of the central field (tides), by kind name, in registry order.
+  std::vector<std::pair<std::string, CorrectionBuilder>> corrections;
   EclipseModel shadow = EclipseModel::cylindrical;  ///< the pair's Earth-shadow model (forces.srp.eclipse)
   RotationConfig rotation;
   AttitudeConfig attitude;

@@ -128,6 +128,48 @@ GravityGradient SphericalHarmonicField::gravity_gradient(const Eigen::Vector3d& 
   return out;
 }
 
+namespace {
+/// delta with this field's GM and R, truncated to `degree`.
+Coefficients truncated(const Coefficients& delta, int degree, double gm_m3_s2, double radius_m) {
+  GRACELOOP_REQUIRE(delta.degree >= 0 && delta.c.size() == tri(delta.degree, delta.degree) + 1 && delta.s.size() == delta.c.size(),
+                    "a coefficient correction must hold degree 0..N in triangular order");
+  Coefficients d;
+  d.gm_m3_s2 = gm_m3_s2, d.radius_m = radius_m;
+  d.degree = std::min(delta.degree, degree);
+  d.c.assign(delta.c.begin(), delta.c.begin() + static_cast<std::ptrdiff_t>(tri(d.degree, d.degree) + 1));
+  d.s.assign(delta.s.begin(), delta.s.begin() + static_cast<std::ptrdiff_t>(d.c.size()));
+  return d;
+}
+/// Doubles of rows 0..rows of a table.
+std::size_t prefix_size(const detail::WeightTable& t, int rows) {
+  return 2 * static_cast<std::size_t>(t.outputs) * t.row[static_cast<std::size_t>(rows) + 1];
+}
+}  // namespace
+
+void SphericalHarmonicField::add_weights(const Coefficients& delta, int rows, std::vector<double>& g) const {
+  const SphericalHarmonicField d(truncated(delta, degree_, gm_m3_s2_, radius_m_), Outputs::acceleration, active_isa());
+  const int own = std::min(rows, d.acc_.lmax);
+  for (std::size_t i = 0; i < prefix_size(d.acc_, own); ++i) g[i] += d.acc_.g[i];
+}
+
+WeightPrefix SphericalHarmonicField::corrected(const Coefficients& delta) const {
+  WeightPrefix p;
+  p.rows = std::min(delta.degree, degree_) + 1;
+  p.g.assign(acc_.g.begin(), acc_.g.begin() + static_cast<std::ptrdiff_t>(prefix_size(acc_, p.rows)));
+  add_weights(delta, p.rows, p.g);
+  return p;
+}
+
+PotentialAcceleration SphericalHarmonicField::potential_acceleration(const Eigen::Vector3d& r_itrf_m, const WeightPrefix& prefix) const {
+  GRACELOOP_REQUIRE(prefix.rows >= 0 && prefix.rows <= acc_.lmax && prefix.g.size() == prefix_size(acc_, prefix.rows),
+                    "a weight prefix must come from this field's corrected()");
+  const auto terms = checked_terms(r_itrf_m, radius_m_, min_radius_m_);
+  const detail::PrefixView pre{prefix.g.data(), prefix.g.data(), prefix.rows, 0.0};
+  double o[4];
+  kernels_->acceleration_tv(view(acc_, rec_), pre, terms, workspace(acc_.lmax), o);
+  return {o[0], {o[1], o[2], o[3]}};
+}
+
 TimeVariableField::TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s,
                                      double t_end_s, Isa isa)
     : model_(model),
@@ -197,4 +239,28 @@ Coefficients TimeVariableField::coefficients_at(double t_s) const {
   return c;
 }
 
+WeightPrefix TimeVariableField::corrected(double t_s, const Coefficients& delta) const {
+  const auto [j, w] = interval(t_s);
+  WeightPrefix p;
+  p.rows = std::max(rows_, std::min(delta.degree, static_.degree()) + 1);
+  p.g.assign(static_.acc_.g.begin(), static_.acc_.g.begin() + static_cast<std::ptrdiff_t>(prefix_size(static_.acc_, p.rows)));
+  const double* base = base_.data() + j * prefix_;
+  const double* rate = rate_.data() + j * prefix_;
+  for (std::size_t i = 0; i < prefix_; ++i) p.g[i] = base[i] + w * rate[i];
+  static_.add_weights(delta, p.rows, p.g);
+  return p;
+}
+
+std::vector<std::complex<double>> solid_harmonics(const Eigen::Vector3d& r_m, double radius_m, int lmax) {
+  GRACELOOP_REQUIRE(lmax >= 0 && r_m.allFinite() && r_m.norm() > 0 && radius_m > 0,
+                    "solid_harmonics: lmax >= 0, a finite nonzero point and R > 0 expected");
+  const detail::Recurrence rec(lmax);
+  std::vector<double> v(tri(lmax, lmax) + 1), w(v.size());
+  detail::solid_harmonics(rec, r_m.x(), r_m.y(), r_m.z(), radius_m, lmax, v, w, detail::kernels(active_isa()));
+  std::vector<std::complex<double>> e(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) e[i] = {v[i], w[i]};
+  return e;
+}
+
 }  // namespace graceloop::gravity
+

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <complex>
 #include <vector>
 
 #include "gravity/icgem.hpp"
@@ -36,6 +37,16 @@ struct WeightTable {
   std::vector<double> a, b;      ///< a_nm, b_nm (Holmes & Featherstone 2002 eq. 12-13)
 };
 }  // namespace detail
+
+/// The acceleration weights of rows 0..rows of a field's table for a changed low-degree part.
+/// A field whose coefficients of degrees 0..L change along time (tides: rows = L + 1, the
+/// acceleration rows n carrying the coefficients of degree n - 1) is the same synthesis with
+/// these rows in place of the table's (the potential is linear in the coefficients): one pass,
+/// as for the static field.
+struct WeightPrefix {
+  int rows = -1;          ///< rows 0..rows replaced (-1: none)
+  std::vector<double> g;  ///< their weights, in the table's layout
+};
 
 /// Potential and acceleration at one point.
 struct PotentialAcceleration {
@@ -71,8 +82,17 @@ class SphericalHarmonicField {
   /// (R 2^(-900/(N+3)): far below the surface for any practical degree).
   double min_radius_m() const { return min_radius_m_; }
 
+  /// The weights of this field plus `delta` (fully normalized, in this field's GM and R; its
+  /// degrees above degree() are dropped): rows 0..min(delta.degree, degree()) + 1.
+  WeightPrefix corrected(const Coefficients& delta) const;
+  /// The synthesis with the rows of a prefix of this field (corrected() here or of the
+  /// TimeVariableField around it) in place of its own.
+  PotentialAcceleration potential_acceleration(const Eigen::Vector3d& r_itrf_m, const WeightPrefix& prefix) const;
+
  private:
   friend class TimeVariableField;
+  /// The table's weights of rows 0..rows of `delta` alone, added into g (same layout).
+  void add_weights(const Coefficients& delta, int rows, std::vector<double>& g) const;
   int degree_;
   double gm_m3_s2_, radius_m_, min_radius_m_;
   detail::Recurrence rec_;
@@ -109,6 +129,10 @@ class TimeVariableField {
   PotentialAcceleration potential_acceleration(double t_s, const Eigen::Vector3d& r_itrf_m) const;
   /// The interpolated coefficients at t_s (those the synthesis uses).
   Coefficients coefficients_at(double t_s) const;
+  /// The weights at t_s plus `delta` (as SphericalHarmonicField::corrected): evaluated with
+  /// static_field().potential_acceleration(r, prefix).
+  WeightPrefix corrected(double t_s, const Coefficients& delta) const;
+  const SphericalHarmonicField& static_field() const { return static_; }
 
  private:
   /// Interval index of t_s and the interpolation weight (t - t_k)/h in [0, 1].
@@ -123,5 +147,11 @@ class TimeVariableField {
   std::size_t prefix_ = 0;       ///< doubles per interval and array
   std::vector<double> base_, rate_;  ///< per interval: weights at t_k, and t_{k+1} minus t_k
 };
+
+/// The fully normalized solid harmonics of one point, Ebar_nm(r) = (R/r)^(n+1) Pbar_nm(sin phi)
+/// exp(i m lambda) for n <= lmax (solid.hpp's recursion), in triangular order (tri_index): for
+/// models that need the harmonics themselves at a few points (the bodies that raise the tides).
+/// r_m: finite, nonzero [m]; radius_m: R [m].
+std::vector<std::complex<double>> solid_harmonics(const Eigen::Vector3d& r_m, double radius_m, int lmax);
 
 }  // namespace graceloop::gravity

@@ -1,5 +1,6 @@
 graceloop_test(test_dynamics SOURCES test_dynamics.cpp DEPS graceloop::dynamics GTest::gtest_main)
 graceloop_test(test_relativity SOURCES test_relativity.cpp DEPS graceloop::dynamics GTest::gtest_main)
+graceloop_test(test_dynamics_tides SOURCES test_tides.cpp DEPS graceloop::dynamics graceloop::tides graceloop::gravity GTest::gtest_main)
 # `mpirun -np 2 graceloop orbit S1 S2 -o DIR`: one scenario per rank.
 graceloop_mpi_test(orbit_mpi_two_scenarios RANKS 2
   COMMAND $<TARGET_FILE:graceloop> orbit ${CMAKE_CURRENT_SOURCE_DIR}/data/mpi_a.yaml

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "gravity/basis.hpp"
 #include "gravity/field.hpp"
 #include "reference.hpp"
 #include "testing/testing.hpp"
@@ -242,6 +243,64 @@ TEST(TimeVariableField, NodesInterpolationAndErrorBound) {
   std::printf("interpolation error / bound, worst over the month: %.3f; C20 bound %.3g\n", ratio, bound_c[detail::tri(2, 0)]);
   EXPECT_THROW(tv.potential_acceleration(span + 2 * day, p0), PreconditionError);
   EXPECT_THROW(tv.potential_acceleration(-2 * day, p0), PreconditionError);  // nodes from the one before t_begin
+}
+
+// A correction of the low degrees (the tides' way in, WeightPrefix): the field's synthesis
+// with corrected() rows equals the synthesis of a field built from the summed coefficients, for
+// the static field and for the time-variable one between nodes, with a correction of degree 4
+// (solid tides) and of degree 100 (ocean tides: truncated to the field's 90), also near the
+// poles; an empty correction changes nothing. Guards the row bookkeeping of the prefix (rows
+// n carry degree n - 1's acceleration weights and degree n's potential).
+TEST(FieldCorrection, OnePassEqualsTheFieldOfTheSummedCoefficients) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  const auto model = IcgemModel::read(graceloop::test::data().file("gravity/eigen-6s.gfc"), 90);
+  const double day = 86400.0;
+  const TimeVariableField tv(model, kEpochMjd, day, -600.0, 3 * day);
+  const SphericalHarmonicField fixed(model.at_epoch_mjd_tt(kEpochMjd), SphericalHarmonicField::Outputs::acceleration);
+  auto delta_of = [](int degree, unsigned seed) {
+    Coefficients d;
+    d.degree = degree, d.gm_m3_s2 = 1, d.radius_m = 1;  // the field's GM and R are used
+    d.c.assign(tri_index(degree, degree) + 1, 0.0), d.s.assign(d.c.size(), 0.0);
+    for (int n = 2; n <= degree; ++n)
+      for (int m = 0; m <= n; ++m) {
+        d.c[tri_index(n, m)] = 1e-9 * std::sin(seed + 7.0 * n + m) / n;
+        if (m > 0) d.s[tri_index(n, m)] = 1e-9 * std::cos(seed + 3.0 * n - m) / n;
+      }
+    return d;
+  };
+  auto sum = [](Coefficients a, const Coefficients& d) {
+    for (std::size_t k = 0; k < a.c.size() && k < d.c.size(); ++k) a.c[k] += d.c[k], a.s[k] += d.s[k];
+    return a;
+  };
+  auto points = test::random_points(30, kR + 300e3, kR + 800e3, 11u);
+  for (double colat : {1e-9, 1e-4, M_PI - 1e-7}) {
+    const double r = kR + 500e3;
+    points.emplace_back(r * std::sin(colat) * std::cos(1.0), r * std::sin(colat) * std::sin(1.0), r * std::cos(colat));
+  }
+  for (int degree : {4, 100}) {
+    const Coefficients d = delta_of(degree, static_cast<unsigned>(degree));
+    const WeightPrefix pf = fixed.corrected(d);
+    EXPECT_EQ(pf.rows, std::min(degree, 90) + 1);
+    const SphericalHarmonicField want_fixed(sum(model.at_epoch_mjd_tt(kEpochMjd), d));
+    const double t = 1.37 * day;
+    const WeightPrefix pt = tv.corrected(t, d);
+    EXPECT_EQ(pt.rows, std::max(51, std::min(degree, 90) + 1));
+    const SphericalHarmonicField want_tv(sum(tv.coefficients_at(t), d));
+    for (const auto& p : points) {
+      const auto a = fixed.potential_acceleration(p, pf), b = want_fixed.potential_acceleration(p);
+      ASSERT_LT((a.acceleration_itrf_m_s2 - b.acceleration_itrf_m_s2).norm(), 1e-14 * b.acceleration_itrf_m_s2.norm()) << degree;
+      ASSERT_NEAR(a.potential_m2_s2, b.potential_m2_s2, 1e-14 * b.potential_m2_s2);
+      const auto c = tv.static_field().potential_acceleration(p, pt), e = want_tv.potential_acceleration(p);
+      ASSERT_LT((c.acceleration_itrf_m_s2 - e.acceleration_itrf_m_s2).norm(), 1e-14 * e.acceleration_itrf_m_s2.norm()) << degree;
+      // the correction is seen: 1e-9 coefficients move the acceleration by far more than round-off
+      ASSERT_GT((a.acceleration_itrf_m_s2 - fixed.potential_acceleration(p).acceleration_itrf_m_s2).norm(), 1e-12);
+    }
+  }
+  Coefficients none = delta_of(2, 0);
+  std::fill(none.c.begin(), none.c.end(), 0.0), std::fill(none.s.begin(), none.s.end(), 0.0);
+  const Eigen::Vector3d p = points.front();
+  EXPECT_EQ(fixed.potential_acceleration(p, fixed.corrected(none)).acceleration_itrf_m_s2, fixed.potential_acceleration(p).acceleration_itrf_m_s2);
+  EXPECT_THROW(fixed.potential_acceleration(p, WeightPrefix{3, {1.0}}), PreconditionError);
 }
 
 }  // namespace

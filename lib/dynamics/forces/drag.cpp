@@ -123,6 +123,7 @@ ForceDescription read(const config::Node& d) {
                                             "CelesTrak space weather file for nrlmsise00 (data directory relative)");
   if (!on) return {};
   return {[c](const ForceBuildContext& ctx) -> std::unique_ptr<const ForceTerm> { return std::make_unique<Drag>(build_density(c, ctx)); },
+          {},
           std::nullopt};
 }
 

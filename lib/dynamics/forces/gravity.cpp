@@ -1,6 +1,8 @@
 // The central body's field and its term (see gravity.hpp).
 #include "dynamics/forces/gravity.hpp"
 
+#include <limits>
+
 #include "core/datadir.hpp"
 #include "gravity/field.hpp"
 #include "gravity/icgem.hpp"
@@ -29,20 +31,23 @@ GravityConfig GravityConfig::read(const config::Node& g) {
 }
 
 GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_begin_s, double t_end_s) {
-  if (g.model == "point_mass") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, 0.0);
+  if (g.model == "point_mass") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, 0.0);  // tide-free: no C20 at all
   if (g.model == "low_degree") return GravityModel::low_degree(g.gm_m3_s2, g.radius_m, g.j2, g.c22, g.s22);
   auto icgem = gravity::IcgemModel::read(data_file(g.file), g.degree);
   GravityModel m;
   m.name = "spherical_harmonics " + icgem.header().model_name + " d/o " + std::to_string(g.degree);
+  m.tide_system = icgem.header().tide_system;
+  auto value = [](const gravity::PotentialAcceleration& pa) { return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2}; };
   if (icgem.time_variable() && g.time_variable == "interpolated") {
     auto field = std::make_shared<const gravity::TimeVariableField>(icgem, epoch.tt.mjd(), g.time_variable_step_s, t_begin_s, t_end_s);
     m.gm_m3_s2 = field->gm_m3_s2();
     m.radius_m = field->radius_m();
     m.time_variable = "interpolated";
     m.time_variable_step_s = g.time_variable_step_s;
-    m.evaluate = [field](double t, const Eigen::Vector3d& r) {
-      auto pa = field->potential_acceleration(t, r);
-      return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2};
+    m.evaluate = [field, value](double t, const Eigen::Vector3d& r) { return value(field->potential_acceleration(t, r)); };
+    m.corrected = [field](double t, const gravity::Coefficients& delta) { return field->corrected(t, delta); };
+    m.evaluate_corrected = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& p) {
+      return value(field->static_field().potential_acceleration(r, p));
     };
     return m;
   }
@@ -51,9 +56,10 @@ GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_
   m.gm_m3_s2 = field->gm_m3_s2();
   m.radius_m = field->radius_m();
   m.time_variable = icgem.time_variable() ? "epoch" : "none";
-  m.evaluate = [field](double, const Eigen::Vector3d& r) {
-    auto pa = field->potential_acceleration(r);
-    return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2};
+  m.evaluate = [field, value](double, const Eigen::Vector3d& r) { return value(field->potential_acceleration(r)); };
+  m.corrected = [field](double, const gravity::Coefficients& delta) { return field->corrected(delta); };
+  m.evaluate_corrected = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& p) {
+    return value(field->potential_acceleration(r, p));
   };
   return m;
 }
@@ -63,21 +69,59 @@ namespace {
 /// a = R_itrf_gcrf^T grad U(r_itrf): the field evaluated Earth-fixed, rotated to GCRF.
 class CentralField final : public ForceTerm {
  public:
-  explicit CentralField(GravityModel field) : field_(std::move(field)) {}
+  CentralField(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections, bool static_field)
+      : field_(std::move(field)), corrections_(std::move(corrections)), static_(static_field) {}
   std::string_view name() const override { return "gravity"; }
   std::array<ForceContribution, 2> at(const PairInstant& x) const override {
+    if (!corrections_.empty() && !(held_.t_s == x.t_s)) held_ = hold(x);
     std::array<ForceContribution, 2> c;
     for (int k = 0; k < 2; ++k)
-      c[k].a_gcrf_m_s2 = x.rotation.R_itrf_gcrf.transpose() * field_.evaluate(x.t_s, x.satellites[k].r_itrf_m).acceleration_itrf_m_s2;
+      c[k].a_gcrf_m_s2 = x.rotation.R_itrf_gcrf.transpose() * acceleration_itrf(x.t_s, x.satellites[k].r_itrf_m);
     return c;
   }
 
  private:
+  /// The corrections at one instant, in the form the synthesis uses.
+  struct Held {
+    double t_s = std::numeric_limits<double>::quiet_NaN();
+    gravity::WeightPrefix prefix;                              ///< field plus corrections, one pass
+    std::shared_ptr<const gravity::SphericalHarmonicField> alone;  ///< the corrections as a field of their own
+  };
+
+  Held hold(const PairInstant& x) const {
+    gravity::Coefficients delta = corrections_.front()->at(x);
+    for (std::size_t i = 1; i < corrections_.size(); ++i) {
+      gravity::Coefficients d = corrections_[i]->at(x);
+      if (d.degree > delta.degree) std::swap(d, delta);
+      for (std::size_t j = 0; j < d.c.size(); ++j) delta.c[j] += d.c[j], delta.s[j] += d.s[j];
+    }
+    delta.gm_m3_s2 = field_.gm_m3_s2, delta.radius_m = field_.radius_m;
+    Held h;
+    h.t_s = x.t_s;
+    if (static_ && field_.corrected) h.prefix = field_.corrected(x.t_s, delta);
+    else h.alone = std::make_shared<const gravity::SphericalHarmonicField>(delta, gravity::SphericalHarmonicField::Outputs::acceleration);
+    return h;
+  }
+
+  Eigen::Vector3d acceleration_itrf(double t_s, const Eigen::Vector3d& r) const {
+    if (corrections_.empty()) return field_.evaluate(t_s, r).acceleration_itrf_m_s2;
+    if (!held_.alone) return field_.evaluate_corrected(r, held_.prefix).acceleration_itrf_m_s2;
+    Eigen::Vector3d a = held_.alone->potential_acceleration(r).acceleration_itrf_m_s2;
+    if (static_) a += field_.evaluate(t_s, r).acceleration_itrf_m_s2;
+    return a;
+  }
+
   GravityModel field_;
+  std::vector<std::unique_ptr<const FieldCorrection>> corrections_;
+  bool static_;
+  mutable Held held_;
 };
 
 }  // namespace
 
-std::unique_ptr<const ForceTerm> central_field_term(GravityModel field) { return std::make_unique<CentralField>(std::move(field)); }
+std::unique_ptr<const ForceTerm> central_field_term(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections,
+                                                    bool static_field) {
+  return std::make_unique<CentralField>(std::move(field), std::move(corrections), static_field);
+}
 
 }  // namespace graceloop::dynamics

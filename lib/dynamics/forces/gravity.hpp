@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/constants.hpp"
@@ -35,7 +36,13 @@ struct GravityConfig {
 /// terms interpolated between nodes (gravity::TimeVariableField) or held at the epoch.
 GravityModel build_gravity(const GravityConfig& config, const Epoch& epoch, double t_begin_s, double t_end_s);
 
-/// The field's term of the force sum (named "gravity"): R^T grad U(R r) in GCRF.
-std::unique_ptr<const ForceTerm> central_field_term(GravityModel field);
+/// The field's term of the force sum (named "gravity"): R^T grad U(R r) in GCRF, U the field
+/// plus the corrections' coefficients (tides). The corrections are evaluated once per instant
+/// (the integrator's predictor and corrector share one; an instant is its TT time t_s) and
+/// synthesised with a spherical-harmonic field in one pass; with a point_mass or low_degree
+/// field, or with the field itself off (static_field false: the corrections alone), they are
+/// a second synthesis. Not for concurrent use (the instant's corrections are held).
+std::unique_ptr<const ForceTerm> central_field_term(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections = {},
+                                                    bool static_field = true);
 
 }  // namespace graceloop::dynamics

@@ -76,6 +76,7 @@ ForceDescription read(const config::Node& n) {
   return {[c](const ForceBuildContext& ctx) -> std::unique_ptr<const ForceTerm> {
             return std::make_unique<Relativity>(c, ctx.central_gm_m3_s2, ctx.sun_moon);
           },
+          {},
           std::nullopt};
 }
 
