@@ -15,6 +15,8 @@ namespace graceloop {
 namespace input_limit {
 /// ICGEM .gfc: d/o 2190 with formal errors is about 300 MB.
 inline constexpr std::uintmax_t gravity_field = 2'000'000'000;
+/// Ocean-tide models in the IERS format (fes2004_Cnm-Snm.dat: 3.4 MB for d/o 100).
+inline constexpr std::uintmax_t ocean_tides = 500'000'000;
 /// IERS finals2000A.all: 3.4 MB for 1973-2027 (190 bytes a day).
 inline constexpr std::uintmax_t eop = 100'000'000;
 /// USNO tai-utc.dat: 3.3 kB (one line per leap second).

@@ -100,6 +100,7 @@ struct ForceBuildContext {
   double span_s;                                              ///< the simulated span [s]
   double central_gm_m3_s2;                                    ///< GM of the central field [m^3/s^2]
   double central_radius_m;                                    ///< its reference radius [m]
+  int central_degree;                                         ///< the highest degree of a correction it carries (GravityModel::max_correction_degree)
   std::string_view central_tide_system;                       ///< its permanent tide (GravityModel::tide_system)
   std::shared_ptr<const ephemeris::SunMoonTable> sun_moon;    ///< Sun and Moon over the span and its margins
   InputLocation epoch_location;                               ///< for coverage errors found while building

@@ -52,6 +52,10 @@ struct GravityModel {
   std::string name;
   double gm_m3_s2 = 0;   ///< GM of the model [m^3/s^2] (also used for the gravity-gradient torque)
   double radius_m = 0;   ///< reference radius [m]
+  /// The highest degree of a correction (tides) its synthesis carries: a spherical-harmonic
+  /// field's own degree (corrections are summed into its rows); 2190 for point_mass and
+  /// low_degree, which synthesise corrections apart.
+  int max_correction_degree = 2190;
   /// How the coefficients follow time: "none" (a static model), "epoch" (the file's
   /// time-variable terms evaluated at the epoch and held) or "interpolated" (evaluated every
   /// time_variable_step_s and linearly interpolated, gravity::TimeVariableField).

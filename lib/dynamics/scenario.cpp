@@ -355,7 +355,8 @@ ForceModel prepare_models(const Scenario& sc) {
   }
   auto sun_moon = std::make_shared<const ephemeris::SunMoonTable>(epoch.tt_at(t_begin_s), epoch.tt_at(t_end_s));
   GravityModel central = build_gravity(sc.gravity, epoch, t_begin_s, t_end_s);
-  const ForceBuildContext context{epoch, sc.span_s, central.gm_m3_s2, central.radius_m, central.tide_system, sun_moon, sc.epoch_location};
+  const ForceBuildContext context{epoch,           sc.span_s,           central.gm_m3_s2, central.radius_m, central.max_correction_degree,
+                                  central.tide_system, sun_moon, sc.epoch_location};
   std::vector<std::unique_ptr<const FieldCorrection>> corrections;
   for (const auto& [name, build] : sc.corrections) corrections.push_back(build(context));
   std::vector<std::unique_ptr<const ForceTerm>> terms;

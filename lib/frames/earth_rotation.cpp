@@ -51,6 +51,7 @@ EarthRotation assemble(const SlowParts& now, const SlowParts& before, const Slow
   EarthRotation out;
   out.era_rad = eraEra00(ut1.jd1(), ut1.jd2());
   out.omega_rad_s = constants::earth_rotation_rate_rad_s * (1.0 - eop.lod_s / time::seconds_per_day);
+  out.xp_rad = eop.xp_rad, out.yp_rad = eop.yp_rad;
   Eigen::Matrix3d rot = r3(out.era_rad);
   out.R_itrf_gcrf = now.pom * rot * now.c2i;
   Eigen::Matrix3d dc2i = (after.c2i - before.c2i) / (2 * h_s), dpom = (after.pom - before.pom) / (2 * h_s);

@@ -37,6 +37,7 @@ struct EarthRotation {
   Eigen::Matrix3d dR_itrf_gcrf;  ///< its time derivative (1/s): v_itrf = R v_gcrf + dR r_gcrf
   double era_rad = 0;            ///< Earth rotation angle (rad)
   double omega_rad_s = 0;        ///< Earth rotation rate about the CIP (rad/s)
+  double xp_rad = 0, yp_rad = 0; ///< the polar motion the rotation applied (rad; the pole tides use it)
 
   Eigen::Vector3d to_gcrf(const Eigen::Vector3d& r_itrf) const { return R_itrf_gcrf.transpose() * r_itrf; }
   Eigen::Vector3d velocity_to_itrf(const Eigen::Vector3d& r_gcrf, const Eigen::Vector3d& v_gcrf) const {

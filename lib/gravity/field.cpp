@@ -129,27 +129,65 @@ GravityGradient SphericalHarmonicField::gravity_gradient(const Eigen::Vector3d& 
 }
 
 namespace {
-/// delta with this field's GM and R, truncated to `degree`.
-Coefficients truncated(const Coefficients& delta, int degree, double gm_m3_s2, double radius_m) {
-  GRACELOOP_REQUIRE(delta.degree >= 0 && delta.c.size() == tri(delta.degree, delta.degree) + 1 && delta.s.size() == delta.c.size(),
-                    "a coefficient correction must hold degree 0..N in triangular order");
-  Coefficients d;
-  d.gm_m3_s2 = gm_m3_s2, d.radius_m = radius_m;
-  d.degree = std::min(delta.degree, degree);
-  d.c.assign(delta.c.begin(), delta.c.begin() + static_cast<std::ptrdiff_t>(tri(d.degree, d.degree) + 1));
-  d.s.assign(delta.s.begin(), delta.s.begin() + static_cast<std::ptrdiff_t>(d.c.size()));
-  return d;
-}
 /// Doubles of rows 0..rows of a table.
 std::size_t prefix_size(const detail::WeightTable& t, int rows) {
   return 2 * static_cast<std::size_t>(t.outputs) * t.row[static_cast<std::size_t>(rows) + 1];
 }
 }  // namespace
 
+namespace {
+/// alpha_plus, alpha_minus, alpha_z (solid.hpp) for n <= lmax in triangular order: values of
+/// (n, m) only, computed once per thread and grown on demand (the derivative rules' sqrt
+/// would otherwise dominate a correction's weights).
+struct Alphas {
+  std::vector<double> plus, minus, z;
+  int lmax = -1;
+};
+const Alphas& alphas(int lmax) {
+  thread_local Alphas a;
+  if (lmax > a.lmax) {
+    const std::size_t size = tri(lmax, lmax) + 1;
+    a.plus.resize(size), a.minus.resize(size), a.z.resize(size);
+    for (int n = a.lmax + 1; n <= lmax; ++n)
+      for (int m = 0; m <= n; ++m) {
+        const std::size_t k = tri(n, m);
+        a.plus[k] = detail::alpha_plus(n, m), a.minus[k] = m >= 1 ? detail::alpha_minus(n, m) : 0.0, a.z[k] = detail::alpha_z(n, m);
+      }
+    a.lmax = lmax;
+  }
+  return a;
+}
+}  // namespace
+
 void SphericalHarmonicField::add_weights(const Coefficients& delta, int rows, std::vector<double>& g) const {
-  const SphericalHarmonicField d(truncated(delta, degree_, gm_m3_s2_, radius_m_), Outputs::acceleration, active_isa());
-  const int own = std::min(rows, d.acc_.lmax);
-  for (std::size_t i = 0; i < prefix_size(d.acc_, own); ++i) g[i] += d.acc_.g[i];
+  // The weights of U = GM/R sum Re[(C - iS) Ebar] and of its x, y, z derivatives (the rules of
+  // detail::derivative, fused, written into the acceleration table's layout): coefficient
+  // (n, m) enters U's row n and the acceleration rows n + 1.
+  using C = std::complex<double>;
+  const int degree = std::min({delta.degree, degree_, rows});
+  GRACELOOP_REQUIRE(delta.c.size() >= tri(degree, degree) + 1 && delta.s.size() == delta.c.size(),
+                    "a coefficient correction must hold degree 0..N in triangular order");
+  const Alphas& al = alphas(degree);
+  auto add = [&](int q, int n, int m, C w) {
+    if (n > rows) return;
+    const std::size_t at = weight_at(4, q, acc_.row[static_cast<std::size_t>(n)] + static_cast<std::size_t>(m));
+    g[at] += w.real(), g[at + kLanes] += w.imag();
+  };
+  const C half_over_i(0.0, -0.5);
+  for (int n = 0; n <= degree; ++n)
+    for (int m = 0; m <= n; ++m) {
+      const std::size_t i = tri(n, m);
+      if (delta.c[i] == 0.0 && delta.s[i] == 0.0) continue;
+      const C u = gm_m3_s2_ / radius_m_ * C(delta.c[i], -delta.s[i]), k = u / radius_m_;
+      add(0, n, m, u);
+      add(3, n + 1, m, -al.z[i] * k);
+      const C kp[2] = {0.5 * k, half_over_i * k}, km[2] = {0.5 * k, -half_over_i * k};  // x, y: weights on D+ E, D- E
+      for (int q = 0; q < 2; ++q) {
+        add(1 + q, n + 1, m + 1, -al.plus[i] * kp[q]);
+        if (m >= 1) add(1 + q, n + 1, m - 1, al.minus[i] * km[q]);
+        else add(1 + q, n + 1, 1, -al.plus[i] * std::conj(km[q]));
+      }
+    }
 }
 
 WeightPrefix SphericalHarmonicField::corrected(const Coefficients& delta) const {

@@ -4,7 +4,6 @@
 #include <erfa.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/tokens.hpp"
 #include "gravity/basis.hpp"
 
 namespace graceloop::gravity {
@@ -28,14 +28,6 @@ namespace {
 
 constexpr double kDaysPerYear = 365.25;  // ICGEM dt in (Julian) years
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::istringstream in(line);
-  std::string tok;
-  while (in >> tok) out.push_back(tok);
-  return out;
-}
-
 /// Reads the file line by line and names the place of any error.
 class Parser {
  public:
@@ -44,23 +36,10 @@ class Parser {
     throw InputError({file_.string(), line, key}, problem);
   }
   double number(const std::string& tok, int line, const std::string& what) const {
-    std::string t = tok;
-    for (char& ch : t)
-      if (ch == 'D' || ch == 'd') ch = 'e';  // Fortran exponents
-    double v = 0;
-    const char* first = t.data();
-    if (!t.empty() && t[0] == '+') ++first;
-    auto [p, ec] = std::from_chars(first, t.data() + t.size(), v);
-    if (ec != std::errc() || p != t.data() + t.size())
-      fail(line, "", "'" + tok + "' is not a number; expected " + what);
-    if (!std::isfinite(v)) fail(line, "", "'" + tok + "' is not finite; expected " + what);
-    return v;
+    return parse_number(tok, {file_.string(), line}, what);
   }
   int integer(const std::string& tok, int line, const std::string& what) const {
-    int v = 0;
-    auto [p, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), v);
-    if (ec != std::errc() || p != tok.data() + tok.size()) fail(line, "", "'" + tok + "' is not an integer; expected " + what);
-    return v;
+    return parse_integer(tok, {file_.string(), line}, what);
   }
   /// yyyymmdd or yyyymmdd.hhmm -> MJD
   double date_mjd(const std::string& tok, int line) const {
@@ -127,7 +106,7 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   while (std::getline(in, line)) {
     ++ln;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto tok = split(line);
+    const auto tok = split_tokens(line);
     if (!tok.empty() && tok[0] == "begin_of_head") { saw_begin = true; keys.clear(); continue; }
     if (!tok.empty() && tok[0] == "end_of_head") { saw_end = true; break; }
     if (saw_begin) take_key(tok, ln);
@@ -135,7 +114,7 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   }
   if (!saw_end) p.fail(ln, "end_of_head", "no 'end_of_head' line: not an ICGEM .gfc file or a truncated header");
   if (!saw_begin)  // ICGEM 1.0 files may lack begin_of_head: the whole head holds the keys
-    for (const auto& [text, at] : pending) take_key(split(text), at);
+    for (const auto& [text, at] : pending) take_key(split_tokens(text), at);
   const int head_end = ln;
   auto require = [&](const std::string& key, const std::string& what) -> std::pair<std::string, int> {
     auto it = keys.find(key);
@@ -187,7 +166,7 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   while (std::getline(in, line)) {
     ++ln;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto tok = split(line);
+    const auto tok = split_tokens(line);
     if (tok.empty()) continue;
     last_line = ln;
     const std::string& key = tok[0];

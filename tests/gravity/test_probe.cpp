@@ -102,5 +102,38 @@ TEST(Probe, RejectsBadInput) {
   EXPECT_NE(epoch.out.find("--epoch"), std::string::npos) << epoch.out;
 }
 
+// Guards --tides and --tides-only: the field with the tides minus the field without them is the
+// tidal part alone (to the round-off of the 6e7 m^2/s^2 potential), at the surface and at
+// 490 km; the solid Earth tide's part at the surface is of its known size (0.1-10 m^2/s^2:
+// k2 times a tide-generating potential of up to ~5 m^2/s^2); the ocean model is used to its
+// full degree 100 even with --max-degree 30; an unknown tide is refused naming the option.
+TEST(Probe, TidesAddToTheFieldAndAloneAreTheDifference) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  GRACELOOP_REQUIRE_DATA("tides/fes2004_Cnm-Snm.dat");
+  GRACELOOP_REQUIRE_DATA("eop/finals2000A.all");
+  const std::string model = "--model gravity/eigen-6s.gfc --max-degree 30 --epoch 2008-01-08T06:00:00";
+  auto potential = [&](const std::string& args, const std::string& point) {
+    const ProbeRun r = run(model + " " + args + " --itrf " + point);
+    EXPECT_EQ(r.rc, 0) << r.out;
+    return nlohmann::json::parse(r.out);
+  };
+  for (const std::string point : {"6378137,0,0", "0,4000000,5574000", "-4000000,-3000000,-4416000"}) {
+    const auto plain = potential("", point), with = potential("--tides solid_earth,ocean,pole", point);
+    const auto only = potential("--tides solid_earth,ocean,pole --tides-only", point);
+    const double u = plain["potential_m2_s2"].get<double>(), dt = only["potential_m2_s2"].get<double>();
+    EXPECT_NEAR(with["potential_m2_s2"].get<double>() - u, dt, 1e-15 * u * 8) << point;
+    EXPECT_GT(std::abs(dt), 1e-3) << point;
+    EXPECT_EQ(with["max_degree"].get<int>(), 100);
+    EXPECT_EQ(only["tides"].get<std::string>(), "solid_earth,ocean,pole (only)");
+  }
+  const double solid = potential("--tides solid_earth --tides-only", "6378137,0,0")["potential_m2_s2"].get<double>();
+  EXPECT_GT(std::abs(solid), 0.1);
+  EXPECT_LT(std::abs(solid), 10.0);
+  const ProbeRun bogus = run(model + " --tides solid_earth,lunar --itrf 7e6,0,0");
+  EXPECT_EQ(bogus.rc, 1);
+  EXPECT_NE(bogus.out.find("--tides"), std::string::npos) << bogus.out;
+  EXPECT_NE(bogus.out.find("lunar"), std::string::npos) << bogus.out;
+}
+
 }  // namespace
 }  // namespace graceloop::gravity

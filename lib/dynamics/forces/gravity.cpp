@@ -37,6 +37,7 @@ GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_
   GravityModel m;
   m.name = "spherical_harmonics " + icgem.header().model_name + " d/o " + std::to_string(g.degree);
   m.tide_system = icgem.header().tide_system;
+  m.max_correction_degree = icgem.degree();
   auto value = [](const gravity::PotentialAcceleration& pa) { return GravityValue{pa.potential_m2_s2, pa.acceleration_itrf_m_s2}; };
   if (icgem.time_variable() && g.time_variable == "interpolated") {
     auto field = std::make_shared<const gravity::TimeVariableField>(icgem, epoch.tt.mjd(), g.time_variable_step_s, t_begin_s, t_end_s);

@@ -12,9 +12,12 @@ ForceKind drag_kind();
 ForceKind srp_kind();
 ForceKind relativity_kind();
 ForceKind solid_earth_tides_kind();
+ForceKind ocean_tides_kind();
+ForceKind pole_tides_kind();
 
 std::span<const ForceKind> force_kinds() {
-  static const ForceKind kinds[] = {sun_kind(), moon_kind(), drag_kind(), srp_kind(), relativity_kind(), solid_earth_tides_kind()};
+  static const ForceKind kinds[] = {sun_kind(), moon_kind(), drag_kind(), srp_kind(), relativity_kind(), solid_earth_tides_kind(),
+                                    ocean_tides_kind(), pole_tides_kind()};
   return kinds;
 }
 
