@@ -49,6 +49,7 @@ struct GfrInputs {
   std::string reference_path;
   gfr::Coefficients reference;
   std::string reference_time;  ///< which time of the model the reference is (gfr::Reference::how)
+  std::string reference_tide_system;  ///< the model's tide_system header key
   gfr::PairOrbit orbit;
   std::vector<double> noise;  ///< line-of-sight noise per epoch [m/s^2]; empty: noise-free
   gfr::NoisePsd noise_psd;    ///< the noise file's line-of-sight target PSD (empty: none)
@@ -71,6 +72,7 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
     }
     in.reference = std::move(ref_field.field);
     in.reference_time = ref_field.how;
+    in.reference_tide_system = model.header().tide_system;
     gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path);
     gfr::check_memory(settings, in.orbit.size(), world.size(), io::physical_memory_bytes());
     if (!noise.empty()) {
@@ -128,6 +130,7 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
   auto attr = [&out](const layout::Attribute& a, const auto& value) { out.attribute(a.object, a.name, value); };
   attr(G::reference_field, in.reference_path);
   attr(G::reference_time, in.reference_time);
+  attr(G::reference_tide_system, in.reference_tide_system);
   attr(G::orbit_file, orbit_file.string());
   attr(G::noise_file, noise_file.empty() ? std::string("none (noise-free)") : noise_file.string());
   attr(G::wall_time_s, app::seconds_since(t0));

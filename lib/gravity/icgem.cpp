@@ -306,4 +306,49 @@ int IcgemModel::time_variable_degree() const {
   return degree;
 }
 
+std::string format_icgem(const IcgemHeader& h, const Coefficients& cf, const std::vector<std::string>& comments) {
+  GRACELOOP_REQUIRE(cf.c.size() == tri_index(cf.degree, cf.degree) + 1 && cf.s.size() == cf.c.size(),
+                    "format_icgem: coefficients of degree 0..N in triangular order expected");
+  const bool sigmas = h.errors != "no";
+  GRACELOOP_REQUIRE(!sigmas || (cf.sigma_c.size() == cf.c.size() && cf.sigma_s.size() == cf.c.size()),
+                    "format_icgem: errors '" + h.errors + "' needs sigma_c and sigma_s for every coefficient");
+  std::string out;
+  char line[256];
+  for (const std::string& c : comments) out += c + "\n";
+  out += "\nbegin_of_head ==================================================================================\n";
+  auto key = [&](const char* k, const std::string& v) {
+    std::snprintf(line, sizeof line, "%-24s %s\n", k, v.c_str());
+    out += line;
+  };
+  auto number = [](double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%.16e", v);
+    return std::string(b);
+  };
+  key("product_type", "gravity_field");
+  key("modelname", h.model_name.empty() ? "unnamed" : h.model_name);
+  key("earth_gravity_constant", number(h.gm_m3_s2));
+  key("radius", number(h.radius_m));
+  key("max_degree", std::to_string(cf.degree));
+  key("errors", h.errors);
+  key("norm", "fully_normalized");
+  key("tide_system", h.tide_system.empty() ? "unknown" : h.tide_system);
+  key("format", "icgem2.0");
+  out += sigmas ? "key     L    M            C                        S                     sigma C                  sigma S\n"
+                : "key     L    M            C                        S\n";
+  out += "end_of_head ====================================================================================\n";
+  for (int n = 0; n <= cf.degree; ++n)
+    for (int m = 0; m <= n; ++m) {
+      const std::size_t k = tri_index(n, m);
+      if (sigmas)
+        std::snprintf(line, sizeof line, "gfc %5d %4d %24.16e %24.16e %24.16e %24.16e\n", n, m, cf.c[k], cf.s[k], cf.sigma_c[k],
+                      cf.sigma_s[k]);
+      else
+        std::snprintf(line, sizeof line, "gfc %5d %4d %24.16e %24.16e\n", n, m, cf.c[k], cf.s[k]);
+      out += line;
+    }
+  return out;
+}
+
 }  // namespace graceloop::gravity
+

@@ -1,6 +1,8 @@
 // ICGEM gravity field files (.gfc): reader and evaluation of the coefficients at an epoch.
 //
-// Formats: ICGEM format 1.0 (Barthelmes & Foerste 2011, "The ICGEM-format", GFZ Potsdam),
+// Formats: ICGEM format 1.0 (Barthelmes & Foerste 2011, "The ICGEM-format", GFZ Potsdam) and
+// the static part of format 2.0 (Ince et al. 2019, ESSD 11:647: the same header keys and gfc
+// lines; `format icgem2.0`),
 // static (key gfc) and with the time-variable keys of that document: gfct (value at the
 // reference epoch t0, given as yyyymmdd or yyyymmdd.hhmm in the last column), trnd (trend per
 // year), acos / asin (amplitudes of cos / sin with the period in years in the last column):
@@ -95,5 +97,12 @@ class IcgemModel {
   Coefficients base_;
   std::vector<Term> terms_;
 };
+
+/// A static field as an ICGEM 2.0 file's text: `comments` (free lines before the header, e.g.
+/// provenance), the header (product_type gravity_field, modelname, earth_gravity_constant,
+/// radius, max_degree, errors, norm fully_normalized, tide_system, format icgem2.0) and one
+/// gfc line per (n, m) with %.16e values, which read back to the same doubles. Sigmas are
+/// written when `errors` is not "no" (sigma_c, sigma_s of the coefficients).
+std::string format_icgem(const IcgemHeader& header, const Coefficients& coefficients, const std::vector<std::string>& comments);
 
 }  // namespace graceloop::gravity

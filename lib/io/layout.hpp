@@ -426,6 +426,7 @@ inline constexpr auto attributes = std::to_array<Attribute>({
     {"signal_year", "/degree_rms/monthly_signal_geoid_height_m", "year", "1", "calendar year of the time-variable signal proxy"},
     {"reference_field", "/", "reference_field", "", "the reference gravity field file"},
     {"reference_time", "/", "reference_time", "", "how the reference field follows time"},
+    {"reference_tide_system", "/", "reference_tide_system", "", "tide system of the reference field (its ICGEM header), and so of the solution"},
     {"orbit_file", "/", "orbit_file", "", "the orbit file"},
     {"noise_file", "/", "noise_file", "", "the noise file, or none (noise-free)"},
     {"wall_time_s", "/", "wall_time_s", "s", "wall time of the stage"},
@@ -481,6 +482,7 @@ inline constexpr const Attribute& arc_polynomial_degree = declared(attributes, "
 inline constexpr const Attribute& signal_year = declared(attributes, "signal_year");
 inline constexpr const Attribute& reference_field = declared(attributes, "reference_field");
 inline constexpr const Attribute& reference_time = declared(attributes, "reference_time");
+inline constexpr const Attribute& reference_tide_system = declared(attributes, "reference_tide_system");
 inline constexpr const Attribute& orbit_file = declared(attributes, "orbit_file");
 inline constexpr const Attribute& noise_file = declared(attributes, "noise_file");
 inline constexpr const Attribute& wall_time_s = declared(attributes, "wall_time_s");

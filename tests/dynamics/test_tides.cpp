@@ -7,6 +7,7 @@
 
 #include <spdlog/fmt/fmt.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -166,4 +167,19 @@ TEST(SolidEarthTides, PermanentTideFollowsTheFieldOrTheKey) {
     EXPECT_NE(std::string(e.what()).find("unknown"), std::string::npos) << e.what();
   }
   EXPECT_NO_THROW(model(scenario(gravity, "{enabled: true, permanent_tide: keep}")));
+}
+
+// Guards configs/scenarios/precise.yaml, the scenario with every model on: it reads and builds,
+// and every registered force kind (terms and corrections) is on in it, so a kind added to the
+// registry must be added there too.
+TEST(SolidEarthTides, PreciseScenarioHasEveryRegisteredModelOn) {
+  GRACELOOP_REQUIRE_DATA("tides/fes2004_Cnm-Snm.dat");
+  const Scenario sc = read_scenario(test::source_dir() / "configs/scenarios/precise.yaml");
+  std::vector<std::string> on;
+  for (const auto& [name, build] : sc.forces) on.push_back(name);
+  for (const auto& [name, build] : sc.corrections) on.push_back(name);
+  for (const ForceKind& kind : force_kinds())
+    EXPECT_NE(std::find(on.begin(), on.end(), std::string(kind.name)), on.end()) << kind.name << " is off in precise.yaml";
+  EXPECT_EQ(sc.shadow, EclipseModel::conical);
+  EXPECT_NO_THROW(prepare_models(sc));
 }

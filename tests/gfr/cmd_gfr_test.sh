@@ -4,7 +4,8 @@
 # directory on P ranks and checks that it succeeds, writes the output and that iteration 0's
 # sigma0 equals the white noise's sigma; then checks that a
 # noise file at another rate and a degree above the field's both fail with a clear message
-# before the heavy work. Exit 77 (skip) without the data file.
+# before the heavy work; and exports the recovered field as ICGEM 2.0 (graceloop export gfc).
+# Exit 77 (skip) without the data file.
 # Usage: cmd_gfr_test.sh GRACELOOP BENCH_GFR DATA_DIR WORKDIR MPIEXEC...
 set -u
 graceloop=$1; bench=$2; data=$3; work=$4; shift 4
@@ -40,6 +41,47 @@ with h5py.File(sys.argv[1], "r") as f:
 print(f"sigma0 per iteration {list(s)} m/s^2 (white noise sigma 1e-9)")
 sys.exit(0 if len(s) == 2 and 0.97 < s[0] / 1e-9 < 1.03 else 1)
 PY
+# The recovered field out as ICGEM 2.0 (graceloop export gfc), read back by an independent
+# parser here: every coefficient and formal error equal, bit for bit, to gfr.h5's solution; the
+# header keys (GM, radius and tide system of the reference, errors formal, format icgem2.0);
+# C00 = 1 and degree 1 zero below min_degree. Then graceloop's own reader takes the file
+# (the probe evaluates it), and an orbit file is refused as input.
+"$graceloop" export gfc gfr.h5 -o field.gfc || { echo "FAIL: export gfc"; exit 1; }
+/usr/bin/python3 - gfr.h5 field.gfc "$tools" <<'PY' || { echo "FAIL: field.gfc against gfr.h5"; exit 1; }
+import sys
+import h5py
+sys.path.insert(0, sys.argv[3])
+import graceloop_layout as layout
+head, rows, body = {}, {}, False
+for line in open(sys.argv[2]):
+    tok = line.split()
+    if not tok:
+        continue
+    if tok[0] == "end_of_head":
+        body = True
+    elif body:
+        assert tok[0] == "gfc", line
+        rows[(int(tok[1]), int(tok[2]))] = [float(t) for t in tok[3:7]]
+    elif len(tok) == 2:
+        head[tok[0]] = tok[1]
+with h5py.File(sys.argv[1], "r") as f:
+    C, S = f[layout.path("gfr", "solution_C")][:], f[layout.path("gfr", "solution_S")][:]
+    sC, sS = f[layout.path("gfr", "formal_C")][:], f[layout.path("gfr", "formal_S")][:]
+    L, gm, R = int(f.attrs["max_degree"]), float(f.attrs["gm_m3_s2"]), float(f.attrs["radius_m"])
+assert head["format"] == "icgem2.0" and head["errors"] == "formal" and head["norm"] == "fully_normalized", head
+assert head["tide_system"] == "tide_free" and int(head["max_degree"]) == L, head
+assert float(head["earth_gravity_constant"]) == gm and float(head["radius"]) == R, head
+assert len(rows) == (L + 1) * (L + 2) // 2, len(rows)
+assert rows[(0, 0)][:2] == [1.0, 0.0] and rows[(1, 0)][0] == 0.0 and rows[(1, 1)][:2] == [0.0, 0.0]
+bad = [(n, m) for n in range(2, L + 1) for m in range(n + 1) if rows[(n, m)] != [C[n, m], S[n, m], sC[n, m], sS[n, m]]]
+assert not bad, bad[:5]
+print(f"field.gfc: {len(rows)} coefficients equal to gfr.h5's bit for bit, header {head['tide_system']}, {head['errors']}")
+PY
+"$graceloop" --log-level warn gravity --model "$work/field.gfc" --epoch 2008-01-08T00:00:00 --itrf 0,0,7000000 >/dev/null ||
+  { echo "FAIL: graceloop's reader refused field.gfc"; exit 1; }
+out=$("$graceloop" export gfc orbit.h5 -o wrong.gfc 2>&1); rc=$?
+[ $rc -eq 1 ] && printf '%s\n' "$out" | grep -q "export gfc needs the gfr stage" || { echo "FAIL: an orbit file exported: $out"; exit 1; }
+[ ! -f wrong.gfc ] || { echo "FAIL: wrong.gfc written"; exit 1; }
 # Noise on other epochs than the orbit.
 out=$("$@" "$graceloop" gfr gfr.yaml --orbit orbit.h5 --noise noise10.h5 -o bad.h5 2>&1); rc=$?
 printf '%s\n' "$out"
