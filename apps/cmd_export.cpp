@@ -90,9 +90,9 @@ app::Registration reg("export", "Write a stage's results in a format other tools
     io::check_outputs({{out}}, {o->input}, "-o");
     const io::Reader r(o->input);
     r.require_complete();
-    const auto& kind = layout::every_file::stage;
-    if (r.attribute(kind.object, kind.name) != "gfr")
-      throw InputError({o->input}, "stage '" + r.attribute(kind.object, kind.name) + "'; export gfc needs the gfr stage's file");
+    const auto& stage = layout::every_file::stage;
+    if (r.attribute(stage.object, stage.name) != G::kind.name)
+      throw InputError({o->input}, "stage '" + r.attribute(stage.object, stage.name) + "'; export gfc needs the gfr stage's file");
     io::write_text_file(out, gfc_text(r, o->model_name.empty() ? out.stem().string() : o->model_name));
     spdlog::info("export: {} -> {}", o->input, out.string());
     return 0;

@@ -80,8 +80,9 @@ GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, cons
       in.noise = gfr::line_of_sight_noise(in.orbit, series);
       in.noise_psd = series.target_psd;
     }
-    if (settings.stochastic == gfr::StochasticModel::budget && in.noise_psd.empty())
-      throw InputError(settings.stochastic_at, "stochastic_model budget needs a noise file with target spectra (/targets); " +
+    if (settings.stochastic->needs_noise_psd && in.noise_psd.empty())
+      throw InputError(settings.stochastic_at, "stochastic_model " + std::string(settings.stochastic->name) +
+                                                   " needs a noise file with target spectra (/targets); " +
                                                    (noise.empty() ? std::string("none was given") : noise.string() + " has none"));
   });
   return in;

@@ -15,14 +15,6 @@
 
 namespace graceloop::gfr {
 
-std::string to_string(StochasticModel m) {
-  switch (m) {
-    case StochasticModel::welch: return "welch";
-    case StochasticModel::paper: return "paper";
-    case StochasticModel::budget: return "budget";
-  }
-  return "?";
-}
 
 double NoisePsd::at(double f_hz) const {
   GRACELOOP_REQUIRE(!frequency_hz.empty() && frequency_hz.size() == psd.size(), "NoisePsd needs a table");

@@ -1,6 +1,7 @@
-// The stochastic models of the recovery: where the decorrelation filter of each iteration
-// comes from, the per-arc empirical parameters eliminated with it, and the spectra that show
-// how well a model describes the noise (docs/gfr.md, "Stochastic models").
+// The estimators behind the recovery's stochastic models (each model is one file under
+// lib/gfr/stochastic_models/, behind gfr/stochastic_model.hpp): where the decorrelation filter
+// of each iteration comes from, the per-arc empirical parameters eliminated with it, and the
+// spectra that show how well a model describes the noise (docs/gfr.md, "Stochastic models").
 //
 //   paper   Leipner et al.'s recipe (after Koch 2010): biased autocovariance
 //           r_k = 1/N sum v_n v_{n+k} of the post-fit residuals, untapered, pooled over arcs.
@@ -34,9 +35,6 @@
 #include "gfr/stochastic.hpp"
 
 namespace graceloop::gfr {
-
-enum class StochasticModel { welch, paper, budget };
-std::string to_string(StochasticModel m);
 
 /// A one-sided noise PSD known a priori, tabulated on increasing frequencies, log-log
 /// interpolated, held flat below `floor_hz` (as the noise generator holds its target).

@@ -235,25 +235,16 @@ std::vector<std::vector<double>> absorbed_draws(const parallel::Comm& comm, cons
   return out;
 }
 
-/// The autocovariance estimate of the noise from the residuals (after the arc polynomials),
-/// pooled over arcs: Leipner et al.'s biased one, the tapered one, or the tapered one corrected
-/// for the absorbed noise when there are draws of it.
-std::vector<double> noise_autocovariance(StochasticModel model, const std::vector<double>& v,
-                                         const std::vector<std::size_t>& arcs, int order,
-                                         const std::vector<std::vector<double>>& draws, const ArcWeighting& weighting,
-                                         double sigma0, double dt) {
-  if (model == StochasticModel::paper) return pooled_autocovariance(v, arcs, order);
-  if (draws.empty()) return tapered_autocovariance(v, arcs, order);
-  return redundancy_corrected_autocovariance(v, draws, weighting.filter(), sigma0 * sigma0, dt, arcs, order);
-}
-
-/// The budget model's filter: the a-priori PSD's autocorrelation (InputError without a PSD).
-PredictionErrorFilter budget_filter(const Settings& s, const NoisePsd& budget, int order) {
-  if (budget.empty())
-    throw InputError(s.stochastic_at, "stochastic_model budget needs the noise PSD: a noise file with /targets "
-                                      "(written by `graceloop noise series`)");
-  auto f = correlation_filter(autocovariance_from_psd(budget, s.sampling_s, order), order);
-  if (!f) throw InputError(s.stochastic_at, "the noise budget's autocovariance is not positive definite at order " +
+/// A fixed model's filter: its a-priori autocovariance's (InputError without the noise PSD it
+/// needs, or when that autocovariance is not positive definite); P = I for an empty one.
+PredictionErrorFilter prior_filter(const Settings& s, const NoisePsd& psd, int order) {
+  if (s.stochastic->needs_noise_psd && psd.empty())
+    throw InputError(s.stochastic_at, "stochastic_model " + std::string(s.stochastic->name) +
+                                          " needs the noise PSD: a noise file with /targets (written by `graceloop noise series`)");
+  const std::vector<double> r = s.stochastic->prior(psd, s.sampling_s, order);
+  if (r.empty()) return PredictionErrorFilter();
+  auto f = correlation_filter(r, order);
+  if (!f) throw InputError(s.stochastic_at, "the " + std::string(s.stochastic->name) + " model's autocovariance is not positive definite at order " +
                                                 std::to_string(order) + " (lower filter_order)");
   return std::move(*f);
 }
@@ -300,7 +291,7 @@ MemoryEstimate estimate_memory(const Settings& s, std::size_t epochs, int ranks)
   m.normals = unknowns * unknowns * 8.0 / std::max(ranks, 1);
   m.design = 3.0 * s.batch_size * unknowns * 8.0;
   m.series = 40.0 * n * 8.0;
-  const bool drawn = s.stochastic == StochasticModel::welch && s.iterations >= 3;
+  const bool drawn = s.stochastic->uses_absorbed_draws && s.iterations >= 3;
   m.draws = drawn ? s.absorbed_noise_draws * (2.0 * n + 2.0 * model_unknowns) * 8.0 : 0.0;
   return m;
 }
@@ -326,11 +317,11 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
   for (std::size_t a = 0; a < arcs.size(); ++a)
     shortest = std::min(shortest, (a + 1 < arcs.size() ? arcs[a + 1] : orbit.size()) - arcs[a]);
   const int order = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(s.filter_order), shortest - 1));
-  const bool fixed = s.stochastic == StochasticModel::budget;
+  const bool fixed = s.stochastic->fixed();
   const int iterations = fixed ? 1 : s.iterations;
   if (fixed && s.iterations > 1 && comm.rank() == 0)
-    spdlog::info("gfr: stochastic model budget is fixed: one solution ({} iterations requested)", s.iterations);
-  ArcWeighting weighting(fixed ? budget_filter(s, budget, order) : PredictionErrorFilter(), s.arc_polynomial_degree);
+    spdlog::info("gfr: stochastic model {} is fixed: one solution ({} iterations requested)", s.stochastic->name, s.iterations);
+  ArcWeighting weighting(fixed ? prior_filter(s, budget, order) : PredictionErrorFilter(), s.arc_polynomial_degree);
   out.arc_parameter_count = weighting.arc_parameters();
   out.spectrum_hz = spectrum_axis(s.sampling_s);
   if (!budget.empty())
@@ -384,7 +375,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     sum.residual_psd = arc_welch_psd(out.residuals_m_s2, arcs, s.sampling_s, out.spectrum_hz);
     spdlog::info("gfr iteration {}: sigma0 {:.4e} m/s^2 (degree {}, model {}, filter order {}, {} arc parameters), "
                  "assembly {:.2f} s, solve {:.2f} s, {} refinement steps {:.2f} s",
-                 it, sum.sigma0_m_s2, sum.max_degree, to_string(s.stochastic), sum.filter_order,
+                 it, sum.sigma0_m_s2, sum.max_degree, s.stochastic->name, sum.filter_order,
                  arcs.size() * static_cast<std::size_t>(weighting.arc_parameters()), sum.assembly.total_s, sum.solve_s,
                  sum.refinement_dx.size(), sum.refinement_s);
     out.iterations.push_back(sum);
@@ -397,15 +388,14 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     // residuals of iteration 0 overstate the gravity band up to 100x, and iteration 1's model
     // with them; E[v v^T] = C - A N^-1 A^T holds for P = C^-1 only).
     std::vector<std::vector<double>> draws;
-    if (s.stochastic == StochasticModel::welch && s.absorbed_noise_draws > 0 && it >= 2) {
+    if (s.stochastic->uses_absorbed_draws && s.absorbed_noise_draws > 0 && it >= 2) {
       t0 = Clock::now();
       draws = absorbed_draws(comm, grid, *chol.factor, rows, orbit.size(), arcs, weighting, sum.sigma0_m_s2,
                              s.absorbed_noise_draws, it, s.batch_size);
       out.iterations.back().absorbed_s = since(t0);
     }
-    auto next = correlation_filter(noise_autocovariance(s.stochastic, out.residuals_m_s2, arcs, order, draws, weighting,
-                                                        sum.sigma0_m_s2, s.sampling_s),
-                                   order);
+    const ResidualNoise noise{out.residuals_m_s2, arcs, order, draws, weighting, sum.sigma0_m_s2, s.sampling_s};
+    auto next = correlation_filter(s.stochastic->reestimate(noise), order);
     if (!next) {
       out.failed_iteration = it;
       out.problem = "the residuals of iteration " + std::to_string(it) +
@@ -593,7 +583,7 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   attr(G::radius_m, reference.radius_m);
   attr(G::ranks, static_cast<double>(comm.size()));
   attr(G::refinement_steps, static_cast<double>(settings.refinement_steps));
-  attr(G::stochastic_model, to_string(settings.stochastic));
+  attr(G::stochastic_model, std::string(settings.stochastic->name));
   attr(G::arc_polynomial_degree, static_cast<double>(settings.arc_polynomial_degree));
 }
 

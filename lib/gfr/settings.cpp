@@ -58,16 +58,11 @@ Settings Settings::read(const config::Node& n) {
                                          "with_centrifugal (rigorous) or gradient_only (Leipner et al.'s optimistic variant)",
                                          config::one_of({"with_centrifugal", "gradient_only"}));
   s.model = model == "gradient_only" ? FunctionalModel::gradient_only : FunctionalModel::with_centrifugal;
-  const std::string stochastic = n.get<std::string>(
-      "stochastic_model", "welch", "",
-      "welch (Hann-tapered autocovariance of the residuals per arc; default), paper (Leipner et al.'s biased "
-      "untapered autocovariance: leaks red noise into the gravity band) or budget (the noise file's target PSDs, "
-      "fixed: one solution); docs/gfr.md",
-      config::one_of({"welch", "paper", "budget"}));
+  std::string models;
+  for (const StochasticKind& k : stochastic_kinds()) models += (models.empty() ? "" : "; ") + std::string(k.name) + ": " + std::string(k.description);
+  const std::string stochastic = n.get<std::string>("stochastic_model", "welch", "", models + " (docs/gfr.md)", config::one_of(stochastic_names()));
   s.stochastic_at = n.location("stochastic_model");
-  s.stochastic = stochastic == "paper" ? StochasticModel::paper
-                 : stochastic == "budget" ? StochasticModel::budget
-                                          : StochasticModel::welch;
+  s.stochastic = &stochastic_kind(n.documenting() ? "welch" : stochastic);
   s.absorbed_noise_draws = n.get<int>(
       "absorbed_noise_draws", s.absorbed_noise_draws, "1",
       "welch model: Monte-Carlo draws of the noise absorbed by the solution (A delta, delta ~ N(0, sigma0^2 N^-1)), "
@@ -81,7 +76,7 @@ Settings Settings::read(const config::Node& n) {
       "degree 0/1 in time per arc); auto: none for the paper model, bias_drift otherwise",
       config::one_of({"auto", "none", "bias", "bias_drift"}));
   s.arc_polynomial_degree = arc == "none" ? -1 : arc == "bias" ? 0 : arc == "bias_drift" ? 1
-                            : s.stochastic == StochasticModel::paper ? -1 : 1;
+                            : s.stochastic->auto_arc_polynomial_degree;
   s.reference_field = n.get<std::string>("reference_field", s.reference_field, "",
                                          "reference gravity field (ICGEM .gfc), relative to the data directory or absolute");
   s.formal_errors = n.get<bool>("formal_errors", s.formal_errors, "", "compute formal errors (diagonal of N^-1, PDPOTRI)");

@@ -6,6 +6,7 @@
 
 #include "core/config.hpp"
 #include "gfr/noise_model.hpp"
+#include "gfr/stochastic_model.hpp"
 #include "gfr/observations.hpp"
 
 namespace graceloop::gfr {
@@ -30,7 +31,7 @@ struct Settings {
   int refinement_steps = 2;        ///< most iterative refinement steps per solution (0: none) [1]
   double refinement_tolerance = 1e-12;  ///< refinement stops after a step with |dx|/|x| below it [1]
   FunctionalModel model = FunctionalModel::with_centrifugal;
-  StochasticModel stochastic = StochasticModel::welch;  ///< where each iteration's filter comes from
+  const StochasticKind* stochastic = &stochastic_kind("welch");  ///< where each iteration's filter comes from (stochastic_model.hpp)
   int absorbed_noise_draws = 8;    ///< Monte-Carlo draws of the noise the solution absorbed (welch; 0: none) [1]
   int arc_polynomial_degree = 1;   ///< per-arc empirical polynomial (-1 none, 0 bias, 1 bias + drift) [1]
   std::string reference_field = "gravity/eigen-6s.gfc";  ///< ICGEM file, relative to the data dir

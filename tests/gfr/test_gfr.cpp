@@ -130,7 +130,7 @@ TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_EQ(s.filter_order, 30);
   EXPECT_EQ(s.iterations, 4);
   EXPECT_EQ(s.refinement_steps, 2);
-  EXPECT_EQ(s.stochastic, StochasticModel::welch);
+  EXPECT_EQ(s.stochastic->name, "welch");
   EXPECT_EQ(s.arc_polynomial_degree, 1);
   EXPECT_EQ(s.absorbed_noise_draws, 8);
   // Leipner et al.'s recipe: no arc parameters unless asked for; explicit choices win.

@@ -323,6 +323,35 @@ TEST(ClosedLoop, WhiteNoiseSigma0AndFormalErrors) {
                 r.iterations[0].sigma0_m_s2 / sigma, std::sqrt(se / sf), ratio[ratio.size() / 2]);
 }
 
+// Guards the stochastic model "white" (stochastic_models/white.cpp, the seam's first new
+// model): with 4 iterations asked for it solves once, without arc parameters (auto), and its
+// solution is exactly the P = I solution of the default model's first iteration without arc
+// parameters (same assembly, bit for bit); its sigma0 estimates the white noise's sigma to 2 %.
+TEST(ClosedLoop, WhiteModelIsOrdinaryLeastSquares) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(12, 1.0);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0.0, 1e-9);
+  std::vector<double> noise(lp.orbit.size());
+  for (double& v : noise) v = g(rng);
+  Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, noise, lp.settings.model, world);
+  Settings white = lp.settings, first = lp.settings;
+  white.stochastic = &stochastic_kind("white");
+  white.iterations = 4;
+  white.arc_polynomial_degree = white.stochastic->auto_arc_polynomial_degree;
+  first.iterations = 1;
+  first.arc_polynomial_degree = -1;
+  Recovery a = recover(world, grid, white, lp.basis, lp.params, lp.orbit, obs);
+  Recovery b = recover(world, grid, first, lp.basis, lp.params, lp.orbit, obs);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.problem << b.problem;
+  EXPECT_EQ(white.arc_polynomial_degree, -1);
+  ASSERT_EQ(a.iterations.size(), 1u);
+  EXPECT_EQ(a.arc_parameter_count, 0);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_NEAR(a.iterations[0].sigma0_m_s2 / 1e-9, 1.0, 0.02);
+}
+
 // Guards: issue 12's white-noise acceptance: the default stochastic model (welch, bias and
 // drift per arc, absorbed-noise draws, 4 solutions) keeps white noise white. Over 8
 // realisations of white noise (sigma 1e-9 m/s^2) on d/o 16 from 1 day, the pooled RMS of
