@@ -6,12 +6,14 @@
 // DIR/montecarlo.h5.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
 #include "closed_loop.hpp"
 #include "command.hpp"
+#include "gfr/stochastic_model.hpp"
 #include "io/guard.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -50,9 +52,13 @@ MonteCarloSettings read_settings(const config::Node& n) {
                               config::int_within(1, max_realisations, "each realisation is a noise series and a recovery per model"));
   s.models = n.get<std::vector<std::string>>("models", {"welch", "budget"}, "",
                                              "stochastic models to recover each realisation with (gfr.stochastic_model values)");
+  const std::vector<std::string> known = gfr::stochastic_names();
   for (const std::string& m : s.models)
-    if (m != "welch" && m != "paper" && m != "budget")
-      n.fail("models", "value '" + m + "' is not one of welch, paper, budget");
+    if (std::find(known.begin(), known.end(), m) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      n.fail("models", "value '" + m + "' is not one of " + list);
+    }
   if (!n.documenting() && s.models.empty()) n.fail("models", "needs at least one model");
   n.child("noise", "the `noise series` settings of the scenario (docs/config.md, scenario.noise); seed is the first realisation's");
   n.child("gfr", "the gfr settings (docs/config.md, scenario.gfr); stochastic_model is set by `models`");
