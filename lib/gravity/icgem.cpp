@@ -159,8 +159,16 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   const int nsig = h.errors == "no" ? 0 : h.errors == "calibrated_and_formal" ? 4 : 2;
   const std::size_t full = tri_index(h.max_degree, h.max_degree) + 1;
   std::vector<int> static_line(full, 0);  // line of the gfc/gfct of each (n,m), 0 if none yet
+  std::vector<int> gfc_line(full, 0);     // line of its gfc (2.0: a coefficient has gfc or gfct lines)
+  const bool two = h.format == "icgem2.0";
+  struct Interval {
+    std::size_t k;
+    int line;
+    double t0, t1, c, s, sc, ss;
+  };
+  std::vector<Interval> gfct_intervals;  // 2.0
   std::vector<double> t0(full, 0.0);
-  std::map<std::tuple<std::size_t, int, double>, int> seen_terms;  // (index, kind, period) -> line
+  std::map<std::tuple<std::size_t, int, double, double>, int> seen_terms;  // (index, kind, period, 2.0's t0) -> line
   std::vector<std::tuple<std::size_t, int, Term>> raw_terms;       // resolved after reading (t0)
   int last_line = head_end;
   while (std::getline(in, line)) {
@@ -174,12 +182,22 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
     const bool is_acos = key == "acos", is_asin = key == "asin";
     if (!(is_gfc || is_gfct || is_trnd || is_acos || is_asin))
       p.fail(ln, "", "unknown line key '" + key + "'; expected gfc, gfct, trnd, acos or asin");
-    const std::size_t extra = (is_gfct || is_acos || is_asin) ? 1 : 0;
+    // 1.0: gfct ... t0, acos/asin ... period; 2.0: gfct/trnd ... t0 t1, acos/asin ... t0 t1 period
+    const std::size_t extra = two ? (is_gfc ? 0 : is_trnd || is_gfct ? 2 : 3) : (is_gfct || is_acos || is_asin) ? 1 : 0;
     const std::size_t want = 5 + static_cast<std::size_t>(nsig) + extra;
     if (tok.size() != want)
       p.fail(ln, "", "'" + key + "' line has " + std::to_string(tok.size()) + " fields; expected " + std::to_string(want) +
                          " (key L M C S" + (nsig == 0 ? "" : nsig == 2 ? " sigmaC sigmaS" : " 4 sigmas") +
-                         (extra ? (is_gfct ? " t0" : " period") : "") + ", errors=" + h.errors + ")");
+                         (two ? (extra == 2 ? " t0 t1" : extra == 3 ? " t0 t1 period" : "")
+                              : extra ? (is_gfct ? " t0" : " period") : "") +
+                         ", errors=" + h.errors + (two ? ", format icgem2.0" : "") + ")");
+    // 2.0 validity interval [t0, t1)
+    double v0 = 0, v1 = std::numeric_limits<double>::infinity();
+    if (two && !is_gfc) {
+      const std::size_t at = 5 + static_cast<std::size_t>(nsig);
+      v0 = p.date_mjd(tok[at], ln), v1 = p.date_mjd(tok[at + 1], ln);
+      if (!(v0 < v1)) p.fail(ln, "", "validity interval " + tok[at] + " .. " + tok[at + 1] + ": expected t0 < t1");
+    }
     const int n = p.integer(tok[1], ln, "degree L");
     const int m = p.integer(tok[2], ln, "order M");
     if (n < 0 || m < 0 || m > n) p.fail(ln, "", "degree/order " + tok[1] + " " + tok[2] + ": expected 0 <= M <= L");
@@ -212,11 +230,24 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
       }
     }
     const std::size_t k = tri_index(n, m);
+    if (two && is_gfct) {  // an interval's value: the earliest is the static part, the others offsets from it
+      if (static_line[k] != 0 && gfc_line[k] != 0)
+        p.fail(ln, "", "coefficient " + nm + " has a gfc line (line " + std::to_string(gfc_line[k]) + ") and gfct lines");
+      const auto id = std::make_tuple(k, 3, 0.0, v0);
+      if (seen_terms.count(id))
+        p.fail(ln, "", "duplicate 'gfct' of " + nm + " for the interval from " + tok[5 + static_cast<std::size_t>(nsig)] + ", first at line " +
+                           std::to_string(seen_terms[id]));
+      seen_terms[id] = ln;
+      if (static_line[k] == 0) static_line[k] = ln;
+      if (n <= nmax) gfct_intervals.push_back({k, ln, v0, v1, c, s, sc, ss});
+      continue;
+    }
     if (is_gfc || is_gfct) {
       if (static_line[k] != 0)
         p.fail(ln, "", "duplicate coefficient (" + std::to_string(n) + "," + std::to_string(m) + "), first at line " +
                            std::to_string(static_line[k]));
       static_line[k] = ln;
+      if (is_gfc) gfc_line[k] = ln;
       if (is_gfct) t0[k] = p.date_mjd(tok.back(), ln);
       if (n <= nmax) base.c[k] = c, base.s[k] = s, base.sigma_c[k] = sc, base.sigma_s[k] = ss;
       continue;
@@ -224,12 +255,13 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
     const Term::Kind kind = is_trnd ? Term::Kind::trend : is_acos ? Term::Kind::cosine : Term::Kind::sine;
     const double period = is_trnd ? 0.0 : p.number(tok.back(), ln, "period in years");
     if (!is_trnd && period <= 0) p.fail(ln, "", "period " + tok.back() + ": expected a positive period in years");
-    const auto id = std::make_tuple(k, static_cast<int>(kind), period);
+    const auto id = std::make_tuple(k, static_cast<int>(kind), period, v0);  // 2.0: one term per interval
     if (seen_terms.count(id))
       p.fail(ln, "", "duplicate '" + key + "' term of (" + std::to_string(n) + "," + std::to_string(m) + ")" +
-                         (is_trnd ? "" : " with period " + tok.back()) + ", first at line " + std::to_string(seen_terms[id]));
+                         (is_trnd ? "" : " with period " + tok.back()) + (two ? " for the same interval" : "") + ", first at line " +
+                         std::to_string(seen_terms[id]));
     seen_terms[id] = ln;
-    if (n <= nmax) raw_terms.emplace_back(k, ln, Term{kind, k, 0.0, period, c, s});
+    if (n <= nmax) raw_terms.emplace_back(k, ln, Term{kind, k, v0, period, c, s, v1});
   }
   if (static_line[0] == 0)
     p.fail(last_line, "", "coefficient (0,0) missing; expected a line 'gfc 0 0 1.0 0.0 ...' (C00 = 1: the GM is the header's)");
@@ -240,10 +272,22 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
         p.fail(last_line, "", "coefficient (" + std::to_string(n) + "," + std::to_string(m) +
                                   ") missing (file truncated?); expected gfc or gfct lines for all 2 <= L <= max_degree " +
                                   std::to_string(h.max_degree));
+  // 2.0: the earliest interval's gfct is the static part (also outside every interval); the
+  // later ones are offsets from it within their intervals
+  std::stable_sort(gfct_intervals.begin(), gfct_intervals.end(), [](const auto& a, const auto& b) { return a.t0 < b.t0; });
+  std::vector<char> taken(base.c.size(), 0);
+  for (const auto& g : gfct_intervals) {
+    if (!taken[g.k]) {
+      taken[g.k] = 1;
+      base.c[g.k] = g.c, base.s[g.k] = g.s, base.sigma_c[g.k] = g.sc, base.sigma_s[g.k] = g.ss;
+      continue;
+    }
+    model.terms_.push_back(Term{Term::Kind::offset, g.k, g.t0, 0.0, g.c - base.c[g.k], g.s - base.s[g.k], g.t1});
+  }
   for (auto& [k, at, term] : raw_terms) {
-    if (static_line[k] == 0 || t0[k] == 0.0)
+    if (!two && (static_line[k] == 0 || t0[k] == 0.0))
       p.fail(at, "", "time-variable term without a gfct line (with t0) for the same degree and order");
-    term.t0_mjd = t0[k];
+    if (!two) term.t0_mjd = t0[k];
     model.terms_.push_back(term);
   }
   if (h.norm == "unnormalized")  // Cbar = C / Pi_nm
@@ -267,8 +311,10 @@ Coefficients IcgemModel::at_epoch_mjd_tt(double epoch_mjd_tt) const {
   GRACELOOP_REQUIRE(std::isfinite(epoch_mjd_tt), "epoch must be finite");
   Coefficients out = base_;
   for (const Term& t : terms_) {
+    if (epoch_mjd_tt < t.t0_mjd && std::isfinite(t.t1_mjd)) continue;  // 2.0: outside [t0, t1)
+    if (epoch_mjd_tt >= t.t1_mjd) continue;
     const double dt_y = (epoch_mjd_tt - t.t0_mjd) / kDaysPerYear;
-    double f = dt_y;
+    double f = t.kind == Term::Kind::offset ? 1.0 : dt_y;
     if (t.kind == Term::Kind::cosine) f = std::cos(2 * std::numbers::pi * dt_y / t.period_y);
     if (t.kind == Term::Kind::sine) f = std::sin(2 * std::numbers::pi * dt_y / t.period_y);
     out.c[t.index] += t.c * f;
@@ -283,15 +329,20 @@ Coefficients IcgemModel::mean_over_mjd_tt(double begin_mjd_tt, double end_mjd_tt
   if (begin_mjd_tt == end_mjd_tt) return at_epoch_mjd_tt(begin_mjd_tt);
   Coefficients out = base_;
   for (const Term& t : terms_) {
-    const double b = (begin_mjd_tt - t.t0_mjd) / kDaysPerYear, e = (end_mjd_tt - t.t0_mjd) / kDaysPerYear;
-    double f = 0.5 * (b + e);  // mean of dt over [b, e]
-    if (t.kind != Term::Kind::trend) {
+    // 2.0: the term counts over its overlap with [begin, end] only: its mean there times the overlap's share
+    const bool bounded = std::isfinite(t.t1_mjd);
+    const double lo = bounded ? std::max(begin_mjd_tt, t.t0_mjd) : begin_mjd_tt, hi = bounded ? std::min(end_mjd_tt, t.t1_mjd) : end_mjd_tt;
+    if (!(hi > lo)) continue;
+    const double share = (hi - lo) / (end_mjd_tt - begin_mjd_tt);
+    const double b = (lo - t.t0_mjd) / kDaysPerYear, e = (hi - t.t0_mjd) / kDaysPerYear;
+    double f = t.kind == Term::Kind::offset ? 1.0 : 0.5 * (b + e);  // mean of dt over [b, e]
+    if (t.kind == Term::Kind::cosine || t.kind == Term::Kind::sine) {
       const double w = 2 * std::numbers::pi / t.period_y;
       f = t.kind == Term::Kind::cosine ? (std::sin(w * e) - std::sin(w * b)) / (w * (e - b))
                                        : (std::cos(w * b) - std::cos(w * e)) / (w * (e - b));
     }
-    out.c[t.index] += t.c * f;
-    out.s[t.index] += t.s * f;
+    out.c[t.index] += t.c * f * share;
+    out.s[t.index] += t.s * f * share;
   }
   return out;
 }

@@ -1,13 +1,16 @@
 // ICGEM gravity field files (.gfc): reader and evaluation of the coefficients at an epoch.
 //
 // Formats: ICGEM format 1.0 (Barthelmes & Foerste 2011, "The ICGEM-format", GFZ Potsdam) and
-// the static part of format 2.0 (Ince et al. 2019, ESSD 11:647: the same header keys and gfc
-// lines; `format icgem2.0`),
+// 2.0 (Ince et al. 2019, ESSD 11:647; header `format icgem2.0`), whose time-variable lines hold
+// a validity interval [t0, t1) each (gfct, trnd: ... t0 t1; acos, asin: ... t0 t1 period) and
+// apply inside it only, with t0 their reference epoch (piecewise models such as EIGEN-6S4);
 // static (key gfc) and with the time-variable keys of that document: gfct (value at the
 // reference epoch t0, given as yyyymmdd or yyyymmdd.hhmm in the last column), trnd (trend per
 // year), acos / asin (amplitudes of cos / sin with the period in years in the last column):
 //   C(t) = C_gfct + C_trnd dt + sum_P [C_acos,P cos(2 pi dt / P) + C_asin,P sin(2 pi dt / P)],
-//   dt = (t - t0) in years of 365.25 days (likewise S).
+//   dt = (t - t0) in years of 365.25 days (likewise S); in 2.0 each term (gfct included) counts
+//   for t0 <= t < t1 only, and the static part is the gfc lines plus each coefficient's gfct
+//   of its earliest interval.
 // Header keys honoured: earth_gravity_constant, radius, max_degree, errors (all required),
 // norm (fully_normalized, the default, or unnormalized: converted), tide_system (kept as given),
 // product_type (must be gravity_field if present), modelname, format.
@@ -21,6 +24,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -83,11 +87,13 @@ class IcgemModel {
 
   /// One time-variable term of coefficient (n, m).
   struct Term {
-    enum class Kind { trend, cosine, sine } kind;
+    /// offset: an icgem2.0 gfct's value within its interval, relative to the static part.
+    enum class Kind { trend, cosine, sine, offset } kind;
     std::size_t index;  ///< tri_index(n,m)
-    double t0_mjd;      ///< reference epoch of the gfct line of (n,m) [d]
-    double period_y;    ///< period [yr] (0 for the trend)
+    double t0_mjd;      ///< reference epoch: the gfct line's of (n,m) (1.0) or the line's own t0 (2.0) [d]
+    double period_y;    ///< period [yr] (0 for the trend and offset)
     double c, s;        ///< amplitude (trend: per year) [1 or 1/yr]
+    double t1_mjd = std::numeric_limits<double>::infinity();  ///< end of validity (2.0; 1.0: none) [d]
   };
   const std::vector<Term>& terms() const { return terms_; }
 

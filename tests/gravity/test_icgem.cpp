@@ -156,6 +156,49 @@ std::string replace(std::string s, const std::string& from, const std::string& t
   return s.replace(at, from.size(), to);
 }
 
+// Guards ICGEM 2.0's time-variable lines (Ince et al. 2019) on a synthetic piecewise model in
+// the layout of EIGEN-6S4 (v2): C20 with a gfct and a trend for 2000-2010 and another pair for
+// 2010-2020, an annual cosine valid in 2005 only. Inside each interval the value is that
+// interval's gfct + trend (t - t0) with its own t0, the cosine only within 2005 (referenced to
+// its t0), the boundary belongs to the later interval, the static part is the earliest gfct,
+// and the mean over a span across the 2010 break is the two pieces' exact time average, here
+// against a numerical mean of at_epoch over 20,000 points. The 2.0 line lengths are checked.
+TEST(Icgem, ReadsIcgem20IntervalsAndTheirMeans) {
+  const std::string head = replace(std::string(kHead), "end_of_head ====\n", "format icgem2.0\nend_of_head ====\n");
+  const std::string body =
+      "gfc 0 0 1.0 0.0 0.0 0.0\n"
+      "gfct 2 0 -4.8e-4 0.0 1e-12 0.0 20000101.0000 20100101.0000\n"
+      "trnd 2 0 1.0e-11 0.0 1e-14 0.0 20000101.0000 20100101.0000\n"
+      "gfct 2 0 -4.7e-4 0.0 1e-12 0.0 20100101.0000 20200101.0000\n"
+      "trnd 2 0 -2.0e-11 0.0 1e-14 0.0 20100101.0000 20200101.0000\n"
+      "acos 2 0 5.0e-11 0.0 1e-13 0.0 20050101.0000 20060101.0000 1.0\n"
+      "gfc 2 1 1.0e-10 -2.0e-10 1e-12 1e-12\n"
+      "gfc 2 2 2.4e-6 -1.4e-6 1e-12 1e-12\n"
+      "gfc 3 0 9.5e-7 0 1e-12 0\n"
+      "gfc 3 1 2.0e-6 2.5e-7 1e-12 1e-12\n"
+      "gfc 3 2 9.0e-7 -6.2e-7 1e-12 1e-12\n"
+      "gfc 3 3 7.2e-7 1.4e-6 1e-12 1e-12\n";
+  const auto m = IcgemModel::read(write("v2.gfc", head + body));
+  EXPECT_EQ(m.header().format, "icgem2.0");
+  const double y2000 = 51544.0, y2005 = 53371.0, y2010 = 55197.0, y = 365.25;
+  EXPECT_NEAR(m.at_epoch_mjd_tt(y2000 + 3 * y).cnm(2, 0), -4.8e-4 + 3e-11, 1e-24);
+  EXPECT_NEAR(m.at_epoch_mjd_tt(y2005 + 0.5 * y).cnm(2, 0), -4.8e-4 + 1e-11 * (y2005 + 0.5 * y - y2000) / y + 5e-11 * std::cos(M_PI), 1e-24);
+  EXPECT_NEAR(m.at_epoch_mjd_tt(y2010).cnm(2, 0), -4.7e-4, 1e-24);  // the boundary: the later interval
+  EXPECT_NEAR(m.at_epoch_mjd_tt(y2010 + 2 * y).cnm(2, 0), -4.7e-4 - 4e-11, 1e-24);
+  EXPECT_EQ(m.static_part().cnm(2, 0), -4.8e-4);
+  EXPECT_EQ(m.time_variable_degree(), 2);
+  const double b = y2010 - 200, e = y2010 + 300;
+  double sum = 0;
+  const int steps = 20000;
+  for (int i = 0; i < steps; ++i) sum += m.at_epoch_mjd_tt(b + (i + 0.5) * (e - b) / steps).cnm(2, 0);
+  EXPECT_NEAR(m.mean_over_mjd_tt(b, e).cnm(2, 0), sum / steps, 1e-17);
+  // 2.0 lines need their interval: a 1.0-style gfct line (t0 only) is refused at its line
+  expect_rejected("v2_short.gfc", replace(head + body, "20000101.0000 20100101.0000\ntrnd", "20000101.0000\ntrnd"), 15,
+                  "t0 t1");
+  expect_rejected("v2_order.gfc", replace(head + body, "20100101.0000 20200101.0000\ntrnd", "20200101.0000 20100101.0000\ntrnd"), 17,
+                  "t0 < t1");
+}
+
 TEST(Icgem, RejectsMalformedFiles) {
   const std::string ok = std::string(kHead) + kBody;
   // truncated: the file ends before (3,3)
