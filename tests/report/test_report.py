@@ -173,6 +173,9 @@ def proxy_signal(deg):
     return np.where((deg >= 2) & (deg <= SIGNAL_DEGREE), 1e-3 / np.maximum(deg, 1), 0.0)
 
 
+RADIUS = 6378136.3
+
+
 def write_gfr(path, factor, wall, k=None, year=None):
     """Degree RMS 1e-3 factor / n^2 m; with k, true errors k n m and the signal proxy s_n of `year`."""
     lmax = 40
@@ -188,6 +191,13 @@ def write_gfr(path, factor, wall, k=None, year=None):
         f[G("reference_geoid_height_m")] = np.where(deg >= 2, 1.0 / np.maximum(deg, 1), 0.0)
         f[G("sigma0")] = np.array([3e-11, 2.5e-11, 2.4e-11]) * factor
         f.attrs[G_ATTR("reference_field")] = "/somewhere/gravity/eigen-6s.gfc"
+        # the coefficient arrays behind the curves: dC_n0 = rms_n sqrt(2n+1)/R and dS_n1 = the same,
+        # so that sum_m = 2 rms_n^2 (2n+1)/R^2 and the per-coefficient RMS of degree_curves.csv is sqrt(2) rms_n
+        f.attrs[G_ATTR("gm_m3_s2")], f.attrs[G_ATTR("radius_m")] = 3.986004415e14, RADIUS
+        dc, ds = np.zeros((lmax + 1, lmax + 1)), np.zeros((lmax + 1, lmax + 1))
+        dc[:, 0] = rms * np.sqrt(2 * deg + 1) / RADIUS
+        ds[1:, 1] = dc[1:, 0]
+        f[G("difference_C")], f[G("difference_S")] = dc, ds
         if k is not None:
             f[G("monthly_signal_geoid_height_m")] = proxy_signal(deg)
             f[G("monthly_signal_geoid_height_m")].attrs[G_ATTR("signal_year")] = float(year)
@@ -244,6 +254,34 @@ def build_shapes(run):
     for i, (name, (shape, cd, area, rate, epoch, orbit_epoch, k)) in enumerate(SHAPES.items()):
         write_scenario(run, i, name, shape, cd, area, rate, None, epoch=epoch, orbit_epoch=orbit_epoch, k=k,
                        flux=SHAPES_FLUX_W_M2 if name == "box" else None)
+
+
+def check_degree_curves(out):
+    """degree_curves.csv (issue 23's spectral conventions): standard's true-error curve has the
+    per-coefficient RMS sqrt(2) 1e-3/n^2 put into its arrays (write_gfr), the degree amplitude
+    sqrt(2n+1) times it, the gravity anomaly GM/R^2 (n-1)/R times the geoid amplitude, the water
+    height at degree 2 R rho_e/(3 rho_w) 5/(1 - 0.303)/R times it (rho_e = 3 GM/(4 pi G R^3),
+    k'_2 = -0.303 of Wahr et al. 1998), the cumulative curves the running root sum of squares;
+    the unreadable single_bottom has no lines."""
+    import csv
+    with open(os.path.join(out, "degree_curves.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(not [r for r in rows if r["scenario"] == "single_bottom"], "degree_curves.csv has the unreadable single_bottom")
+    std = {int(r["degree"]): r for r in rows if r["scenario"] == "standard" and r["curve"] == "true_error"}
+    check(sorted(std) == list(range(41)), f"standard's true-error degrees {sorted(std)[:3]}...")
+    rho_e = 3 * 3.986004415e14 / (4 * np.pi * 6.67430e-11 * RADIUS ** 3)
+    cumulative = 0.0
+    for n in range(2, 41):
+        r = {k: float(v) for k, v in std[n].items() if k not in ("scenario", "curve")}
+        rms = np.sqrt(2) * 1e-3 / n ** 2
+        close(r["geoid_rms_per_coefficient_m"], rms, f"degree {n}: per-coefficient RMS", 1e-8)
+        close(r["geoid_degree_amplitude_m"], np.sqrt(2 * n + 1) * rms, f"degree {n}: degree amplitude", 1e-8)
+        close(r["gravity_anomaly_degree_amplitude_m_s2"], 3.986004415e14 / RADIUS ** 3 * (n - 1) * r["geoid_degree_amplitude_m"],
+              f"degree {n}: gravity anomaly", 1e-8)
+        cumulative = np.hypot(cumulative, r["geoid_degree_amplitude_m"])
+        close(r["geoid_cumulative_m"], cumulative, f"degree {n}: cumulative", 1e-8)
+    ewh2 = RADIUS * rho_e / (3 * 1000.0) * 5 / (1 - 0.303) / RADIUS * float(std[2]["geoid_degree_amplitude_m"])
+    close(float(std[2]["ewh_degree_amplitude_m"]), ewh2, "degree 2: equivalent water height", 1e-8)
 
 
 def check_no_machine_path(tmp, out, summary, base):
@@ -400,6 +438,7 @@ def main():
         with open(os.path.join(out, "summary.csv")) as f:
             lines = f.read().splitlines()
         check(len(lines) == 1 + len(SCENARIOS) and lines[0].startswith("scenario,shape,c_d"), "summary.csv rows")
+        check_degree_curves(out)
         check(not [n for n in os.listdir(out) if n.startswith(".partial-")], "temporary files left")
         # Leipner et al.'s names: families single and double, the reference (first scenario) and the first of each shape
         by_file = {f["file"]: f for f in summary["figures"]}

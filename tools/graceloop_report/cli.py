@@ -4,7 +4,7 @@ import datetime
 import os
 import sys
 
-from . import load
+from . import load, spectra
 from .figures_area import area_figure
 from .figures_asd import asd_figures
 from .figures_degree_rms import degree_rms_figures
@@ -55,6 +55,7 @@ def main(argv=None, description=None):
     title = a.title or f"graceloop campaign report: {campaign or run_name}"
     summary = summary_of(title, campaign, run_name, generated, std, rows, scenarios, w)
     w.text("summary.csv", csv_text(rows))
+    w.text("degree_curves.csv", spectra.csv_text(scenarios))
     w.text("summary.json", json_text(summary))
     w.text("index.html", html_page(title, campaign, run_name, rows, scenarios, std, w, generated))
     print(f"report: {len(w.figures)} figures, {len(rows)} scenarios -> {os.path.join(a.output, 'index.html')}"

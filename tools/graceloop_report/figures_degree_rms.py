@@ -18,7 +18,9 @@ from .load import epoch_text
 
 OTHER_SHAPES_FIGURE = "degree_rms_other_shapes.png"  # family names have no underscore: no clash
 
-DEGREE_RMS_NOTE = ("Degree RMS of estimated minus reference coefficients in geoid height (solid), formal errors "
+DEGREE_RMS_NOTE = ("Degree RMS per coefficient, R sqrt(sum_m (dC^2 + dS^2) / (2n + 1)), of estimated minus reference "
+                   "coefficients in geoid height (solid; degree amplitudes, gravity anomalies, water heights and "
+                   "cumulative errors of every curve in degree_curves.csv), formal errors "
                    "(dashed), reference signal (grey)")
 
 

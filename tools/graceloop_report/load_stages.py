@@ -7,6 +7,7 @@ import graceloop_layout as layout
 import plot_gfr_degree_rms
 import plot_lut
 
+from . import spectra
 from .decay import window_means
 
 
@@ -123,7 +124,25 @@ def load_gfr(path):
                 "stochastic_model": text(f.attrs.get(root("stochastic_model"), "paper")),
                 "signal_m": finite(f, SIGNAL) if SIGNAL in f else None,
                 "signal_year": float(f[SIGNAL].attrs[year]) if SIGNAL in f and year in f[SIGNAL].attrs else None,
-                "stochastic": {k: f[gfr(key)][:] for k, key in stochastic.items() if gfr(key) in f}}
+                "stochastic": {k: f[gfr(key)][:] for k, key in stochastic.items() if gfr(key) in f},
+                "curves": spectral_curves(f, gfr, root)}
+
+
+def spectral_curves(f, gfr, root):
+    """The true error, formal error and reference curves in every convention of spectra.py,
+    from the coefficient arrays; None for a file without them (FALLBACK: synthetic or slimmed files)."""
+    pairs = {"true_error": ("difference_C", "difference_S"), "formal_error": ("formal_C", "formal_S"),
+             "reference": ("reference_C", "reference_S")}
+    gm, radius = root("gm_m3_s2"), root("radius_m")
+    if gm not in f.attrs or radius not in f.attrs:
+        return None
+    lmax = int(f.attrs[root("max_degree")])
+    out = {}
+    for curve, (c, s) in pairs.items():
+        if gfr(c) in f and gfr(s) in f:
+            sums = spectra.degree_sums(f[gfr(c)][:], f[gfr(s)][:], lmax)
+            out[curve] = spectra.curves(sums, float(f.attrs[gm]), float(f.attrs[radius]))
+    return out or None
 
 
 LOADERS = {"lut": load_lut, "orbit": load_orbit, "noise": load_noise, "gfr": load_gfr}
