@@ -30,13 +30,15 @@ cases = [("standard (1.16 m$^2$, $c_D$ 2.25)", "black", ["--area", "1.16", "--cd
 ASD_UNIT = "ASD [m/s$^2$/$\\sqrt{Hz}$]"
 
 
-def style_asd_axes(ax, title, ylabel=True):
-    """Log-log ASD axes as in Leipner et al.'s ASD figure: 1e-5..1 Hz, grid, legend."""
+def style_asd_axes(ax, title, ylabel=True, f_max_hz=1.0):
+    """Log-log ASD axes as in Leipner et al.'s ASD figure: 1e-5 Hz to f_max_hz (the series'
+    Nyquist frequency where a sampled series is drawn, else the budget's last frequency), grid,
+    legend."""
     ax.set_xlabel("frequency [Hz]")
     ax.grid(True, which="both", alpha=0.3)
     ax.set_title(title)
     ax.legend(fontsize=8)
-    ax.set_xlim(1e-5, 1)
+    ax.set_xlim(1e-5, f_max_hz)
     if ylabel:
         ax.set_ylabel(ASD_UNIT)
 
@@ -72,8 +74,8 @@ def main():
                 a = f[layout.path("spectrum", "asd")][...]
                 ax2.loglog(f[layout.path("spectrum", "frequency_hz")][...], a[:, 0] if a.ndim > 1 else a, color="0.5", lw=0.8,
                            label="LPSD of a generated series (x axis)")
-    style_asd_axes(ax1, "SGRS total noise for three shapes and LRI")
-    style_asd_axes(ax2, "SGRS budget components, standard shape", ylabel=False)
+    style_asd_axes(ax1, "SGRS total noise for three shapes and LRI", f_max_hz=fr[-1])
+    style_asd_axes(ax2, "SGRS budget components, standard shape", ylabel=False, f_max_hz=fr[-1])
     ax1.set_ylim(1e-16, 1e-7)
     fig.tight_layout()
     fig.savefig(args.output, dpi=110)

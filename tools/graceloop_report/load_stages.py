@@ -53,8 +53,12 @@ def load_orbit(path):
                 finite(f, orbit("r_gcrf_m", s))
             mean = f[orbit("mean_cross_section_area_m2", s)]
             # FALLBACK: an empty mean_cross_section_area_m2 gives the mean of the area series.
+            per_rev = mean_height_per_revolution(f, s, out["t_s"])
+            if per_rev:  # the area's mean over the same revolution windows (the figure's thick line)
+                a_int = np.concatenate([[0.0], np.cumsum(0.5 * (area[1:] + area[:-1]) * np.diff(out["t_s"]))])
+                per_rev["mean_area_per_revolution_m2"] = window_means(out["t_s"], a_int, per_rev["windows"])
             out["sat"][s] = {"max_height_m": f[orbit("max_height_m", s)][:], "max_height_t_s": f[orbit("max_height_t_s", s)][:],
-                             **mean_height_per_revolution(f, s, out["t_s"]),
+                             **per_rev,
                              "area_m2": area, "mean_area_m2": scalar(mean) if mean.size else float(area.mean()),
                              "c_d": scalar(f[orbit("c_d", s)]) if orbit("c_d", s) in f else None}
         out["distance"] = {k: f[orbit("distance_" + k)][:] for k in ("revolution_start_t_s", "min_m", "max_m")}
