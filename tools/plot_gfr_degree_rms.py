@@ -78,21 +78,24 @@ def draw_signal_proxy(ax, paths):
 
 def draw_degree_rms(ax, runs, signal=True, proxy=True):
     """Draws each run's true-error (solid) and formal-error (dashed) degree RMS on `ax`; runs
-    are (label, path) or (label, path, colour); with `signal`, the first file's reference
-    signal in grey; with `proxy`, the time-variable signal proxy (draw_signal_proxy). Returns
-    the functional model of the last file."""
+    are (label, path), (label, path, colour) or (label, path, colour, line keywords, e.g. width
+    and marker, for both of its lines); with `signal`, the first file's reference signal in
+    grey; with `proxy`, the time-variable signal proxy (draw_signal_proxy). Returns the
+    functional model of the last file."""
     model = ""
     for i, run in enumerate(runs):
         label, path = run[0], run[1]
         colour = run[2] if len(run) > 2 else None
+        style = run[3] if len(run) > 3 else {}
         with h5py.File(path, "r") as f:
             deg = f[layout.path("gfr", "degree")][:]
             keep = deg >= int(f.attrs[MIN_DEGREE])
             err = f[layout.path("gfr", "geoid_height_m")][:]
-            line, = ax.semilogy(deg[keep], err[keep], "-", color=colour, label=f"{label}: true error")
+            line, = ax.semilogy(deg[keep], err[keep], "-", color=colour, label=f"{label}: true error", **style)
             if layout.path("gfr", "formal_geoid_height_m") in f:
                 formal = f[layout.path("gfr", "formal_geoid_height_m")][:]
-                ax.semilogy(deg[keep], formal[keep], "--", color=line.get_color(), label=f"{label}: formal")
+                ax.semilogy(deg[keep], formal[keep], "--", color=line.get_color(), label=f"{label}: formal",
+                            **{k: v for k, v in style.items() if k != "marker"})
             if signal and i == 0:
                 sig = f[layout.path("gfr", "reference_geoid_height_m")][:]
                 ax.semilogy(deg[keep], sig[keep], "-", color="0.6", label="reference signal")
@@ -102,8 +105,9 @@ def draw_degree_rms(ax, runs, signal=True, proxy=True):
     return model
 
 
-def style_degree_rms_axes(ax, title):
-    ax.set_xlabel("degree")
+def style_degree_rms_axes(ax, title, xlabel=True):
+    if xlabel:
+        ax.set_xlabel("degree")
     ax.set_ylabel("degree RMS, geoid height [m]")
     ax.set_title(title)
     ax.grid(True, which="both", alpha=0.3)

@@ -25,30 +25,41 @@ DEGREE_RMS_NOTE = ("Degree RMS per coefficient, R sqrt(sum_m (dC^2 + dS^2) / (2n
 
 
 def degree_rms_figure(w, name, panels, title, caption):
-    """panels: (panel title, [scenario, ...], colours); one axis each. Draws the scenarios with a
-    gfr file and the time-variable signal proxy where the files have one; False when no panel
-    has a scenario with a gfr file."""
+    """panels: (panel title, [scenario, ...], colours); one column each: above, the errors alone
+    on a scale that shows them (the first scenario of the panel, the reference, thick behind
+    the others, which carry markers); below, the reference signal and the time-variable signal
+    proxy with the first scenario's errors for scale. Draws the scenarios with a gfr file; False
+    when no panel has one."""
     panels = [(t, [sc for sc in runs if "gfr" in sc["data"]], c) for t, runs, c in panels]
     panels = [p for p in panels if p[1]]
     if not panels:
         return False
-    fig, axs = plt.subplots(1, len(panels), figsize=(7.5 * len(panels), 5), squeeze=False)
+    fig, axs = plt.subplots(2, len(panels), figsize=(7.5 * len(panels), 7.5), squeeze=False,
+                            gridspec_kw={"height_ratios": [2.2, 1]}, sharex="col")
     years = []
-    for ax, (ptitle, runs, col) in zip(axs[0], panels):
-        model = plot_gfr_degree_rms.draw_degree_rms(
-            ax, [(label_of(sc), sc["gfr_path"], col[sc["name"]]) for sc in runs], proxy=False)
-        years += [y for y in plot_gfr_degree_rms.draw_signal_proxy(ax, [sc["gfr_path"] for sc in runs])
+    for col_i, (ptitle, runs, col) in enumerate(panels):
+        top, bottom = axs[0, col_i], axs[1, col_i]
+        styled = [(label_of(sc), sc["gfr_path"], col[sc["name"]],
+                   {"lw": 2.6, "alpha": 0.8, "zorder": 1} if i == 0 else {"lw": 1.3, "marker": "o", "ms": 3, "zorder": 2})
+                  for i, sc in enumerate(runs)]
+        model = plot_gfr_degree_rms.draw_degree_rms(top, styled, signal=False, proxy=False)
+        plot_gfr_degree_rms.style_degree_rms_axes(top, f"{ptitle} ({model}): errors", xlabel=False)
+        plot_gfr_degree_rms.draw_degree_rms(bottom, styled[:1], signal=True, proxy=False)
+        years += [y for y in plot_gfr_degree_rms.draw_signal_proxy(bottom, [sc["gfr_path"] for sc in runs])
                   if y not in years]
-        plot_gfr_degree_rms.style_degree_rms_axes(ax, f"{ptitle} ({model})")
+        plot_gfr_degree_rms.style_degree_rms_axes(bottom, "signal: reference field and time-variable proxy, with "
+                                                  "the first scenario's errors")
+        bottom.legend(fontsize=7, loc="center right")
     if len(panels) > 1:
         fig.suptitle(title)
     fig.tight_layout()
     if years:
-        caption += (" Dash-dot: the time-variable signal proxy of the gfr file (/degree_rms/monthly_signal_geoid_"
+        caption += (" Dash-dot (lower panel): the time-variable signal proxy of the gfr file (/degree_rms/monthly_signal_geoid_"
                     "height_m; the reference model's trend and seasonal terms, monthly means minus the year's "
                     "mean, for the year of the orbit's epoch; below the ESM's HIS signal, see below the table).")
-    w.figure(fig, name, caption, scenarios=[sc["name"] for _, runs, _ in panels for sc in runs],
-             signal_proxy_years=years)
+    w.figure(fig, name, caption + " Upper panel: the errors alone (the panel's first scenario thick, the others with "
+             "markers); lower panel: the signal, on its own scale.",
+             scenarios=[sc["name"] for _, runs, _ in panels for sc in runs], signal_proxy_years=years)
     return True
 
 
