@@ -432,6 +432,14 @@ def main():
         for needle in ['<img src="degree_rms_cd_study.png"', "double_top_cd4.5/noise.h5", "synthetic-commit",
                        "sha-orbit-0123456789abcdef", "single_bottom/gfr.h5: unreadable", "synthetic test", "Campaign: <b>synthetic</b>", "<table>"]:
             check(needle in page, f"index.html lacks {needle!r}")
+        # the page's table fits the page (issue 23): at most 20 columns; true errors in nm and against the
+        # reference (write_gfr's factor 1 + i: the second scenario's degree RMS is twice the reference's)
+        table = page[page.index("<h2>Summary per scenario</h2>"):]
+        table = table[:table.index("</table>")]
+        header = table[:table.index("</tr>")]
+        check(header.count("<th>") <= 20, f"index.html's table has {header.count('<th>')} columns")
+        check("true error n=10 [nm geoid]" in header and "+100.0 %" in table,
+              "index.html's table lacks the true error in nm or the second scenario's +100.0 % against the reference")
         # the table the lut stage stated, not the newer stale one beside it
         check("standard/lut/standard-000000000000.h5" in page and "standard-ffffffffffff.h5" not in page,
               "the report did not take the lut table that lut/tables.yaml states")

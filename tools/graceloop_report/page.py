@@ -12,32 +12,44 @@ def fmt(v, spec):
     return "" if v is None else format(v, spec)
 
 
-HTML_COLUMNS = [("scenario", "scenario", "s"), ("shape", "shape", "s"), ("c_d", "c<sub>D</sub>", "cd"),
-                ("epoch_utc", "epoch (UTC)", "s"),
-                ("area_A_m2", "mean area A [m<sup>2</sup>]", ".4f"), ("area_B_m2", "mean area B [m<sup>2</sup>]", ".4f"),
-                ("decay_A_m", "decay A [m]", ".1f"), ("decay_B_m", "decay B [m]", ".1f"),
-                ("extra_decay_A_m", "extra decay A vs reference [m]", ".1f"),
-                ("extra_decay_B_m", "extra decay B vs reference [m]", ".1f"),
-                ("stochastic_model", "stochastic model", "s"),
-                ("sigma0_m_s2", "&sigma;<sub>0</sub> per iteration [m/s<sup>2</sup>] (last in bold)", None)] \
-    + [(f"degree_rms_{n}_m", f"degree RMS n={n} [m]", ".3e") for n in TABLE_DEGREES] \
-    + [(f"formal_rms_{n}_m", f"formal RMS n={n} [m]", ".3e") for n in TABLE_DEGREES] \
-    + [("signal_crossing_degree", "true error below the signal proxy up to degree", "crossing")] \
-    + [(f"wall_time_{st}_s", f"wall {st} [s]", ".1f") for st in STAGES] + [("wall_time_total_s", "wall total [s]", ".1f")]
+def html_columns(rows):
+    """The page's table: what a reader compares at a glance, one line per scenario; every column
+    (both satellites, sigma0 of each iteration, formal errors, wall times per stage) is in
+    summary.csv. Degrees of TABLE_DEGREES that no scenario estimated are left out."""
+    degrees = [n for n in TABLE_DEGREES if any(r.get(f"degree_rms_{n}_m") is not None for r in rows)]
+    return ([("scenario", "scenario", "s"), ("shape", "shape", "s"), ("c_d", "c<sub>D</sub>", "cd"),
+             ("epoch_utc", "epoch", "date"), ("area_A_m2", "area A [m<sup>2</sup>]", ".3f"),
+             ("decay_A_m", "decay A [m]", ".1f"), ("extra_decay_A_m", "extra decay A [m]", ".1f"),
+             ("stochastic_model", "stochastic model", "s"), ("sigma0_m_s2", "&sigma;<sub>0</sub> [m/s<sup>2</sup>]", "sigma0")]
+            + [(f"degree_rms_{n}_m", f"true error n={n} [nm geoid]", "nm") for n in degrees]
+            + [(f"degree_rms_{n}_m", f"vs reference n={n}", "relative") for n in degrees]
+            + [(f"formal_rms_{n}_m", f"formal / true n={n}", f"formal_ratio_{n}") for n in degrees[:1]]
+            + [("signal_crossing_degree", "below the signal up to degree", "crossing"),
+               ("wall_time_total_s", "wall [s]", ".0f")])
 
 
-def html_cell(row, key, spec, std_name):
+def html_cell(row, key, spec, std_row):
     v = row[key]
-    if key == "sigma0_m_s2":
-        if not v:
-            return ""
-        return ", ".join(f"{x:.3e}" for x in v[:-1]) + (", " if len(v) > 1 else "") + f"<b>{v[-1]:.3e}</b>"
-    if key.startswith("extra_decay") and row["scenario"] == std_name:
+    if spec == "sigma0":  # the last iteration's (summary.csv has every iteration's)
+        return f"{v[-1]:.2e}" if v else ""
+    if key.startswith("extra_decay") and std_row is not None and row["scenario"] == std_row["scenario"]:
         return "reference"
     if spec == "cd":
         return cd_text(v) if v is not None else ""
     if spec == "crossing":
         return crossing_text(row)
+    if spec == "date":
+        return html.escape((v or "")[:10])
+    if spec == "nm":
+        return "" if v is None else f"{v * 1e9:#.3g}"
+    if spec == "relative":  # in per cent of the reference scenario's
+        ref = std_row.get(key) if std_row else None
+        if v is None or not ref:
+            return ""
+        return "reference" if row["scenario"] == std_row["scenario"] else f"{100 * (v / ref - 1):+.1f} %"
+    if spec.startswith("formal_ratio_"):
+        true = row.get(key.replace("formal_rms", "degree_rms"))
+        return "" if v is None or not true else f"{v / true:.2f}"
     return html.escape(fmt(v, spec)) if spec != "s" else html.escape(v or "")
 
 
@@ -83,16 +95,22 @@ def html_page(title, campaign, run_name, rows, scenarios, std, w, generated):
     if w.inapplicable:
         p.append("<p>Not applicable for this campaign:</p><ul>"
                  + "".join(f"<li><code>{e(s['file'])}</code>: {e(s['reason'])}</li>" for s in w.inapplicable) + "</ul>")
-    p.append("<h2>Summary per scenario</h2><table><tr>" + "".join(f"<th>{h}</th>" for _, h, _ in HTML_COLUMNS) + "</tr>")
+    columns = html_columns(rows)
+    std_row = next((r for r in rows if std and r["scenario"] == std["name"]), None)
+    p.append("<h2>Summary per scenario</h2><table><tr>" + "".join(f"<th>{h}</th>" for _, h, _ in columns) + "</tr>")
     for r in rows:
-        p.append("<tr>" + "".join(f"<td>{html_cell(r, k, s, std['name'] if std else None)}</td>"
-                                  for k, _, s in HTML_COLUMNS) + "</tr>")
+        p.append("<tr>" + "".join(f"<td>{html_cell(r, k, s, std_row)}</td>" for k, _, s in columns) + "</tr>")
     p.append("</table>")
-    p.append("<p><b>Mean area</b>: /diagnostics/X/mean_cross_section_area_m2 of the orbit file, the mean of the "
+    p.append("<p>Satellite A's values (B's, &sigma;<sub>0</sub> of every iteration, the formal errors at every degree of "
+             "the table and the wall time of each stage are in <a href=\"summary.csv\">summary.csv</a>; every degree's "
+             "curves in <a href=\"degree_curves.csv\">degree_curves.csv</a>). "
+             "<b>Area</b>: /diagnostics/X/mean_cross_section_area_m2 of the orbit file, the mean of the "
              "area projected along the relative wind over the run (the monthly mean for a one-month run). "
-             f"<b>Decay</b>: {e(DECAY_METHOD)} <b>&sigma;<sub>0</sub></b>: /sigma0 of the gfr file, one value per "
-             "iteration of the stochastic model. <b>Degree RMS</b>: /degree_rms/geoid_height_m at that degree "
-             "(blank above the estimated maximum degree). <b>True error below the signal proxy up to degree</b>: "
+             f"<b>Decay</b>: {e(DECAY_METHOD)} <b>&sigma;<sub>0</sub></b>: /sigma0 of the gfr file, its last "
+             "iteration. <b>True error</b>: /degree_rms/geoid_height_m at that degree, the degree RMS per coefficient "
+             "in geoid height, in nm (1e-9 m); <b>vs reference</b>: in per cent of the reference scenario's; "
+             "<b>formal / true</b>: the formal errors' degree RMS over the true errors' (1 when the stochastic model "
+             "tells the truth; one realisation scatters by ~1/sqrt(2n+1)). <b>Below the signal up to degree</b>: "
              "the largest n such that the true error (/degree_rms/geoid_height_m) is below the time-variable signal "
              "proxy (/degree_rms/monthly_signal_geoid_height_m: degree RMS of the reference model's monthly means "
              "minus their mean over the year of the orbit's epoch; trend, annual and semi-annual terms only) at every "
@@ -100,9 +118,8 @@ def html_page(title, campaign, run_name, rows, scenarios, std, w, generated):
              "signal of the ESA Earth System Model, which it underestimates: no sub-seasonal or interannual "
              "variability and nothing above the model's time-variable degree (50 for EIGEN-6S). Where the proxy "
              "limits the value, the real crossing lies at or above it. Blank: the gfr file has no proxy. "
-             "<b>Wall time</b>: the root attribute wall_time_s of "
-             "each stage's file (blank where absent); total = sum of the stages that have one. Also in "
-             "<a href=\"summary.csv\">summary.csv</a> and <a href=\"summary.json\">summary.json</a>.</p>")
+             "<b>Wall</b>: the sum of the root attributes wall_time_s of the stages' files that have one. Also in "
+             "<a href=\"summary.json\">summary.json</a>.</p>")
     p.append("<h2>Figures</h2>")
     for fig in w.figures:
         p.append(f"<figure><img src=\"{e(fig['file'])}\" alt=\"{e(fig['file'])}\">"
