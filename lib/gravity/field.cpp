@@ -133,9 +133,7 @@ namespace {
 std::size_t prefix_size(const detail::WeightTable& t, int rows) {
   return 2 * static_cast<std::size_t>(t.outputs) * t.row[static_cast<std::size_t>(rows) + 1];
 }
-}  // namespace
 
-namespace {
 /// alpha_plus, alpha_minus, alpha_z (solid.hpp) for n <= lmax in triangular order: values of
 /// (n, m) only, computed once per thread and grown on demand (the derivative rules' sqrt
 /// would otherwise dominate a correction's weights).

@@ -41,7 +41,7 @@ OceanTideModel OceanTideModel::read(const std::filesystem::path& file, int max_d
   std::ifstream in(file);
   if (!in) throw InputError({file.string()}, "cannot open the ocean-tide model");
   struct Line {
-    int no;
+    int no, n, m;
     std::vector<std::string> tok;
   };
   std::vector<Line> lines;
@@ -60,7 +60,7 @@ OceanTideModel OceanTideModel::read(const std::filesystem::path& file, int max_d
     const int n = parse_integer(tok[2], at, "the degree n"), m = parse_integer(tok[3], at, "the order m");
     if (n < 0 || m < 0 || m > n || n > 2190) throw InputError(at, "degree " + tok[2] + ", order " + tok[3] + "; expected 0 <= m <= n <= 2190");
     file_degree = std::max(file_degree, n);
-    lines.push_back({no, std::move(tok)});
+    lines.push_back({no, n, m, std::move(tok)});
   }
   if (lines.empty()) throw InputError({file.string()}, "no data lines (Doodson Darwin n m DelC+ DelS+ DelC- DelS-)");
   if (max_degree > file_degree)
@@ -72,7 +72,7 @@ OceanTideModel OceanTideModel::read(const std::filesystem::path& file, int max_d
   std::map<std::string, std::size_t> index;  // Doodson number -> wave
   for (const Line& l : lines) {
     const InputLocation at{file.string(), l.no};
-    const int n = std::stoi(l.tok[2]), m = std::stoi(l.tok[3]);
+    const int n = l.n, m = l.m;
     const double v[4] = {parse_number(l.tok[4], at, "DelC+ (units of 1e-11)"), parse_number(l.tok[5], at, "DelS+ (units of 1e-11)"),
                          parse_number(l.tok[6], at, "DelC- (units of 1e-11)"), parse_number(l.tok[7], at, "DelS- (units of 1e-11)")};
     auto [it, fresh] = index.try_emplace(l.tok[0], model.waves_.size());
@@ -92,6 +92,19 @@ OceanTideModel OceanTideModel::read(const std::filesystem::path& file, int max_d
   }
   model.index();
   return model;
+}
+
+OceanTideModel OceanTideModel::truncated(int degree) const {
+  if (degree >= degree_) return *this;
+  OceanTideModel t = *this;
+  t.degree_ = degree;
+  const std::size_t size = gravity::tri_index(degree, degree) + 1;
+  for (OceanWave& w : t.waves_) {
+    for (auto* v : {&w.c_plus, &w.s_plus, &w.c_minus, &w.s_minus}) v->resize(size);
+    w.degree = std::min(w.degree, degree);
+  }
+  t.index();
+  return t;
 }
 
 void OceanTideModel::index() {

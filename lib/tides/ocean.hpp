@@ -44,6 +44,8 @@ class OceanTideModel {
   /// malformed line, a degree or order out of range, or max_degree above the file's.
   static OceanTideModel read(const std::filesystem::path& file, int max_degree = -1);
   int degree() const { return degree_; }
+  /// The same model to a lower degree (degree >= degree(): unchanged).
+  OceanTideModel truncated(int degree) const;
   const std::vector<OceanWave>& waves() const { return waves_; }
   /// dCbar, dSbar of degrees 0..degree() (zero below 2) at the instant's arguments, with GM
   /// and R as given (those of the field the changes are added to).

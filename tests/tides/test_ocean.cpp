@@ -55,6 +55,14 @@ TEST(OceanTide, ReadsFes2004AsTheFileStatesIt) {
   EXPECT_EQ(low.degree(), 10);
   EXPECT_EQ(wave(low, "M2").c_plus.size(), tri_index(10, 10) + 1);
   EXPECT_EQ(wave(low, "M2").s_plus[tri_index(2, 0)], m2.s_plus[tri_index(2, 0)]);
+  // truncating the model read in full gives the model read to that degree (the orbit's way)
+  const OceanTideModel cut = m.truncated(10);
+  EXPECT_EQ(cut.degree(), 10);
+  ASSERT_EQ(cut.waves().size(), low.waves().size());
+  for (std::size_t i = 0; i < cut.waves().size(); ++i) EXPECT_EQ(cut.waves()[i].c_plus, low.waves()[i].c_plus) << i;
+  const auto tt = time::TimeTT::from_mjd(54473.3);
+  const TideArguments a = tide_arguments(tt, eraEra00(tt.jd1(), tt.jd2()));
+  EXPECT_EQ(cut.at(a, 3.986004415e14, 6378136.3).c, low.at(a, 3.986004415e14, 6378136.3).c);
 }
 
 // Guards the refusals: a bad number, a short line and a degree above the file's each name the

@@ -38,8 +38,7 @@ ForceDescription read(const config::Node& n) {
           [file, degree](const ForceBuildContext& c) -> std::unique_ptr<const FieldCorrection> {
             // the central field's degree bounds what the one-pass synthesis holds
             const auto model = tides::OceanTideModel::read(data_file(file), degree == 0 ? -1 : degree);
-            return std::make_unique<OceanTides>(model.degree() > c.central_degree ? tides::OceanTideModel::read(data_file(file), c.central_degree) : model,
-                                                c.central_gm_m3_s2, c.central_radius_m);
+            return std::make_unique<OceanTides>(model.truncated(c.central_degree), c.central_gm_m3_s2, c.central_radius_m);
           },
           std::nullopt};
 }
