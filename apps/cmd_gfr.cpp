@@ -11,6 +11,7 @@
 #include <sstream>
 #include <memory>
 
+#include "background/background.hpp"
 #include "closed_loop.hpp"
 #include "command.hpp"
 #include "core/config.hpp"
@@ -34,11 +35,23 @@ namespace fs = std::filesystem;
 /// A recovery to run: its settings and the resolved text that identifies its output.
 struct GfrJob {
   gfr::Settings settings;
+  background::Settings background;  ///< the section background: what the observations are reduced by
   std::string resolved;  ///< settings (+ input identities); its hash identifies the output
 };
 
+/// The keys of a gfr section, the section background among them.
+GfrJob read_job(const config::Node& node) {
+  GfrJob job{gfr::Settings::read(node), {}, ""};
+  const config::Node section = node.child_or_empty(
+      "background", "the background models the observations are reduced by (docs/gfr.md, \"Truth and background\"); "
+                    "absent: the truth, the orbit's own models");
+  job.background = background::Settings::read(section);
+  section.finish();
+  return job;
+}
+
 GfrJob gfr_job(const config::Node& node, const std::string& identity_suffix) {
-  GfrJob job{gfr::Settings::read(node), ""};
+  GfrJob job = read_job(node);
   node.finish();
   job.resolved = node.resolved_yaml() + identity_suffix;
   return job;
@@ -107,8 +120,10 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
     spdlog::info("gfr: memory estimate {} per rank (node: {})",
                  io::bytes_text(gfr::estimate_memory(settings, in.orbit.size(), world.size()).total()),
                  io::bytes_text(io::physical_memory_bytes()));
+  const std::vector<double> mismatch =
+      job.background.is_truth() ? std::vector<double>{} : background::mismatch(job.background, in.orbit, world);
   gfr::Observations obs =
-      gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree);
+      gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree, mismatch);
   gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
   if (!result.ok()) return result.problem;
   for (std::size_t i = 0; i < result.iterations.size() && world.rank() == 0; ++i) {
@@ -168,7 +183,7 @@ campaign::StageOutcome gfr_stage(const campaign::StageContext& c) {
 }
 
 const int schema = (config::register_schema({"scenario.gfr", "The gfr section of a scenario (or the top level of a `graceloop gfr` settings file); in a campaign sampling_s comes from the scenario's output_step_s",
-                                             [](const config::Node& n) { gfr::Settings::read(n); }}),
+                                             [](const config::Node& n) { read_job(n); }}),
                     0);
 
 /// The max_degree of an ICGEM file's header (0 when the header does not say): enough for the

@@ -63,14 +63,6 @@ std::vector<Point> read_points(const std::string& file) {
   return out;
 }
 
-/// a + b, of the higher of their degrees.
-gravity::Coefficients plus(gravity::Coefficients a, const gravity::Coefficients& b) {
-  if (b.degree > a.degree) a.c.resize(b.c.size(), 0.0), a.s.resize(b.s.size(), 0.0), a.degree = b.degree;
-  for (std::size_t k = 0; k < b.c.size(); ++k) a.c[k] += b.c[k], a.s[k] += b.s[k];
-  a.sigma_c.clear(), a.sigma_s.clear();
-  return a;
-}
-
 /// The tides named in `list` ("solid_earth,ocean,pole") at the UTC epoch, as coefficients in
 /// the model's GM and R, from the registered correction kinds of the orbit.
 gravity::Coefficients tides_at(const std::string& list, const std::string& ocean_file, const gravity::IcgemModel& model,
@@ -95,7 +87,7 @@ gravity::Coefficients tides_at(const std::string& list, const std::string& ocean
     if (name == "ocean") yaml += "\nfile: '" + ocean_file + "'";
     for (const dynamics::ForceKind& kind : dynamics::force_kinds()) {
       if (kind.name != kind_name) continue;
-      sum = plus(sum, kind.read(config::Node::from_string(yaml, "--tides " + name)).correction(context)->at(x));
+      sum = gravity::plus(sum, kind.read(config::Node::from_string(yaml, "--tides " + name)).correction(context)->at(x));
     }
   }
   return sum;
@@ -133,7 +125,7 @@ app::Registration reg("gravity", "Evaluate an ICGEM gravity field: potential, ac
     if (!o->tides.empty()) {
       const gravity::Coefficients tide = tides_at(o->tides, data_file(o->ocean_tides).string(), model, o->epoch);
       if (o->tides_only) std::fill(cf.c.begin(), cf.c.end(), 0.0), std::fill(cf.s.begin(), cf.s.end(), 0.0);
-      cf = plus(cf, tide);
+      cf = gravity::plus(cf, tide);
     }
     const gravity::SphericalHarmonicField field(cf);
     auto check_point = [&](const Eigen::Vector3d& p, const InputLocation& where) {

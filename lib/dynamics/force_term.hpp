@@ -129,6 +129,9 @@ struct ForceKind {
   std::string_view torque_description;
   /// Reads the section (every key declared there with unit, default and description).
   ForceDescription (*read)(const config::Node& section);
+  /// Its read gives a FieldCorrection (a change of the central field's coefficients, the
+  /// tides) rather than a term: what the gfr stage's background may model differently.
+  bool corrects_field = false;
 };
 
 /// The registered kinds in the order of the sum (forces/registry.cpp).

@@ -72,6 +72,9 @@ struct GravityModel {
   /// with them, so that the corrected field costs one pass.
   std::function<gravity::WeightPrefix(double t_s, const gravity::Coefficients& delta)> corrected;
   std::function<GravityValue(const Eigen::Vector3d& r_itrf_m, const gravity::WeightPrefix& prefix)> evaluate_corrected;
+  /// Spherical-harmonic models only (empty otherwise): the coefficients at t_s the synthesis
+  /// uses (interpolated: the interpolated ones; epoch and none: the held ones).
+  std::function<gravity::Coefficients(double t_s)> coefficients;
   /// Point mass plus unnormalised J2 (= -C20), C22, S22 (Montenbruck & Gill 2000 eq. 3.13
   /// with Cartesian V_nm of sec. 3.2.4: U_20 = GM R^2 C20 (3z^2 - r^2)/(2 r^5),
   /// U_22 = 3 GM R^2 (C22 (x^2 - y^2) + 2 S22 x y)/r^5).

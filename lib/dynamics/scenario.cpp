@@ -171,18 +171,12 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
 
 /// The central field, then each registered kind from its section forces.<name>.
 void read_forces(const config::Node& f, Scenario& sc) {
-  auto g = f.child_or_empty("gravity", "Earth's gravity field");
-  sc.gravity = GravityConfig::read(g);
-  g.finish();
-  for (const ForceKind& kind : force_kinds()) {
-    auto section = f.child_or_empty(std::string(kind.name), std::string(kind.description));
-    ForceDescription d = kind.read(section);
-    section.finish();
-    if (d.shadow) sc.shadow = *d.shadow;
-    if (d.build) sc.forces.emplace_back(std::string(kind.name), std::move(d.build));
-    if (d.correction) sc.corrections.emplace_back(std::string(kind.name), std::move(d.correction));
-  }
+  ForceSections sections = ForceSections::read(f);
   f.finish();
+  sc.gravity = std::move(sections.gravity);
+  sc.forces = std::move(sections.forces);
+  sc.corrections = std::move(sections.corrections);
+  if (sections.shadow) sc.shadow = *sections.shadow;
 }
 
 }  // namespace
@@ -234,17 +228,7 @@ Scenario read_scenario(const config::Node& root) {
   read_forces(root.child_or_empty("forces", "force models"), sc);
 
   auto rot = root.child_or_empty("earth_rotation", "GCRF <-> ITRF rotation");
-  sc.rotation.model = rot.get<std::string>("model", "iers", "", "iers (IAU 2006/2000A with EOP) or uniform (R3(theta0 + omega t), for tests)",
-                                           config::one_of({"iers", "uniform"}));
-  sc.rotation.eop_file = rot.get<std::string>("eop_file", "eop/finals2000A.all", "", "IERS finals2000A file (data directory relative)");
-  sc.rotation.subdaily_eop = rot.get<bool>("subdaily_eop", true, "",
-                                           "add the sub-daily EOP terms to the daily series: ocean tides (Ray et al. 1994 "
-                                           "orthoweights, IERS ORTHO_EOP) and libration (IERS Conventions 2010 Tables 5.1a/b); "
-                                           "model iers only");
-  sc.rotation.leap_second_file = rot.get<std::string>("leap_second_file", "eop/tai-utc.dat", "",
-                                                      "USNO tai-utc.dat (data directory relative): TAI-UTC over the span must equal ERFA's");
-  sc.rotation.omega_rad_s = rot.get<double>("omega_rad_s", constants::earth_rotation_rate_rad_s, "rad/s", "rate of the uniform model");
-  sc.rotation.theta0_rad = rot.get<double>("theta0_rad", 0.0, "rad", "angle of the uniform model at the epoch");
+  sc.rotation = RotationConfig::read(rot);
   rot.finish();
 
   auto in = root.child_or_empty("integrator", "orbit integrator settings (docs/orbit.md)");
@@ -302,69 +286,15 @@ Scenario read_scenario(const config::Node& root) {
   return sc;
 }
 
-namespace {
-
-/// TAI-UTC of the leap-second file at both ends of the span must equal ERFA's built-in table
-/// (which the time scales use): a library older than the file would put UTC a second off.
-void check_leap_seconds(const std::filesystem::path& file, const time::TimeUTC& start, const time::TimeUTC& end) {
-  const auto table = time::read_tai_utc(file);
-  for (const time::TimeUTC& t : {start, end}) {
-    const double from_file = time::tai_minus_utc_s(table, t.mjd() + 2400000.5), from_erfa = time::tai_minus_utc_s(t);
-    if (std::abs(from_file - from_erfa) > 1e-6)
-      throw InputError({file.string()}, "TAI-UTC at " + time::iso(t) + " is " + std::to_string(from_file) +
-                                            " s in this file but " + std::to_string(from_erfa) +
-                                            " s in ERFA's built-in table (update liberfa, or the file)");
-  }
-}
-
-/// The forces are evaluated from this long before the epoch to this long after the span's
-/// end (integrator start-up and overshoot) [s].
-constexpr double force_margin_s = 600.0;
-
-/// InputError at epoch_utc unless the EOP series can be interpolated over [first, last], the
-/// span with the force model's margins; the message names the span, the margin, the days the
-/// interpolation needs and those the file has.
-void check_eop_coverage(const frames::EopSeries& eop, const Scenario& sc, const time::TimeUTC& first,
-                        const time::TimeUTC& last) {
-  if (eop.covers(first) && eop.covers(last)) return;
-  const frames::EopSeries::Days need = frames::EopSeries::days_needed(first, last);
-  const auto mjd = [](double d) { return std::to_string(std::lround(d)); };
-  throw InputError(sc.epoch_location,
-                   "the span " + time::iso(sc.epoch_utc) + " to " + time::iso(Epoch(sc.epoch_utc).utc_at(sc.span_s)) +
-                       " needs Earth orientation parameters (EOP) from " + time::iso(first) + " to " + time::iso(last) + " (" +
-                       std::to_string(std::lround(force_margin_s)) + " s of force evaluations beyond either end), and its "
-                       "4-point interpolation the daily values of MJD " + mjd(need.first_mjd) + " to " + mjd(need.last_mjd) +
-                       " (one day beyond either end); " + eop.source().string() + " has MJD " + mjd(eop.first_mjd()) + " to " +
-                       mjd(eop.last_mjd()));
-}
-
-}  // namespace
-
 ForceModel prepare_models(const Scenario& sc) {
-  Epoch epoch(sc.epoch_utc);
-  const double t_begin_s = -force_margin_s, t_end_s = sc.span_s + force_margin_s;
-  EarthRotationModel rotation = EarthRotationModel::uniform(sc.rotation.omega_rad_s, sc.rotation.theta0_rad);
-  if (sc.rotation.model == "iers") {
-    auto eop = frames::EopSeries::read_finals2000a(data_file(sc.rotation.eop_file));
-    check_eop_coverage(eop, sc, epoch.utc_at(t_begin_s), epoch.utc_at(t_end_s));
-    const time::TimeUTC end = epoch.utc_at(sc.span_s);
-    check_leap_seconds(data_file(sc.rotation.leap_second_file), sc.epoch_utc, end);
-    auto eo = std::make_shared<const frames::EarthOrientation>(eop, epoch.utc_at(-3600.0), epoch.utc_at(sc.span_s + 3600.0),
-                                                               sc.rotation.subdaily_eop);
-    rotation = EarthRotationModel::iers(eo, epoch);
-  }
-  auto sun_moon = std::make_shared<const ephemeris::SunMoonTable>(epoch.tt_at(t_begin_s), epoch.tt_at(t_end_s));
-  GravityModel central = build_gravity(sc.gravity, epoch, t_begin_s, t_end_s);
-  const ForceBuildContext context{epoch,           sc.span_s,           central.gm_m3_s2, central.radius_m, central.max_correction_degree,
-                                  central.tide_system, sun_moon, sc.epoch_location};
-  std::vector<std::unique_ptr<const FieldCorrection>> corrections;
-  for (const auto& [name, build] : sc.corrections) corrections.push_back(build(context));
+  const Gravitation g(sc.gravity, sc.rotation, sc.epoch_utc, sc.span_s, sc.epoch_location);
+  std::vector<std::unique_ptr<const FieldCorrection>> corrections = g.build(sc.corrections);
   std::vector<std::unique_ptr<const ForceTerm>> terms;
   if (sc.gravity.enabled || !corrections.empty())
-    terms.push_back(central_field_term(central, std::move(corrections), sc.gravity.enabled));
-  for (const auto& [name, build] : sc.forces) terms.push_back(build(context));
+    terms.push_back(central_field_term(g.field(), std::move(corrections), sc.gravity.enabled));
+  for (const auto& [name, build] : sc.forces) terms.push_back(build(g.context()));
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
-  return ForceModel(epoch, rotation, std::move(central), std::move(terms), sc.shadow, bodies, std::move(sun_moon));
+  return ForceModel(g.epoch(), g.rotation(), g.field(), std::move(terms), sc.shadow, bodies, g.sun_moon());
 }
 
 }  // namespace graceloop::dynamics

@@ -23,6 +23,7 @@
 #include "core/constants.hpp"
 #include "dynamics/forces.hpp"
 #include "dynamics/forces/gravity.hpp"
+#include "dynamics/gravitation.hpp"
 #include "dynamics/integrator.hpp"
 #include "time/time.hpp"
 
@@ -35,15 +36,6 @@ struct SatelliteConfig {
   Eigen::Vector3d r0_gcrf_m;             ///< initial position [m]
   Eigen::Vector3d v0_gcrf_m_s;           ///< initial velocity [m/s]
   attitude::PidSettings pid;             ///< controller (gains from this satellite's inertia)
-};
-
-struct RotationConfig {
-  std::string model = "iers";                 ///< iers | uniform
-  std::string eop_file = "eop/finals2000A.all";
-  bool subdaily_eop = true;                   ///< add the sub-daily ocean-tide and libration EOP terms
-  std::string leap_second_file = "eop/tai-utc.dat";  ///< USNO tai-utc.dat, checked against ERFA over the span
-  double omega_rad_s = constants::earth_rotation_rate_rad_s;  ///< uniform model rate [rad/s]
-  double theta0_rad = 0;                      ///< uniform model angle at the epoch [rad]
 };
 
 struct AttitudeConfig {

@@ -140,9 +140,10 @@ const Eigen::MatrixXd& DesignRows::compute(std::size_t first, std::size_t count,
 
 Observations synthesise(const GradientBasis& basis, const Parameters& params, const Coefficients& reference,
                         const PairOrbit& orbit, const std::vector<double>& noise, FunctionalModel model,
-                        const parallel::Comm& comm, int model_degree) {
+                        const parallel::Comm& comm, int model_degree, const std::vector<double>& background) {
   const std::size_t n = orbit.size();
   GRACELOOP_REQUIRE(noise.empty() || noise.size() == n, "noise series length differs from the orbit");
+  GRACELOOP_REQUIRE(background.empty() || background.size() == n, "background series length differs from the orbit");
   GRACELOOP_REQUIRE(model == FunctionalModel::gradient_only || orbit.has_inertial(),
                     "the with_centrifugal model needs inertial positions and velocities");
   const int degree = params.max_degree();
@@ -153,6 +154,7 @@ Observations synthesise(const GradientBasis& basis, const Parameters& params, co
   obs.signal_m_s2.assign(n, 0.0);
   obs.centrifugal_m_s2.assign(n, 0.0);
   obs.noise_m_s2 = noise.empty() ? std::vector<double>(n, 0.0) : noise;
+  obs.background_m_s2 = background;
   const bool split = model_degree >= params.min_degree() && model_degree < degree;
   obs.model_degree = split ? model_degree : degree;
   if (split) obs.l_model_m_s2.assign(n, 0.0);
@@ -177,6 +179,10 @@ Observations synthesise(const GradientBasis& basis, const Parameters& params, co
     // tolerance.
     obs.l_m_s2[i] = unknown + obs.noise_m_s2[i];
     if (split) obs.l_model_m_s2[i] = d.contract(reference, params.min_degree(), model_degree) + obs.noise_m_s2[i];
+    if (!background.empty()) {
+      obs.l_m_s2[i] += background[i];
+      if (split) obs.l_model_m_s2[i] += background[i];
+    }
   }
   if (split) comm.sum_in_place(obs.l_model_m_s2);
   comm.sum_in_place(obs.l_m_s2);

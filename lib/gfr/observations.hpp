@@ -103,6 +103,10 @@ struct Observations {
   std::vector<double> signal_m_s2;      ///< gradient term of the reference field (all degrees) [m/s^2]
   std::vector<double> centrifugal_m_s2; ///< centrifugal term (zero for gradient_only) [m/s^2]
   std::vector<double> noise_m_s2;       ///< noise added [m/s^2]
+  /// What the background models get wrong: the truth's gravitation minus the background's,
+  /// e_AB . (g(r_B) - g(r_A)) per epoch (background/background.hpp), added to l; empty when the
+  /// background is the truth [m/s^2]
+  std::vector<double> background_m_s2;
   /// l reduced also by the reference's degrees above model_degree (taken as known by the
   /// solutions before the last, Settings::model_degree); empty when model_degree >= the
   /// parameters' degree [m/s^2]
@@ -115,10 +119,12 @@ struct Observations {
 /// basis degree) at the orbit's epochs, adds `noise` (empty: none), and reduces them by the
 /// centrifugal term (with_centrifugal) and by the reference's degrees below
 /// params.min_degree() (treated as known); with model_degree below params.max_degree() also
-/// l_model_m_s2, further reduced by the degrees above model_degree. Epochs are shared out over
+/// l_model_m_s2, further reduced by the degrees above model_degree. `background` (empty: none),
+/// what the background models get wrong per epoch, is added to both as the noise is: the
+/// observations are then the truth's reduced by the background. Epochs are shared out over
 /// comm's ranks and the result is the same on every rank.
 Observations synthesise(const GradientBasis& basis, const Parameters& params, const Coefficients& reference,
                         const PairOrbit& orbit, const std::vector<double>& noise, FunctionalModel model,
-                        const parallel::Comm& comm, int model_degree = -1);
+                        const parallel::Comm& comm, int model_degree = -1, const std::vector<double>& background = {});
 
 }  // namespace graceloop::gfr

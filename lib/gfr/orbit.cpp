@@ -66,6 +66,8 @@ PairOrbit read_pair_orbit(const std::string& path, bool inertial) {
   o.source = path;
   const layout::Attribute& config = layout::every_file::config_sha256;
   if (r.has_attribute(config.object, config.name)) o.config_sha256 = r.attribute(config.object, config.name);
+  const layout::Attribute& yaml = layout::every_file::config;
+  if (r.has_attribute(yaml.object, yaml.name)) o.config_yaml = r.attribute(yaml.object, yaml.name);
   if (r.has_attribute(L::epoch_utc.object, L::epoch_utc.name)) o.epoch_utc = r.attribute(L::epoch_utc.object, L::epoch_utc.name);
   o.t_tt_s = read_time(r);
   std::size_t n = o.t_tt_s.size();

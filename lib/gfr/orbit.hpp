@@ -42,6 +42,7 @@ struct PairOrbit {
   /// when the file does not say (dynamics::GravityModel::time_variable).
   std::string gravity_time_variable;
   std::string config_sha256;            ///< identity of the run that wrote it (root attribute; may be empty)
+  std::string config_yaml;              ///< the resolved config of that run (root attribute; may be empty)
   std::string epoch_utc;                ///< /time attribute epoch_utc (may be empty)
   std::size_t size() const { return t_tt_s.size(); }
   bool has_inertial() const { return !v_a_gcrf_m_s.empty(); }

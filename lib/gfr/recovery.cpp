@@ -571,6 +571,7 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   put(out, G::t_tt_s, orbit.t_tt_s);
   put(out, G::reduced_m_s2, obs.l_m_s2);
   put(out, G::noise_m_s2, obs.noise_m_s2);
+  if (!obs.background_m_s2.empty()) put(out, G::background_m_s2, obs.background_m_s2);
   put(out, G::centrifugal_m_s2, obs.centrifugal_m_s2);
   put(out, G::residuals_m_s2, r.residuals_m_s2);
   if (r.normals) write_normal_matrix(out, comm, *r.normals);

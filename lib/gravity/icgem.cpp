@@ -21,6 +21,13 @@
 
 namespace graceloop::gravity {
 
+Coefficients plus(Coefficients a, const Coefficients& b) {
+  if (b.degree > a.degree) a.c.resize(b.c.size(), 0.0), a.s.resize(b.s.size(), 0.0), a.degree = b.degree;
+  for (std::size_t k = 0; k < b.c.size(); ++k) a.c[k] += b.c[k], a.s[k] += b.s[k];
+  a.sigma_c.clear(), a.sigma_s.clear();
+  return a;
+}
+
 double Coefficients::cnm(int n, int m) const { return c[tri_index(n, m)]; }
 double Coefficients::snm(int n, int m) const { return s[tri_index(n, m)]; }
 

@@ -61,6 +61,10 @@ struct Coefficients {
   double snm(int n, int m) const;
 };
 
+/// a + b coefficient by coefficient, to the higher of their degrees, in a's GM and R (b's must
+/// be the same; the caller's to ensure); the formal errors are dropped.
+Coefficients plus(Coefficients a, const Coefficients& b);
+
 /// A .gfc model, truncated to a degree, with its time-variable terms.
 class IcgemModel {
  public:

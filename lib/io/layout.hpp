@@ -407,6 +407,9 @@ inline constexpr auto datasets = std::to_array<Dataset>({
     {"t_tt_s", orbit::t_tt_s.path, orbit::t_tt_s.units, "N", "epochs of the observations (the orbit file's TT seconds since the epoch)"},
     {"reduced_m_s2", "/observations/reduced_m_s2", "m/s^2", "N", "reduced range-acceleration observations l"},
     {"noise_m_s2", "/observations/noise_m_s2", "m/s^2", "N", "noise added to the observations"},
+    {"background_m_s2", "/observations/background_m_s2", "m/s^2", "N",
+        "what the background models get wrong, added to the observations: the truth's gravitation minus the background's "
+        "along the line of sight (gfr.background; written when the background is not the truth)"},
     {"centrifugal_m_s2", "/observations/centrifugal_m_s2", "m/s^2", "N", "centrifugal term rdot_AB . edot_AB (zero for gradient_only)"},
     {"residuals_m_s2", "/residuals/range_acceleration_m_s2", "m/s^2", "N", "post-fit residuals of the last iteration"},
     {"normals_N", "/normals/N", "(m/s^2)^-2", "P x P", "A^T P A of the last iteration; upper triangle valid, lower triangle zero (symmetric)"},
@@ -465,6 +468,7 @@ inline constexpr const Dataset& arc_parameters = declared(datasets, "arc_paramet
 inline constexpr const Dataset& t_tt_s = declared(datasets, "t_tt_s");
 inline constexpr const Dataset& reduced_m_s2 = declared(datasets, "reduced_m_s2");
 inline constexpr const Dataset& noise_m_s2 = declared(datasets, "noise_m_s2");
+inline constexpr const Dataset& background_m_s2 = declared(datasets, "background_m_s2");
 inline constexpr const Dataset& centrifugal_m_s2 = declared(datasets, "centrifugal_m_s2");
 inline constexpr const Dataset& residuals_m_s2 = declared(datasets, "residuals_m_s2");
 inline constexpr const Dataset& normals_N = declared(datasets, "normals_N");

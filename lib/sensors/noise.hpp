@@ -1,10 +1,9 @@
 // Gaussian noise series with a prescribed one-sided ASD, reproducible and independent of how
 // many ranks produce it.
 //
-// White noise: z_n ~ N(0,1) for every (signed) sample index n from Random123's Philox4x64-10
-// (Salmon et al. 2011, SC'11), counter = n div 4, key = (seed, first 64 bits of
-// SHA-256("scenario/satellite/instrument/axis")); Box-Muller by r123::boxmuller. Any sample
-// can be drawn on its own, so a block of the output depends only on its index.
+// White noise: z_n ~ N(0,1) for every (signed) sample index n of a stream keyed by the seed
+// and scenario/satellite/instrument/axis (core/random.hpp: Philox4x64-10, Box-Muller). Any
+// sample can be drawn on its own, so a block of the output depends only on its index.
 //
 // Shaping: a linear-phase FIR filter h of L taps designed by frequency sampling,
 // |H(f_k)| = A(max(f_k, f_floor)) / sqrt(2 dt) on f_k = k/(L dt) (so that unit white noise
@@ -22,24 +21,13 @@
 #include <string>
 #include <vector>
 
+#include "core/random.hpp"
+
 namespace graceloop::sensors {
 
-/// What a random stream is keyed by.
-struct StreamKey {
-  std::uint64_t seed = 0;
-  std::string scenario, satellite, instrument, axis;
-};
-
-/// Standard normal samples z_n of one stream.
-class GaussianStream {
- public:
-  explicit GaussianStream(const StreamKey& key);
-  /// z_first .. z_{first+count-1} [1].
-  std::vector<double> samples(std::int64_t first, long count) const;
-
- private:
-  std::uint64_t key0_, key1_;
-};
+// The white noise (StreamKey, GaussianStream) is core/random.hpp's.
+using graceloop::GaussianStream;
+using graceloop::StreamKey;
 
 /// A shaping filter's spectrum, ready for overlap-save.
 struct ShapingFilter {

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/input_file.hpp"
+#include "core/random.hpp"
 #include "core/tokens.hpp"
 #include "gravity/basis.hpp"
 
@@ -105,6 +106,31 @@ OceanTideModel OceanTideModel::truncated(int degree) const {
   }
   t.index();
   return t;
+}
+
+OceanTideModel OceanTideModel::with_error(double relative, std::uint64_t seed) const {
+  GRACELOOP_REQUIRE(relative >= 0 && std::isfinite(relative), "the relative error of an ocean-tide model must be finite and >= 0");
+  if (relative == 0) return *this;
+  OceanTideModel e = *this;
+  for (OceanWave& w : e.waves_) {
+    if (w.degree < 2) continue;
+    const std::vector<double> z = GaussianStream({seed, "ocean_tide_error", w.doodson, "", ""})
+                                      .samples(0, 4 * static_cast<long>(gravity::tri_index(w.degree, w.degree) + 1));
+    std::array<std::vector<double>*, 4> values{&w.c_plus, &w.s_plus, &w.c_minus, &w.s_minus};
+    for (int n = 2; n <= w.degree; ++n) {
+      double sum = 0;
+      int count = 0;
+      for (int m = 0; m <= n; ++m)
+        for (int j = 0; j < 4; ++j)
+          if (m > 0 || j % 2 == 0) sum += std::pow((*values[j])[gravity::tri_index(n, m)], 2), ++count;
+      const double sigma = std::sqrt(sum / count);
+      for (int m = 0; m <= n; ++m)
+        for (int j = 0; j < 4; ++j)
+          if (m > 0 || j % 2 == 0) (*values[j])[gravity::tri_index(n, m)] += relative * sigma * z[4 * gravity::tri_index(n, m) + j];
+    }
+  }
+  e.index();
+  return e;
 }
 
 void OceanTideModel::index() {

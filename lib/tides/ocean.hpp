@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -46,6 +47,14 @@ class OceanTideModel {
   int degree() const { return degree_; }
   /// The same model to a lower degree (degree >= degree(): unchanged).
   OceanTideModel truncated(int degree) const;
+  /// The model with a seeded random error: every C+-, S+- of wave f and degree n plus
+  /// relative sigma_f,n z, z ~ N(0, 1) (core/random.hpp, the stream keyed by `seed` and the
+  /// wave's Doodson number, z index 4 tri(n, m) + j for C+, S+, C-, S-), sigma_f,n the RMS of
+  /// the wave's C+-, S+- of degree n (S of order 0 excluded and kept zero). So the error's
+  /// degree RMS is `relative` times the wave's at every degree (in expectation): a stand-in
+  /// for the difference between two tide models (docs/gfr.md, "Truth and background").
+  /// relative >= 0; 0 gives the model unchanged.
+  OceanTideModel with_error(double relative, std::uint64_t seed) const;
   const std::vector<OceanWave>& waves() const { return waves_; }
   /// dCbar, dSbar of degrees 0..degree() (zero below 2) at the instant's arguments, with GM
   /// and R as given (those of the field the changes are added to).

@@ -636,7 +636,7 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   EXPECT_EQ(read(G::t_tt_s).values, lp.orbit.t_tt_s);
   // Every declared dataset the recovery writes in this configuration, with the declared units.
   for (const layout::Dataset* d : layout::kind("gfr").datasets) {
-    if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters) continue;  // optional
+    if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters || d == &G::background_m_s2) continue;  // optional
     ASSERT_TRUE(in.has(layout::path(*d))) << d->path;
     if (d != &G::parameter_names && d != &G::parameter_degree && d != &G::parameter_order && d != &G::parameter_is_sine) {
       EXPECT_EQ(read(*d).units, d->units) << d->path;

@@ -154,3 +154,58 @@ TEST(OceanTide, SlowsTheMoonAsLunarLaserRangingMeasures) {
 
 }  // namespace
 }  // namespace graceloop::tides
+
+namespace graceloop::tides {
+namespace {
+
+/// The RMS of a wave's C+-, S+- of degree n (S of order 0 left out), as with_error defines it.
+double degree_rms(const OceanWave& w, int n) {
+  double sum = 0;
+  int count = 0;
+  for (int m = 0; m <= n; ++m)
+    for (const auto* v : {&w.c_plus, &w.s_plus, &w.c_minus, &w.s_minus}) {
+      if (m == 0 && (v == &w.s_plus || v == &w.s_minus)) continue;
+      sum += std::pow((*v)[tri_index(n, m)], 2), ++count;
+    }
+  return std::sqrt(sum / count);
+}
+
+// Guards the seeded error of the model (the background's stand-in for a second tide model):
+// its degree RMS is `relative` times the wave's (statistically: over FES2004's 2.4e5
+// coefficients, the RMS ratio is sqrt of the mean of 2.4e5 chi-square(1) variables, 0.1 to
+// 0.14 % at 1 sigma; required 0.5 %, 3.5 sigma), the order-0 sines stay what they were,
+// the same seed gives the same model bit for bit, another seed another one, and 0 the file's.
+TEST(OceanTide, SeededErrorHasTheStatedDegreeRms) {
+  GRACELOOP_REQUIRE_DATA("tides/fes2004_Cnm-Snm.dat");
+  const OceanTideModel m = OceanTideModel::read(fes2004());
+  const OceanTideModel e = m.with_error(0.1, 7);
+  double ratio2 = 0;
+  long terms = 0;
+  for (std::size_t f = 0; f < m.waves().size(); ++f) {
+    const OceanWave& w = m.waves()[f];
+    const OceanWave& we = e.waves()[f];
+    OceanWave diff = we;
+    for (std::size_t k = 0; k < diff.c_plus.size(); ++k) {
+      diff.c_plus[k] -= w.c_plus[k], diff.s_plus[k] -= w.s_plus[k];
+      diff.c_minus[k] -= w.c_minus[k], diff.s_minus[k] -= w.s_minus[k];
+    }
+    for (int n = 2; n <= w.degree; ++n) {
+      const double sigma = degree_rms(w, n);
+      if (sigma == 0) continue;
+      const int count = 4 * (n + 1) - 2;
+      ratio2 += std::pow(degree_rms(diff, n) / sigma, 2) * count;
+      terms += count;
+      EXPECT_EQ(we.s_plus[tri_index(n, 0)], w.s_plus[tri_index(n, 0)]);
+    }
+  }
+  ASSERT_GT(terms, 200000);
+  EXPECT_NEAR(std::sqrt(ratio2 / static_cast<double>(terms)), 0.1, 0.1 * 0.005);
+  EXPECT_EQ(m.with_error(0.1, 7).waves()[0].c_plus, e.waves()[0].c_plus);
+  EXPECT_NE(m.with_error(0.1, 8).waves()[0].c_plus, e.waves()[0].c_plus);
+  EXPECT_EQ(m.with_error(0.0, 7).waves()[0].c_plus, m.waves()[0].c_plus);
+  // truncating first draws the same numbers for the coefficients kept (the orbit truncates to its field's degree)
+  EXPECT_EQ(m.truncated(30).with_error(0.1, 7).waves()[3].c_plus, e.truncated(30).waves()[3].c_plus);
+}
+
+}  // namespace
+}  // namespace graceloop::tides

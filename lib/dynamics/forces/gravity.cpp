@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/datadir.hpp"
+#include "dynamics/gravitation.hpp"
 #include "gravity/field.hpp"
 #include "gravity/icgem.hpp"
 
@@ -50,10 +51,11 @@ GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_
     m.evaluate_corrected = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& p) {
       return value(field->static_field().potential_acceleration(r, p));
     };
+    m.coefficients = [field](double t) { return field->coefficients_at(t); };
     return m;
   }
-  auto field = std::make_shared<const gravity::SphericalHarmonicField>(icgem.at_epoch_mjd_tt(epoch.tt.mjd()),
-                                                                       gravity::SphericalHarmonicField::Outputs::acceleration);
+  auto held = std::make_shared<const gravity::Coefficients>(icgem.at_epoch_mjd_tt(epoch.tt.mjd()));
+  auto field = std::make_shared<const gravity::SphericalHarmonicField>(*held, gravity::SphericalHarmonicField::Outputs::acceleration);
   m.gm_m3_s2 = field->gm_m3_s2();
   m.radius_m = field->radius_m();
   m.time_variable = icgem.time_variable() ? "epoch" : "none";
@@ -62,6 +64,7 @@ GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_
   m.evaluate_corrected = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& p) {
     return value(field->potential_acceleration(r, p));
   };
+  m.coefficients = [held](double) { return *held; };
   return m;
 }
 
@@ -90,13 +93,7 @@ class CentralField final : public ForceTerm {
   };
 
   Held hold(const PairInstant& x) const {
-    gravity::Coefficients delta = corrections_.front()->at(x);
-    for (std::size_t i = 1; i < corrections_.size(); ++i) {
-      gravity::Coefficients d = corrections_[i]->at(x);
-      if (d.degree > delta.degree) std::swap(d, delta);
-      for (std::size_t j = 0; j < d.c.size(); ++j) delta.c[j] += d.c[j], delta.s[j] += d.s[j];
-    }
-    delta.gm_m3_s2 = field_.gm_m3_s2, delta.radius_m = field_.radius_m;
+    const gravity::Coefficients delta = sum_at(corrections_, x, field_);
     Held h;
     h.t_s = x.t_s;
     if (static_ && field_.corrected) h.prefix = field_.corrected(x.t_s, delta);

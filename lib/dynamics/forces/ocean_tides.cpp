@@ -33,18 +33,26 @@ ForceDescription read(const config::Node& n) {
                                               "main and long-period waves by default");
   const int degree = n.get<int>("degree", 0, "1", "highest degree used (0: all the file holds; the central field's degree bounds the sum)",
                                 config::non_negative_int);
+  const double error = n.get<double>(
+      "error_relative", 0.0, "1",
+      "a seeded random error of the model (tides::OceanTideModel::with_error): each coefficient of wave f and degree n plus "
+      "error_relative times the wave's degree RMS times N(0, 1); a stand-in for the difference between two tide models as "
+      "the gfr stage's background (docs/gfr.md, \"Truth and background\"); 0: the file's model",
+      config::within(0, 10, "of each wave's degree RMS"));
+  const int seed = n.get<int>("error_seed", 1, "1", "seed of error_relative's random numbers", config::non_negative_int);
   if (!on) return {};
   return {{},
-          [file, degree](const ForceBuildContext& c) -> std::unique_ptr<const FieldCorrection> {
+          [file, degree, error, seed](const ForceBuildContext& c) -> std::unique_ptr<const FieldCorrection> {
             // the central field's degree bounds what the one-pass synthesis holds
             const auto model = tides::OceanTideModel::read(data_file(file), degree == 0 ? -1 : degree);
-            return std::make_unique<OceanTides>(model.truncated(c.central_degree), c.central_gm_m3_s2, c.central_radius_m);
+            return std::make_unique<OceanTides>(model.truncated(c.central_degree).with_error(error, static_cast<std::uint64_t>(seed)),
+                                                c.central_gm_m3_s2, c.central_radius_m);
           },
           std::nullopt};
 }
 
 }  // namespace
 
-ForceKind ocean_tides_kind() { return {"ocean_tides", "ocean tides from a model file (IERS Conventions 2010 sec. 6.3)", "", read}; }
+ForceKind ocean_tides_kind() { return {"ocean_tides", "ocean tides from a model file (IERS Conventions 2010 sec. 6.3)", "", read, true}; }
 
 }  // namespace graceloop::dynamics

@@ -43,6 +43,6 @@ ForceDescription read(const config::Node& n) {
 
 }  // namespace
 
-ForceKind pole_tides_kind() { return {"pole_tides", "solid Earth and ocean pole tides (IERS Conventions 2010 sec. 6.4, 6.5)", "", read}; }
+ForceKind pole_tides_kind() { return {"pole_tides", "solid Earth and ocean pole tides (IERS Conventions 2010 sec. 6.4, 6.5)", "", read, true}; }
 
 }  // namespace graceloop::dynamics

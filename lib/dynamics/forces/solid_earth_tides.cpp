@@ -58,7 +58,7 @@ ForceDescription read(const config::Node& n) {
 }  // namespace
 
 ForceKind solid_earth_tides_kind() {
-  return {"solid_earth_tides", "solid Earth tides of the Sun and Moon (IERS Conventions 2010 sec. 6.2)", "", read};
+  return {"solid_earth_tides", "solid Earth tides of the Sun and Moon (IERS Conventions 2010 sec. 6.2)", "", read, true};
 }
 
 }  // namespace graceloop::dynamics
