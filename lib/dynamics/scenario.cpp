@@ -13,6 +13,7 @@
 #include "core/inertia.hpp"
 #include "frames/eop.hpp"
 #include "geometry/lut.hpp"
+#include "dynamics/orbit_family.hpp"
 #include "geometry/shape.hpp"
 #include "time/leap_seconds.hpp"
 
@@ -118,7 +119,33 @@ void check_work(const Scenario& sc, const config::Node& root, const config::Node
   }
 }
 
-SatelliteConfig read_satellite(const config::Node& n, const std::string& name, const config::Node& attitude_node) {
+/// The section orbit, when given: the pair's states from mean elements (orbit_family.hpp).
+std::optional<std::array<OrbitState, 2>> read_mean_orbit(const config::Node& root, const time::TimeUTC& epoch_utc) {
+  if (!root.documenting() && !root.has("orbit")) return std::nullopt;
+  const auto o = root.child_or_empty("orbit", "the pair by mean elements instead of the satellites' r_gcrf_m and v_gcrf_m_s "
+                                              "(dynamics/orbit_family.hpp: time averages over a draconic revolution in the J2 field, "
+                                              "true equator of date)");
+  MeanOrbit m;
+  m.height_m = o.get<double>("height_m", m.height_m, "m", "mean semi-major axis minus the equatorial radius (GRS80 6378137 m)",
+                             config::within(150e3, 3000e3, "a low Earth orbit"));
+  m.inclination_deg = o.get<double>("inclination_deg", m.inclination_deg, "deg", "mean inclination to the true equator of date",
+                                    config::within(1, 179, "an inclined orbit has a node"));
+  m.raan_deg = o.get<double>("raan_deg", m.raan_deg, "deg", "right ascension of the ascending node from the CIO at the epoch (osculating)");
+  m.arg_latitude_deg = o.get<double>("arg_latitude_deg", m.arg_latitude_deg, "deg", "argument of latitude of A at the epoch (osculating)");
+  m.separation_m = o.get<double>("separation_m", m.separation_m, "m", "along-track arc from A (leading) back to B at the mean radius",
+                                 config::within(1, 2000e3, "a pair in one orbit"));
+  o.finish();
+  if (root.documenting()) return std::nullopt;
+  const auto pair = pair_states_gcrf(m, time::to_tt(epoch_utc));
+  spdlog::info("orbit: mean height {:.1f} km, inclination {:.4f} deg, separation {:.1f} km: A r_gcrf_m [{:.3f}, {:.3f}, {:.3f}], B r_gcrf_m [{:.3f}, "
+               "{:.3f}, {:.3f}]",
+               m.height_m / 1e3, m.inclination_deg, m.separation_m / 1e3, pair[0].r_m.x(), pair[0].r_m.y(), pair[0].r_m.z(), pair[1].r_m.x(),
+               pair[1].r_m.y(), pair[1].r_m.z());
+  return pair;
+}
+
+SatelliteConfig read_satellite(const config::Node& n, const std::string& name, const config::Node& attitude_node,
+                               const std::optional<OrbitState>& derived) {
   SatelliteConfig s;
   s.name = name;
   s.body.name = name;
@@ -160,8 +187,19 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
     s.body.surface = SurfaceModel::cannonball(area, c_r, cp);
     s.surface_source = model;
   }
-  s.r0_gcrf_m = vector3(n, "r_gcrf_m", "m", "initial position in GCRF (Leipner et al.'s table)");
-  s.v0_gcrf_m_s = vector3(n, "v_gcrf_m_s", "m/s", "initial velocity in GCRF");
+  if (derived) {
+    // The state the section orbit gives is the default (and so recorded in the resolved
+    // config); a given state must be that one (a resolved config read again).
+    const Eigen::Vector3d r = vector3(n, "r_gcrf_m", "m", "initial position in GCRF", derived->r_m);
+    const Eigen::Vector3d v = vector3(n, "v_gcrf_m_s", "m/s", "initial velocity in GCRF", derived->v_m_s);
+    if ((r - derived->r_m).norm() > 1e-3) n.fail("r_gcrf_m", "differs from the state the scenario's section orbit gives; give one of them");
+    if ((v - derived->v_m_s).norm() > 1e-6) n.fail("v_gcrf_m_s", "differs from the state the scenario's section orbit gives; give one of them");
+    s.r0_gcrf_m = derived->r_m;
+    s.v0_gcrf_m_s = derived->v_m_s;
+  } else {
+    s.r0_gcrf_m = vector3(n, "r_gcrf_m", "m", "initial position in GCRF (Leipner et al.'s table; or the scenario's section orbit)");
+    s.v0_gcrf_m_s = vector3(n, "v_gcrf_m_s", "m/s", "initial velocity in GCRF");
+  }
   if (!n.documenting()) check_initial_state(n, s.r0_gcrf_m, s.v0_gcrf_m_s);
   n.finish();
   s.pid = attitude::read_pid_settings(attitude_node, s.body.inertia_kg_m2);
@@ -218,8 +256,9 @@ Scenario read_scenario(const config::Node& root) {
   sc.attitude.initial_rate_offset_rad_s = vector3(att, "initial_rate_offset_rad_s", "rad/s", "initial rate minus the LoS reference rate (SRF)", Eigen::Vector3d::Zero());
 
   auto sats = root.child("satellites", "the two satellites A and B");
-  sc.satellites[0] = read_satellite(sats.child("A", "satellite A (leading)"), "A", ctrl);
-  sc.satellites[1] = read_satellite(sats.child("B", "satellite B"), "B", ctrl);
+  const std::optional<std::array<OrbitState, 2>> pair = read_mean_orbit(root, sc.epoch_utc);
+  sc.satellites[0] = read_satellite(sats.child("A", "satellite A (leading)"), "A", ctrl, pair ? std::optional((*pair)[0]) : std::nullopt);
+  sc.satellites[1] = read_satellite(sats.child("B", "satellite B"), "B", ctrl, pair ? std::optional((*pair)[1]) : std::nullopt);
   sats.finish();
   ctrl.finish();
   att.finish();

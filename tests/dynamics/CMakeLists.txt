@@ -16,3 +16,4 @@ add_test(NAME orbit_mpi_outputs_match_1_process
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_outputs_check.sh $<TARGET_FILE:graceloop> ${GRACELOOP_SYSTEM_PYTHON}
           ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mpi_out ${CMAKE_CURRENT_BINARY_DIR}/mpi_serial)
 set_tests_properties(orbit_mpi_outputs_match_1_process PROPERTIES FIXTURES_REQUIRED orbit_mpi LABELS "mpi")
+graceloop_test(test_orbit_family SOURCES test_orbit_family.cpp DEPS graceloop::dynamics GTest::gtest_main)
