@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <functional>
 #include <cmath>
 
 #include "io/guard.hpp"
@@ -151,13 +152,13 @@ struct Refined {
   std::vector<double> dx_norms;   ///< |dx| per step [1]
 };
 
+/// rhs(x): the refinement's right-hand side A^T P (l - A x) at x (summed over the pairs).
 Refined refine(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
-                           const parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>& factor,
-                           DesignRows& design, const std::vector<double>& l, const std::vector<std::size_t>& arcs,
-                           const ArcWeighting& weighting, const Settings& s, Eigen::VectorXd x) {
+               const parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>& factor, const Settings& s, Eigen::VectorXd x,
+               const std::function<Eigen::VectorXd(const Eigen::VectorXd&)>& rhs) {
   std::vector<double> norms;
   for (int k = 0; k < s.refinement_steps; ++k) {
-    Eigen::VectorXd g = refinement_rhs(comm, design, l, x, arcs, weighting, s.batch_size);
+    Eigen::VectorXd g = rhs(x);
     Eigen::VectorXd dx = parallel::solve(factor, parallel::distribute(grid, g, factor.layout().nb)).gather(comm).col(0);
     x += dx;
     norms.push_back(norm(dx));
@@ -309,48 +310,111 @@ void check_memory(const Settings& s, std::size_t epochs, int ranks, double limit
                             "), more than the node's " + io::bytes_text(limit_bytes) + " (docs/faults.md)");
 }
 
+namespace {
+
+/// One pair through the iterations: its arcs, weighting, design rows and weight.
+struct PairRun {
+  const PairOrbit& orbit;
+  const Observations& obs;
+  std::vector<std::size_t> arcs;
+  int order = 0;                  ///< its filter order (bounded by its shortest arc)
+  ArcWeighting weighting;
+  DesignRows design, model_design;  ///< buffers reused over the iterations
+  double weight = 1;              ///< relative to the first pair's [1]
+  PairFit fit;
+
+  PairRun(const Settings& s, const PairData& d, const GradientBasis& basis, const Parameters& params, const GradientBasis& model_basis,
+          const Parameters& model_params)
+      : orbit(*d.orbit),
+        obs(*d.observations),
+        arcs(arc_starts(orbit.size(), static_cast<std::size_t>(std::llround(s.arc_length_s / s.sampling_s)))),
+        weighting(PredictionErrorFilter(), s.arc_polynomial_degree),
+        design(basis, params, orbit),
+        model_design(model_basis, model_params, orbit) {
+    std::size_t shortest = orbit.size();
+    for (std::size_t a = 0; a < arcs.size(); ++a) shortest = std::min(shortest, (a + 1 < arcs.size() ? arcs[a + 1] : orbit.size()) - arcs[a]);
+    order = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(s.filter_order), shortest - 1));
+    if (s.stochastic->fixed()) weighting = ArcWeighting(prior_filter(s, d.budget, order), s.arc_polynomial_degree);
+  }
+  long arc_parameters() const { return static_cast<long>(arcs.size()) * weighting.arc_parameters(); }
+};
+
+/// Adds w times b's N, w and l^T P l into a (the same layout).
+void accumulate(NormalEquations& a, const NormalEquations& b, double w) {
+  a.n.local() += w * b.n.local();
+  a.w.local() += w * b.w.local();
+  a.lpl += w * b.lpl;
+  a.observations += b.observations;
+}
+
+void add(AssemblyTiming& a, const AssemblyTiming& b) {
+  a.design_s += b.design_s, a.whiten_s += b.whiten_s, a.update_s += b.update_s, a.total_s += b.total_s;
+}
+
+}  // namespace
+
 Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& s, const GradientBasis& basis,
                  const Parameters& params, const PairOrbit& orbit, const Observations& obs, const NoisePsd& budget) {
+  const PairData one{&orbit, &obs, budget};
+  return recover(comm, grid, s, basis, params, std::span<const PairData>(&one, 1));
+}
+
+Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& s, const GradientBasis& basis,
+                 const Parameters& params, std::span<const PairData> pairs) {
+  GRACELOOP_REQUIRE(!pairs.empty(), "a recovery needs the observations of at least one pair");
   Recovery out;
-  const auto arcs = arc_starts(orbit.size(), static_cast<std::size_t>(std::llround(s.arc_length_s / s.sampling_s)));
-  std::size_t shortest = orbit.size();
-  for (std::size_t a = 0; a < arcs.size(); ++a)
-    shortest = std::min(shortest, (a + 1 < arcs.size() ? arcs[a + 1] : orbit.size()) - arcs[a]);
-  const int order = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(s.filter_order), shortest - 1));
   const bool fixed = s.stochastic->fixed();
   const int iterations = fixed ? 1 : s.iterations;
   if (fixed && s.iterations > 1 && comm.rank() == 0)
     spdlog::info("gfr: stochastic model {} is fixed: one solution ({} iterations requested)", s.stochastic->name, s.iterations);
-  ArcWeighting weighting(fixed ? prior_filter(s, budget, order) : PredictionErrorFilter(), s.arc_polynomial_degree);
-  out.arc_parameter_count = weighting.arc_parameters();
-  out.spectrum_hz = spectrum_axis(s.sampling_s);
-  if (!budget.empty())
-    for (double f : out.spectrum_hz) out.target_psd.push_back(budget.at(f));
   // The solutions before the last only estimate the noise model: they may stop at a lower degree.
   const Parameters model_params(params.min_degree(), std::min(s.model_degree, params.max_degree()));
-  GRACELOOP_REQUIRE(model_params.max_degree() == params.max_degree() ||
-                        (obs.model_degree == model_params.max_degree() && obs.l_model_m_s2.size() == obs.l_m_s2.size()),
-                    "observations synthesised without the reduction to model_degree");
   const bool lower = model_params.max_degree() < params.max_degree();
   const GradientBasis model_basis = lower && basis.truncated ? basis.truncated(model_params.max_degree()) : basis;
-  DesignRows design(basis, params, orbit), model_design(model_basis, model_params, orbit);  // buffers reused
+  std::vector<PairRun> runs;
+  runs.reserve(pairs.size());
+  std::size_t epochs = 0;
+  for (const PairData& d : pairs) {
+    GRACELOOP_REQUIRE(d.orbit && d.observations, "a pair without orbit or observations");
+    GRACELOOP_REQUIRE(model_params.max_degree() == params.max_degree() ||
+                          (d.observations->model_degree == model_params.max_degree() &&
+                           d.observations->l_model_m_s2.size() == d.observations->l_m_s2.size()),
+                      "observations synthesised without the reduction to model_degree");
+    runs.emplace_back(s, d, basis, params, model_basis, model_params);
+    epochs += d.orbit->size();
+  }
+  const bool several = runs.size() > 1;
+  out.arc_parameter_count = runs.front().weighting.arc_parameters();
+  out.spectrum_hz = spectrum_axis(s.sampling_s);
+  if (!pairs.front().budget.empty())
+    for (double f : out.spectrum_hz) out.target_psd.push_back(pairs.front().budget.at(f));
   std::optional<parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>> factor;
   for (int it = 0; it < iterations; ++it) {
     const bool last = it + 1 == iterations;
     const Parameters& p = last ? params : model_params;
-    DesignRows& rows = last ? design : model_design;
     const GradientBasis& b = last ? basis : model_basis;
-    const std::vector<double>& l = last || p.max_degree() == params.max_degree() ? obs.l_m_s2 : obs.l_model_m_s2;
+    auto rows = [last](PairRun& r) -> DesignRows& { return last ? r.design : r.model_design; };
+    auto l = [&](const PairRun& r) -> const std::vector<double>& {
+      return last || p.max_degree() == params.max_degree() ? r.obs.l_m_s2 : r.obs.l_model_m_s2;
+    };
     IterationSummary sum;
-    sum.filter_order = weighting.filter().order();
+    sum.filter_order = runs.front().weighting.filter().order();
     sum.max_degree = p.max_degree();
-    sum.redundancy = static_cast<long>(orbit.size()) - p.size() - static_cast<long>(arcs.size()) * weighting.arc_parameters();
+    long arc_count = 0;
+    for (const PairRun& r : runs) arc_count += r.arc_parameters();
+    sum.redundancy = static_cast<long>(epochs) - p.size() - arc_count;
     const long redundancy = sum.redundancy;
-    AssemblyResult assembled = assemble(grid, b, p, orbit, l, arcs, weighting, s.block_size, s.batch_size);
-    sum.assembly = assembled.timing;
-    if (last && s.write_normals) out.normals = assembled.normals;
+    // N = sum_k w_k A_k^T P_k A_k (the first pair's weight is 1: its normals are taken as they are)
+    std::optional<NormalEquations> normals;
+    for (PairRun& r : runs) {
+      AssemblyResult a = assemble(grid, b, p, r.orbit, l(r), r.arcs, r.weighting, s.block_size, s.batch_size);
+      add(sum.assembly, a.timing);
+      if (!normals) normals = std::move(a.normals);
+      else accumulate(*normals, a.normals, r.weight);
+    }
+    if (last && s.write_normals) out.normals = *normals;
     auto t0 = Clock::now();
-    parallel::CholeskyResult chol = parallel::cholesky(std::move(assembled.normals.n));
+    parallel::CholeskyResult chol = parallel::cholesky(std::move(normals->n));
     if (!chol.ok()) {
       out.failing_minor = chol.failing_minor;
       out.failed_iteration = it;
@@ -358,28 +422,50 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
                     std::to_string(chol.failing_minor) + " (parameter " + p[chol.failing_minor - 1].name() + ")";
       return out;
     }
-    auto x_dist = parallel::solve(*chol.factor, std::move(assembled.normals.w));
+    auto x_dist = parallel::solve(*chol.factor, std::move(normals->w));
     sum.solve_s = since(t0);
     t0 = Clock::now();
-    Refined refined = refine(comm, grid, *chol.factor, rows, l, arcs, weighting, s, x_dist.gather(comm).col(0));
+    Refined refined = refine(comm, grid, *chol.factor, s, x_dist.gather(comm).col(0), [&](const Eigen::VectorXd& x) {
+      Eigen::VectorXd g = refinement_rhs(comm, rows(runs.front()), l(runs.front()), x, runs.front().arcs, runs.front().weighting, s.batch_size);
+      for (std::size_t k = 1; k < runs.size(); ++k)
+        g += runs[k].weight * refinement_rhs(comm, rows(runs[k]), l(runs[k]), x, runs[k].arcs, runs[k].weighting, s.batch_size);
+      return g;
+    });
     sum.refinement_s = since(t0);
     sum.refinement_dx = std::move(refined.dx_norms);
     const Eigen::VectorXd& x = refined.x;
     out.x.assign(x.data(), x.data() + x.size());
-    PostFit fit = post_fit(residuals(comm, rows, l, x, s.batch_size), arcs, weighting);
-    out.residuals_m_s2 = std::move(fit.v);
-    out.arc_parameters = std::move(fit.arc_params);
-    sum.vpv = fit.vpv;
+    std::vector<PostFit> fits;
+    for (PairRun& r : runs) fits.push_back(post_fit(residuals(comm, rows(r), l(r), x, s.batch_size), r.arcs, r.weighting));
+    sum.vpv = fits.front().vpv;
+    for (std::size_t k = 1; k < runs.size(); ++k) sum.vpv += runs[k].weight * fits[k].vpv;
     sum.sigma0_m_s2 = std::sqrt(sum.vpv / static_cast<double>(redundancy));
-    sum.model_psd = filter_psd(weighting.filter(), sum.sigma0_m_s2 * sum.sigma0_m_s2, s.sampling_s, out.spectrum_hz);
-    sum.residual_psd = arc_welch_psd(out.residuals_m_s2, arcs, s.sampling_s, out.spectrum_hz);
+    // each pair's own sigma0: its v^T P v over its observations, its arc parameters and its share of the unknowns
+    std::vector<double> sigma0(runs.size(), sum.sigma0_m_s2);
+    if (several)
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        const double n_k = static_cast<double>(runs[k].orbit.size());
+        sigma0[k] = std::sqrt(fits[k].vpv / (n_k - static_cast<double>(runs[k].arc_parameters()) - p.size() * n_k / static_cast<double>(epochs)));
+        runs[k].fit.sigma0_m_s2.push_back(sigma0[k]);
+        runs[k].fit.weight.push_back(runs[k].weight);
+      }
+    sum.model_psd = filter_psd(runs.front().weighting.filter(), sigma0.front() * sigma0.front(), s.sampling_s, out.spectrum_hz);
+    sum.residual_psd = arc_welch_psd(fits.front().v, runs.front().arcs, s.sampling_s, out.spectrum_hz);
     spdlog::info("gfr iteration {}: sigma0 {:.4e} m/s^2 (degree {}, model {}, filter order {}, {} arc parameters), "
                  "assembly {:.2f} s, solve {:.2f} s, {} refinement steps {:.2f} s",
-                 it, sum.sigma0_m_s2, sum.max_degree, s.stochastic->name, sum.filter_order,
-                 arcs.size() * static_cast<std::size_t>(weighting.arc_parameters()), sum.assembly.total_s, sum.solve_s,
+                 it, sum.sigma0_m_s2, sum.max_degree, s.stochastic->name, sum.filter_order, arc_count, sum.assembly.total_s, sum.solve_s,
                  sum.refinement_dx.size(), sum.refinement_s);
+    for (std::size_t k = 0; several && k < runs.size(); ++k)
+      spdlog::info("gfr iteration {}: pair {} sigma0 {:.4e} m/s^2, weight {:.4f}, filter order {}", it, k + 1, sigma0[k], runs[k].weight,
+                   runs[k].weighting.filter().order());
     out.iterations.push_back(sum);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      runs[k].fit.residuals_m_s2 = fits[k].v;
+      runs[k].fit.arc_parameters = fits[k].arc_params;
+    }
     if (last) {
+      out.residuals_m_s2 = std::move(fits.front().v);
+      out.arc_parameters = std::move(fits.front().arc_params);
       factor = std::move(chol.factor);
       break;
     }
@@ -387,23 +473,30 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     // iteration 2 on, whose filter was re-estimated from coloured-model residuals (P = I's
     // residuals of iteration 0 overstate the gravity band up to 100x, and iteration 1's model
     // with them; E[v v^T] = C - A N^-1 A^T holds for P = C^-1 only).
-    std::vector<std::vector<double>> draws;
-    if (s.stochastic->uses_absorbed_draws && s.absorbed_noise_draws > 0 && it >= 2) {
-      t0 = Clock::now();
-      draws = absorbed_draws(comm, grid, *chol.factor, rows, orbit.size(), arcs, weighting, sum.sigma0_m_s2,
-                             s.absorbed_noise_draws, it, s.batch_size);
-      out.iterations.back().absorbed_s = since(t0);
+    const bool draw = s.stochastic->uses_absorbed_draws && s.absorbed_noise_draws > 0 && it >= 2;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      PairRun& r = runs[k];
+      std::vector<std::vector<double>> draws;
+      if (draw) {
+        t0 = Clock::now();
+        draws = absorbed_draws(comm, grid, *chol.factor, rows(r), r.orbit.size(), r.arcs, r.weighting, sum.sigma0_m_s2,
+                               s.absorbed_noise_draws, it, s.batch_size);
+        out.iterations.back().absorbed_s += since(t0);
+      }
+      const ResidualNoise noise{fits[k].v, r.arcs, r.order, draws, r.weighting, sigma0[k], s.sampling_s};
+      auto next = correlation_filter(s.stochastic->reestimate(noise), r.order);
+      if (!next) {
+        out.failed_iteration = it;
+        out.problem = "the residuals of iteration " + std::to_string(it) + (several ? " of pair " + std::to_string(k + 1) : std::string()) +
+                      " give no positive definite autocovariance (all residuals zero?): cannot re-weight";
+        return out;
+      }
+      r.weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree);
+      r.weight = sigma0.front() * sigma0.front() / (sigma0[k] * sigma0[k]);
     }
-    const ResidualNoise noise{out.residuals_m_s2, arcs, order, draws, weighting, sum.sigma0_m_s2, s.sampling_s};
-    auto next = correlation_filter(s.stochastic->reestimate(noise), order);
-    if (!next) {
-      out.failed_iteration = it;
-      out.problem = "the residuals of iteration " + std::to_string(it) +
-                    " give no positive definite autocovariance (all residuals zero?): cannot re-weight";
-      return out;
-    }
-    weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree);
   }
+  if (several)
+    for (PairRun& r : runs) out.pairs.push_back(std::move(r.fit));
   if (s.formal_errors) {
     auto t0 = Clock::now();
     auto inv = parallel::inverse(std::move(*factor));

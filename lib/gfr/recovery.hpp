@@ -23,6 +23,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,14 @@ struct IterationSummary {
   std::vector<double> residual_psd;   ///< Welch PSD of the post-fit residuals (one Hann segment per arc) [(m/s^2)^2/Hz]
 };
 
+/// One pair's part of a recovery of several (recover over pairs): its share of the fit.
+struct PairFit {
+  std::vector<double> sigma0_m_s2;         ///< its own sigma0 per iteration (v_k^T P_k v_k over its share of the redundancy) [m/s^2]
+  std::vector<double> weight;              ///< its weight per iteration, relative to the first pair's (sigma0_1^2 / sigma0_k^2 of the iteration before; 1 in iteration 0) [1]
+  std::vector<double> residuals_m_s2;      ///< post-fit residuals of the last iteration, arc polynomials removed [m/s^2]
+  std::vector<double> arc_parameters;      ///< their estimates of the last iteration, arcs x count row-major [m/s^2]
+};
+
 struct Recovery {
   int failing_minor = 0;        ///< 1-based leading minor of N that is not positive definite; 0: fine
   int failed_iteration = -1;    ///< iteration of that failure
@@ -61,7 +70,17 @@ struct Recovery {
   std::vector<double> target_psd;          ///< the a-priori noise PSD on that axis (empty when unknown) [(m/s^2)^2/Hz]
   std::optional<NormalEquations> normals;  ///< N and w of the last iteration (write_normals)
   double formal_s = 0;                     ///< PDPOTRI time [s]
+  /// Per pair, with more than one (empty for one: the fields above are that pair's).
+  std::vector<PairFit> pairs;
   bool ok() const { return problem.empty(); }
+};
+
+/// One pair's observations for a recovery of several: its orbit, observations and a-priori
+/// noise PSD (budget model), each weighted by its own stochastic model.
+struct PairData {
+  const PairOrbit* orbit = nullptr;
+  const Observations* observations = nullptr;
+  NoisePsd budget;
 };
 
 /// The observations a recovery is asked for, before they exist (a campaign's scenario) or as
@@ -124,6 +143,17 @@ Eigen::VectorXd refinement_rhs(const parallel::Comm& comm, DesignRows& design, c
 Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& settings,
                  const GradientBasis& basis, const Parameters& params, const PairOrbit& orbit,
                  const Observations& observations, const NoisePsd& budget = {});
+
+/// The same over several pairs (e.g. MAGIC's polar and inclined pairs; GROOPS's
+/// NormalsAccumulate): N = sum_k w_k A_k^T P_k A_k, w = sum_k w_k A_k^T P_k l_k, each pair with
+/// its own arcs, decorrelation filter (re-estimated from its own residuals) and arc
+/// parameters, and its weight w_k = sigma0_1^2 / sigma0_k^2 from the iteration before (1 in
+/// iteration 0): a variance-component estimate in units of the first pair's noise, whose
+/// sigma0_k is v_k^T P_k v_k over its share n_k/n of the unknowns' redundancy. sigma0 of the
+/// solution is sqrt(sum_k w_k v_k^T P_k v_k / (n - u - arc parameters)), formal errors
+/// sigma0 sqrt(diag N^-1). One pair gives exactly recover() above.
+Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const Settings& settings,
+                 const GradientBasis& basis, const Parameters& params, std::span<const PairData> pairs);
 
 /// Degree RMS in geoid height: R sqrt(sum_m (dC_nm^2 + dS_nm^2) / (2n + 1)) per degree
 /// n = 0..params.max_degree() (zero for degrees not estimated). [m]
