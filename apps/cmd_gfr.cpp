@@ -36,17 +36,27 @@ namespace fs = std::filesystem;
 struct GfrJob {
   gfr::Settings settings;
   background::Settings background;  ///< the section background: what the observations are reduced by
+  std::vector<std::string> pairs;   ///< key pairs: the other scenarios of the campaign whose pairs join the recovery
+  InputLocation pairs_at;
   std::string resolved;  ///< settings (+ input identities); its hash identifies the output
 };
 
 /// The keys of a gfr section, the section background among them.
 GfrJob read_job(const config::Node& node) {
-  GfrJob job{gfr::Settings::read(node), {}, ""};
+  GfrJob job{gfr::Settings::read(node), {}, {}, {}, ""};
   const config::Node section = node.child_or_empty(
       "background", "the background models the observations are reduced by (docs/gfr.md, \"Truth and background\"); "
                     "absent: the truth, the orbit's own models");
   job.background = background::Settings::read(section);
   section.finish();
+  job.pairs = node.get<std::vector<std::string>>(
+      "pairs", {}, "",
+      "in a campaign: other scenarios of it (by name) whose pair joins this recovery, e.g. MAGIC's inclined pair beside the "
+      "polar one; each pair's normal equations are weighted by its own stochastic model (docs/gfr.md, \"Several pairs\"). "
+      "graceloop gfr takes --orbit (and --noise) once per pair instead");
+  job.pairs_at = node.location("pairs");
+  for (const std::string& name : job.pairs)
+    if (auto problem = config::plain_name(name)) node.fail("pairs", "'" + name + "' " + *problem);
   return job;
 }
 
@@ -57,74 +67,128 @@ GfrJob gfr_job(const config::Node& node, const std::string& identity_suffix) {
   return job;
 }
 
+/// The files of one pair: its orbit and (empty: noise-free) its noise.
+struct PairFiles {
+  fs::path orbit, noise;
+};
+
+/// One pair's inputs: its orbit and line-of-sight noise.
+struct PairInputs {
+  PairFiles files;
+  gfr::PairOrbit orbit;
+  std::vector<double> noise;  ///< line-of-sight noise per epoch [m/s^2]; empty: noise-free
+  gfr::NoisePsd noise_psd;    ///< the noise file's line-of-sight target PSD (empty: none)
+};
+
 /// The inputs of a recovery, read and checked on every rank before the heavy work.
 struct GfrInputs {
   std::string reference_path;
   gfr::Coefficients reference;
   std::string reference_time;  ///< which time of the model the reference is (gfr::Reference::how)
   std::string reference_tide_system;  ///< the model's tide_system header key
-  gfr::PairOrbit orbit;
-  std::vector<double> noise;  ///< line-of-sight noise per epoch [m/s^2]; empty: noise-free
-  gfr::NoisePsd noise_psd;    ///< the noise file's line-of-sight target PSD (empty: none)
+  std::vector<PairInputs> pairs;      ///< one or more (the first sets the reference's time)
   std::vector<double> monthly_signal_m;  ///< signal reference by degree (gravity/signal.hpp); empty: none [m]
   int signal_year = 0;                   ///< the calendar year it is for
 };
 
+/// InputError unless `other` flies over the span of `first` (the reference's time is the
+/// first pair's): the same epoch, epochs and way of following the field's time.
+void check_same_span(const gfr::PairOrbit& first, const gfr::PairOrbit& other) {
+  const bool same = other.epoch_mjd_tt == first.epoch_mjd_tt && other.t_tt_s.size() == first.t_tt_s.size() &&
+                    other.t_tt_s.front() == first.t_tt_s.front() && other.t_tt_s.back() == first.t_tt_s.back() &&
+                    other.gravity_time_variable == first.gravity_time_variable;
+  if (!same)
+    throw InputError({other.source}, fmt::format("a recovery over several pairs needs them over one span: this orbit has {} epochs over "
+                                                 "{:g} .. {:g} s, {} has {} over {:g} .. {:g} s (and the same epoch and time_variable)",
+                                                 other.size(), other.t_tt_s.front(), other.t_tt_s.back(), first.source, first.size(),
+                                                 first.t_tt_s.front(), first.t_tt_s.back()));
+}
 
-GfrInputs read_inputs(const gfr::Settings& settings, const fs::path& orbit, const fs::path& noise,
-                      const parallel::Comm& world) {
+GfrInputs read_inputs(const gfr::Settings& settings, const std::vector<PairFiles>& files, const parallel::Comm& world) {
   GfrInputs in;
   parallel::collective(world, [&] {
     in.reference_path = data_file(settings.reference_field).string();
-    in.orbit = gfr::read_pair_orbit(orbit, settings.model == gfr::FunctionalModel::with_centrifugal);
+    for (const PairFiles& f : files) {
+      PairInputs p{f, gfr::read_pair_orbit(f.orbit, settings.model == gfr::FunctionalModel::with_centrifugal), {}, {}};
+      if (!in.pairs.empty()) check_same_span(in.pairs.front().orbit, p.orbit);
+      in.pairs.push_back(std::move(p));
+    }
+    const gfr::PairOrbit& first = in.pairs.front().orbit;
     const gravity::IcgemModel model = gravity::IcgemModel::read(in.reference_path);
-    gfr::Reference ref_field = gfr::reference_for_orbit(model, in.orbit);
-    if (model.time_variable() && in.orbit.epoch_mjd_tt) {
-      in.signal_year = gravity::calendar_year_of_mjd(*in.orbit.epoch_mjd_tt);
+    gfr::Reference ref_field = gfr::reference_for_orbit(model, first);
+    if (model.time_variable() && first.epoch_mjd_tt) {
+      in.signal_year = gravity::calendar_year_of_mjd(*first.epoch_mjd_tt);
       in.monthly_signal_m = gravity::monthly_signal_degree_rms_m(model, in.signal_year, settings.max_degree);
     }
     in.reference = std::move(ref_field.field);
     in.reference_time = ref_field.how;
     in.reference_tide_system = model.header().tide_system;
-    gfr::check_inputs(settings, in.orbit, in.reference.max_degree, in.reference_path);
-    gfr::check_memory(settings, in.orbit.size(), world.size(), io::physical_memory_bytes());
-    if (!noise.empty()) {
-      const gfr::NoiseSeries series = gfr::read_noise(noise);
-      in.noise = gfr::line_of_sight_noise(in.orbit, series);
-      in.noise_psd = series.target_psd;
+    for (PairInputs& p : in.pairs) {
+      gfr::check_inputs(settings, p.orbit, in.reference.max_degree, in.reference_path);
+      if (!p.files.noise.empty()) {
+        const gfr::NoiseSeries series = gfr::read_noise(p.files.noise);
+        p.noise = gfr::line_of_sight_noise(p.orbit, series);
+        p.noise_psd = series.target_psd;
+      }
+      if (settings.stochastic->needs_noise_psd && p.noise_psd.empty())
+        throw InputError(settings.stochastic_at, "stochastic_model " + std::string(settings.stochastic->name) +
+                                                     " needs a noise file with target spectra (/targets); " +
+                                                     (p.files.noise.empty() ? std::string("none was given") : p.files.noise.string() + " has none"));
     }
-    if (settings.stochastic->needs_noise_psd && in.noise_psd.empty())
-      throw InputError(settings.stochastic_at, "stochastic_model " + std::string(settings.stochastic->name) +
-                                                   " needs a noise file with target spectra (/targets); " +
-                                                   (noise.empty() ? std::string("none was given") : noise.string() + " has none"));
+    std::size_t epochs = 0;
+    for (const PairInputs& p : in.pairs) epochs += p.orbit.size();
+    gfr::check_memory(settings, epochs, world.size(), io::physical_memory_bytes());
   });
   return in;
 }
 
-/// Runs the recovery and writes `output`; returns the problem (empty on success).
-std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::path& noise_file, const fs::path& output,
-                    const parallel::Comm& world) {
+/// The parts of the second and further pairs' fits in the output (layout::gfr::pair_*).
+void write_pairs(io::Writer& out, const GfrInputs& in, const std::vector<gfr::Observations>& obs, const gfr::Recovery& r) {
+  namespace G = layout::gfr;
+  out.attribute(G::pairs.object, G::pairs.name, static_cast<double>(in.pairs.size()));
+  if (in.pairs.size() < 2) return;
+  for (std::size_t k = 0; k < in.pairs.size(); ++k) {
+    const std::string id = std::to_string(k + 1);
+    const auto put = [&](const layout::Dataset& d, const std::vector<double>& v) { out.write(layout::at(d, id), v, d.units, d.description); };
+    put(G::pair_reduced_m_s2, obs[k].l_m_s2);
+    put(G::pair_noise_m_s2, obs[k].noise_m_s2);
+    put(G::pair_residuals_m_s2, r.pairs[k].residuals_m_s2);
+    put(G::pair_sigma0, r.pairs[k].sigma0_m_s2);
+    put(G::pair_weight, r.pairs[k].weight);
+    out.attribute(layout::at(G::pair_orbit_file.object, id), G::pair_orbit_file.name, in.pairs[k].files.orbit.string());
+    out.attribute(layout::at(G::pair_noise_file.object, id), G::pair_noise_file.name,
+                  in.pairs[k].files.noise.empty() ? std::string("none (noise-free)") : in.pairs[k].files.noise.string());
+  }
+}
+
+/// Runs the recovery over the pairs and writes `output`; returns the problem (empty on success).
+std::string run_gfr(const GfrJob& job, const std::vector<PairFiles>& files, const fs::path& output, const parallel::Comm& world) {
   const auto t0 = std::chrono::steady_clock::now();
   const gfr::Settings& settings = job.settings;
-  GfrInputs in = read_inputs(settings, orbit_file, noise_file, world);
+  GfrInputs in = read_inputs(settings, files, world);
   gfr::Coefficients reference = in.reference.truncated(settings.max_degree);
   gfr::Parameters params(settings.min_degree, settings.max_degree);
   gfr::GradientBasis basis = gfr::gravity_basis(reference.gm_m3_s2, reference.radius_m, settings.max_degree);
   parallel::BlacsGrid grid = parallel::BlacsGrid::squarest(world);
+  std::size_t epochs = 0;
+  for (const PairInputs& p : in.pairs) epochs += p.orbit.size();
   if (world.rank() == 0)
-    spdlog::info("gfr: {} unknowns (degrees {}..{}), {} observations, {} ranks on a {}x{} grid, model {}", params.size(),
-                 params.min_degree(), params.max_degree(), in.orbit.size(), world.size(), grid.nprow(), grid.npcol(),
-                 gfr::to_string(settings.model));
+    spdlog::info("gfr: {} unknowns (degrees {}..{}), {} observations of {} pair{}, {} ranks on a {}x{} grid, model {}", params.size(),
+                 params.min_degree(), params.max_degree(), epochs, in.pairs.size(), in.pairs.size() > 1 ? "s" : "", world.size(),
+                 grid.nprow(), grid.npcol(), gfr::to_string(settings.model));
   if (world.rank() == 0) spdlog::info("gfr: reference field {}: {}", in.reference_path, in.reference_time);
   if (world.rank() == 0)
-    spdlog::info("gfr: memory estimate {} per rank (node: {})",
-                 io::bytes_text(gfr::estimate_memory(settings, in.orbit.size(), world.size()).total()),
+    spdlog::info("gfr: memory estimate {} per rank (node: {})", io::bytes_text(gfr::estimate_memory(settings, epochs, world.size()).total()),
                  io::bytes_text(io::physical_memory_bytes()));
-  const std::vector<double> mismatch =
-      job.background.is_truth() ? std::vector<double>{} : background::mismatch(job.background, in.orbit, world);
-  gfr::Observations obs =
-      gfr::synthesise(basis, params, reference, in.orbit, in.noise, settings.model, world, settings.model_degree, mismatch);
-  gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, in.orbit, obs, in.noise_psd);
+  std::vector<gfr::Observations> obs;
+  for (const PairInputs& p : in.pairs) {
+    const std::vector<double> mismatch =
+        job.background.is_truth() ? std::vector<double>{} : background::mismatch(job.background, p.orbit, world);
+    obs.push_back(gfr::synthesise(basis, params, reference, p.orbit, p.noise, settings.model, world, settings.model_degree, mismatch));
+  }
+  std::vector<gfr::PairData> pairs;
+  for (std::size_t k = 0; k < in.pairs.size(); ++k) pairs.push_back({&in.pairs[k].orbit, &obs[k], in.pairs[k].noise_psd});
+  gfr::Recovery result = gfr::recover(world, grid, settings, basis, params, pairs);
   if (!result.ok()) return result.problem;
   for (std::size_t i = 0; i < result.iterations.size() && world.rank() == 0; ++i) {
     // The unknowns of this solution: degrees min..its own max (model_degree before the last).
@@ -132,12 +196,13 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
     const double unknowns = std::pow(it.max_degree + 1.0, 2) - std::pow(static_cast<double>(params.min_degree()), 2);
     spdlog::info("gfr: solution {} (degree {}): assembly {:.1f} GFLOP/s over the job (design {:.1f} s, whitening {:.1f} s, "
                  "update {:.1f} s)",
-                 i, it.max_degree, parallel::gram_flops(unknowns, static_cast<double>(in.orbit.size())) / it.assembly.total_s * 1e-9,
+                 i, it.max_degree, parallel::gram_flops(unknowns, static_cast<double>(epochs)) / it.assembly.total_s * 1e-9,
                  it.assembly.design_s, it.assembly.whiten_s, it.assembly.update_s);
   }
   namespace G = layout::gfr;
   io::Writer out(output, io::make_provenance("gfr", job.resolved), world);
-  gfr::write_recovery(out, world, settings, params, reference, in.orbit, obs, result);
+  gfr::write_recovery(out, world, settings, params, reference, in.pairs.front().orbit, obs.front(), result);
+  write_pairs(out, in, obs, result);
   if (!in.monthly_signal_m.empty()) {
     const layout::Dataset& signal = G::monthly_signal_geoid_height_m;
     out.write(layout::path(signal), in.monthly_signal_m, signal.units, signal.description);
@@ -147,8 +212,8 @@ std::string run_gfr(const GfrJob& job, const fs::path& orbit_file, const fs::pat
   attr(G::reference_field, in.reference_path);
   attr(G::reference_time, in.reference_time);
   attr(G::reference_tide_system, in.reference_tide_system);
-  attr(G::orbit_file, orbit_file.string());
-  attr(G::noise_file, noise_file.empty() ? std::string("none (noise-free)") : noise_file.string());
+  attr(G::orbit_file, in.pairs.front().files.orbit.string());
+  attr(G::noise_file, in.pairs.front().files.noise.empty() ? std::string("none (noise-free)") : in.pairs.front().files.noise.string());
   attr(G::wall_time_s, app::seconds_since(t0));
   out.commit();
   if (world.rank() == 0) spdlog::info("gfr: wrote {} in {:.1f} s", output.string(), app::seconds_since(t0));
@@ -174,10 +239,25 @@ campaign::StageOutcome gfr_stage(const campaign::StageContext& c) {
     throw InputError({noise.string()}, "the gfr stage needs the noise stage's output (the campaign lists the noise stage: run it first)");
   if (!with_noise && c.comm.rank() == 0)
     spdlog::warn("gfr {}: noise-free recovery (the campaign has no noise stage)", c.scenario.name);
-  const GfrJob job = gfr_job(gfr_section(c),
-                             app::input_identity(with_noise ? std::vector<fs::path>{orbit, noise} : std::vector<fs::path>{orbit}));
+  std::vector<PairFiles> files{{orbit, with_noise ? noise : fs::path()}};
+  const GfrJob keys = read_job(gfr_section(c));
+  for (const std::string& name : keys.pairs) {
+    if (name == c.scenario.name) throw InputError(keys.pairs_at, "'" + name + "' is this scenario itself; name the other pairs' scenarios");
+    const fs::path dir = c.directory.parent_path() / name;
+    const PairFiles other{dir / layout::run::orbit.path, with_noise ? dir / layout::run::noise.path : fs::path()};
+    for (const fs::path& f : {other.orbit, other.noise})
+      if (!f.empty() && !fs::exists(f))
+        throw InputError({f.string()}, "gfr.pairs of scenario " + c.scenario.name + " names " + name +
+                                           ", whose orbit and noise stages have not written this (is " + name + " a scenario of the campaign?)");
+    files.push_back(other);
+  }
+  std::vector<fs::path> inputs;
+  for (const PairFiles& f : files)
+    for (const fs::path& p : {f.orbit, f.noise})
+      if (!p.empty()) inputs.push_back(p);
+  const GfrJob job = gfr_job(gfr_section(c), app::input_identity(inputs));
   if (io::is_complete_output(out, sha256_hex(job.resolved), c.comm)) return {out, true};
-  std::string problem = run_gfr(job, orbit, with_noise ? noise : fs::path(), out, c.comm);
+  std::string problem = run_gfr(job, files, out, c.comm);
   if (!problem.empty()) throw Error("gfr " + c.scenario.name + ": " + problem);
   return {out, false};
 }
@@ -221,28 +301,45 @@ void gfr_check(const campaign::StageContext& c) {
 app::StageRegistration stage("gfr", gfr_stage, gfr_check);
 
 struct Options {
-  std::string settings, orbit, noise, output;
+  std::string settings, output;
+  std::vector<std::string> orbit, noise;
 };
 
 app::Registration reg("gfr", "Gravity field recovery from the orbit and noise files (acceleration approach, ScaLAPACK)",
                       [](CLI::App& cmd) -> app::Action {
   auto o = std::make_shared<Options>();
   cmd.add_option("settings", o->settings, "YAML with the gfr keys at its top level (docs/gfr.md)")->required();
-  cmd.add_option("--orbit", o->orbit, "orbit file (HDF5, layout in docs/gfr.md)")->required();
-  cmd.add_option("--noise", o->noise, "noise file (HDF5); without it the observations are noise-free");
+  cmd.add_option("--orbit", o->orbit, "orbit file (HDF5, layout in docs/gfr.md); once per pair for a recovery over several pairs")
+      ->required()
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd.add_option("--noise", o->noise, "noise file (HDF5), once per --orbit in the same order; without any the observations are noise-free")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd.add_option("-o,--output", o->output, "output file (HDF5)")->required();
   return [o](const parallel::Comm& world) {
     GfrJob job;
-    const std::vector<fs::path> inputs = {o->settings, o->orbit, o->noise};
+    std::vector<fs::path> inputs = {o->settings};
+    std::vector<PairFiles> files;
+    for (std::size_t k = 0; k < o->orbit.size(); ++k) {
+      files.push_back({o->orbit[k], k < o->noise.size() ? fs::path(o->noise[k]) : fs::path()});
+      inputs.push_back(o->orbit[k]);
+      if (k < o->noise.size()) inputs.push_back(o->noise[k]);
+    }
     parallel::collective(world, [&] {
+      if (!o->noise.empty() && o->noise.size() != o->orbit.size())
+        throw InputError({"command line", 0, "--noise"}, fmt::format("{} noise files for {} orbit files: give one per --orbit, in the same "
+                                                                     "order, or none", o->noise.size(), o->orbit.size()));
       io::check_outputs({{o->output}}, inputs, "-o");
       job = gfr_job(config::Node::load_file(o->settings), "");
+      if (!job.pairs.empty())
+        throw InputError(job.pairs_at, "pairs names scenarios of a campaign; graceloop gfr takes --orbit (and --noise) once per pair instead");
     });
     io::OutputClaim claim;
     parallel::collective(world, [&] {
       if (world.rank() == 0) claim = io::OutputClaim({{o->output}}, inputs, "-o", "graceloop gfr -o " + o->output);
     });
-    std::string problem = run_gfr(job, o->orbit, o->noise, o->output, world);
+    std::string problem = run_gfr(job, files, o->output, world);
     if (problem.empty()) return 0;
     if (world.rank() == 0) spdlog::error("gfr: {}", problem);
     return 2;
@@ -259,7 +356,7 @@ std::string recovery_to_file(const config::Node& settings, const std::filesystem
   GfrJob job;
   parallel::collective(world, [&] { job = gfr_job(settings, input_identity({orbit, noise})); });
   if (io::is_complete_output(output, sha256_hex(job.resolved), world)) return "";
-  return run_gfr(job, orbit, noise, output, world);
+  return run_gfr(job, {{orbit, noise}}, output, world);
 }
 
 }  // namespace graceloop::app

@@ -34,7 +34,7 @@ def _fill(p, at):
 
 def path(kind, key, at=None):
     """The HDF5 path of dataset `key` of `kind`; `at` fills its placeholder ({sat}, {model},
-    {component}; required exactly when the path has one)."""
+    {component}, {pair}; required exactly when the path has one)."""
     p = dataset(kind, key)["path"]
     if bool(_PLACEHOLDER.search(p)) != (at is not None):
         raise ValueError(f"layout {kind}/{key}: {p} " + ("needs a value for its placeholder" if at is None else "does not repeat"))

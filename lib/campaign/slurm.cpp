@@ -75,6 +75,20 @@ std::string sbatch_folder(const std::filesystem::path& folder, const std::string
   return out;
 }
 
+namespace {
+
+/// Whether a scenario's recovery joins other scenarios' pairs (gfr.pairs): its gfr task then
+/// waits for every prepare task, not only its own.
+bool joins_pairs(const Campaign& c) {
+  for (const Scenario& sc : c.scenarios) {
+    const YAML::Node root = YAML::Load(sc.text);
+    if (root["gfr"] && root["gfr"]["pairs"] && root["gfr"]["pairs"].size() > 0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<SlurmScript> slurm_scripts(const Campaign& c, const SlurmScriptOptions& o) {
   const std::filesystem::path logs = o.run_directory / layout::run::slurm_logs.path;
   const std::string run = shell_quote(o.executable.string(), "--executable") + " run " +
@@ -92,11 +106,13 @@ std::vector<SlurmScript> slurm_scripts(const Campaign& c, const SlurmScriptOptio
                          " --scenario-index \"$SLURM_ARRAY_TASK_ID\" --stages gfr\n"},
       {"report.sbatch", header(c, "report", c.slurm.report) + run + " --stages report\n"},
       {"submit.sh",
-       "#!/bin/bash\n# Submits campaign '" + c.name + "': prepare array -> gfr array (task by task) -> report.\n"
+       "#!/bin/bash\n# Submits campaign '" + c.name + "': prepare array -> gfr array (" +
+           std::string(joins_pairs(c) ? "after every prepare task: a recovery joins other scenarios' pairs" : "task by task") + ") -> report.\n"
        "set -euo pipefail\ncd \"$(dirname \"$0\")\"\n"
        "logs=" + log_folder + "\n"
        "prepare=$(sbatch --parsable --output=\"$logs/prepare_%A_%a.log\" prepare.sbatch)\n"
-       "gfr=$(sbatch --parsable --output=\"$logs/gfr_%A_%a.log\" --dependency=aftercorr:$prepare gfr.sbatch)\n"
+       "gfr=$(sbatch --parsable --output=\"$logs/gfr_%A_%a.log\" --dependency=" + std::string(joins_pairs(c) ? "afterok" : "aftercorr") +
+           ":$prepare gfr.sbatch)\n"
        "report=$(sbatch --parsable --output=\"$logs/report_%j.log\" --dependency=afterok:$gfr report.sbatch)\n"
        "echo \"prepare=$prepare gfr=$gfr report=$report\"\n"}};
 }

@@ -11,7 +11,8 @@
 // the root attributes `layout_version` and `content_sha256` (io::Writer).
 //
 // A path with a placeholder in braces repeats: `{sat}` per satellite (A, B), `{model}` per
-// stochastic model of a Monte Carlo summary, `{component}` per component of a noise budget;
+// stochastic model of a Monte Carlo summary, `{component}` per component of a noise budget,
+// `{pair}` per pair of a recovery over several (1, 2, ...);
 // layout::at(entry, "A") gives the path.
 #pragma once
 
@@ -74,7 +75,7 @@ consteval const Entry& declared(const std::array<Entry, N>& list, std::string_vi
   throw "layout: no entry with this key";
 }
 
-/// `d.path` with its placeholder (`{sat}`, `{model}`, `{component}`) replaced by `value`.
+/// `d.path` with its placeholder (`{sat}`, `{model}`, `{component}`, `{pair}`) replaced by `value`.
 std::string at(const Dataset& d, std::string_view value);
 /// A path (e.g. an Attribute's object) with its placeholder replaced by `value`;
 /// PreconditionError when it has none.
@@ -412,6 +413,15 @@ inline constexpr auto datasets = std::to_array<Dataset>({
         "along the line of sight (gfr.background; written when the background is not the truth)"},
     {"centrifugal_m_s2", "/observations/centrifugal_m_s2", "m/s^2", "N", "centrifugal term rdot_AB . edot_AB (zero for gradient_only)"},
     {"residuals_m_s2", "/residuals/range_acceleration_m_s2", "m/s^2", "N", "post-fit residuals of the last iteration"},
+    // A recovery over several pairs (graceloop gfr with --orbit given more than once, gfr.pairs):
+    // each pair's part, pair = 1, 2, ... in the order given; the datasets above are the first pair's.
+    {"pair_reduced_m_s2", "/pairs/{pair}/reduced_m_s2", "m/s^2", "N", "the pair's reduced observations l (several pairs)"},
+    {"pair_noise_m_s2", "/pairs/{pair}/noise_m_s2", "m/s^2", "N", "noise added to the pair's observations (several pairs)"},
+    {"pair_residuals_m_s2", "/pairs/{pair}/residuals_m_s2", "m/s^2", "N", "the pair's post-fit residuals of the last iteration (several pairs)"},
+    {"pair_sigma0", "/pairs/{pair}/sigma0_m_s2", "m/s^2", "I",
+        "the pair's own sigma0 per iteration: its v^T P v over its observations, arc parameters and share of the unknowns (several pairs)"},
+    {"pair_weight", "/pairs/{pair}/weight", "1", "I",
+        "the pair's weight in each iteration's normal equations, relative to the first pair's: sigma0_1^2/sigma0_k^2 of the iteration before, 1 in iteration 0 (several pairs)"},
     {"normals_N", "/normals/N", "(m/s^2)^-2", "P x P", "A^T P A of the last iteration; upper triangle valid, lower triangle zero (symmetric)"},
     {"normals_w", "/normals/w", "(m/s^2)^-1", "P", "A^T P l of the last iteration"},
     {"normals_lPl", "/normals/lPl", "1", "1", "l^T P l of the last iteration"},
@@ -431,6 +441,9 @@ inline constexpr auto attributes = std::to_array<Attribute>({
     {"reference_time", "/", "reference_time", "", "how the reference field follows time"},
     {"reference_tide_system", "/", "reference_tide_system", "", "tide system of the reference field (its ICGEM header), and so of the solution"},
     {"orbit_file", "/", "orbit_file", "", "the orbit file"},
+    {"pair_orbit_file", "/pairs/{pair}", "orbit_file", "", "the pair's orbit file (several pairs)"},
+    {"pair_noise_file", "/pairs/{pair}", "noise_file", "", "the pair's noise file (several pairs)"},
+    {"pairs", "/", "pairs", "1", "number of pairs whose observations the recovery combines"},
     {"noise_file", "/", "noise_file", "", "the noise file, or none (noise-free)"},
     {"wall_time_s", "/", "wall_time_s", "s", "wall time of the stage"},
 });
@@ -471,6 +484,11 @@ inline constexpr const Dataset& noise_m_s2 = declared(datasets, "noise_m_s2");
 inline constexpr const Dataset& background_m_s2 = declared(datasets, "background_m_s2");
 inline constexpr const Dataset& centrifugal_m_s2 = declared(datasets, "centrifugal_m_s2");
 inline constexpr const Dataset& residuals_m_s2 = declared(datasets, "residuals_m_s2");
+inline constexpr const Dataset& pair_reduced_m_s2 = declared(datasets, "pair_reduced_m_s2");
+inline constexpr const Dataset& pair_noise_m_s2 = declared(datasets, "pair_noise_m_s2");
+inline constexpr const Dataset& pair_residuals_m_s2 = declared(datasets, "pair_residuals_m_s2");
+inline constexpr const Dataset& pair_sigma0 = declared(datasets, "pair_sigma0");
+inline constexpr const Dataset& pair_weight = declared(datasets, "pair_weight");
 inline constexpr const Dataset& normals_N = declared(datasets, "normals_N");
 inline constexpr const Dataset& normals_w = declared(datasets, "normals_w");
 inline constexpr const Dataset& normals_lPl = declared(datasets, "normals_lPl");
@@ -488,6 +506,9 @@ inline constexpr const Attribute& reference_field = declared(attributes, "refere
 inline constexpr const Attribute& reference_time = declared(attributes, "reference_time");
 inline constexpr const Attribute& reference_tide_system = declared(attributes, "reference_tide_system");
 inline constexpr const Attribute& orbit_file = declared(attributes, "orbit_file");
+inline constexpr const Attribute& pair_orbit_file = declared(attributes, "pair_orbit_file");
+inline constexpr const Attribute& pair_noise_file = declared(attributes, "pair_noise_file");
+inline constexpr const Attribute& pairs = declared(attributes, "pairs");
 inline constexpr const Attribute& noise_file = declared(attributes, "noise_file");
 inline constexpr const Attribute& wall_time_s = declared(attributes, "wall_time_s");
 }  // namespace gfr

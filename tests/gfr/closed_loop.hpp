@@ -1,6 +1,6 @@
 // Test fixtures of the recovery: a simple pair orbit and a synthetic reference field.
 //
-// Orbit: both satellites on one circular Kepler orbit (radius R + 450 km, inclination 89 deg),
+// Orbit: both satellites on one circular Kepler orbit (radius R + 450 km, inclination 89 deg by default),
 // B 200 km ahead of A, in the inertial frame; the Earth-fixed positions are the inertial ones
 // rotated about z by -omega t with omega = 7.292115e-5 rad/s (uniform rotation, no
 // precession/nutation/polar motion), enough to give a field recovery a realistic ground-track
@@ -21,13 +21,16 @@ constexpr double gm = 3.986004415e14;  // m^3/s^2 (EGM2008/EIGEN value)
 constexpr double radius = 6378136.3;   // m
 constexpr double omega_earth = 7.292115e-5;  // rad/s (IERS Conventions 2010, sec. 1.2)
 
-inline PairOrbit kepler_pair(double days, double dt_s) {
+/// inclination_deg and node_rad (its ascending node's longitude at t = 0) give the orbit
+/// plane; the default is the polar pair above.
+inline PairOrbit kepler_pair(double days, double dt_s, double inclination_deg = 89.0, double node_rad = 0.0) {
   PairOrbit o;
   o.source = "kepler_pair (test)";
-  const double a = radius + 450e3, inc = 89.0 * M_PI / 180.0, n = std::sqrt(gm / (a * a * a));
+  const double a = radius + 450e3, inc = inclination_deg * M_PI / 180.0, n = std::sqrt(gm / (a * a * a));
   const double du = 200e3 / a;
   auto state = [&](double u, Eigen::Vector3d& r, Eigen::Vector3d& v) {
-    Eigen::Vector3d p(1, 0, 0), q(0, std::cos(inc), std::sin(inc));
+    const Eigen::Vector3d p(std::cos(node_rad), std::sin(node_rad), 0);
+    const Eigen::Vector3d q = std::cos(inc) * Eigen::Vector3d(-std::sin(node_rad), std::cos(node_rad), 0) + std::sin(inc) * Eigen::Vector3d::UnitZ();
     r = a * (std::cos(u) * p + std::sin(u) * q);
     v = a * n * (-std::sin(u) * p + std::cos(u) * q);
   };

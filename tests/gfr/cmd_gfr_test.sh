@@ -92,4 +92,30 @@ out=$("$@" "$graceloop" gfr deg.yaml --orbit orbit.h5 -o bad.h5 2>&1); rc=$?
 printf '%s\n' "$out"
 [ $rc -eq 1 ] && printf '%s\n' "$out" | grep -q "max_degree" || { echo "FAIL: degree above the field's accepted"; exit 1; }
 [ ! -f bad.h5 ] || { echo "FAIL: bad.h5 written"; exit 1; }
+# Two pairs (--orbit and --noise once per pair): the same pair twice gives each pair's part
+# under /pairs/1 and /pairs/2 (the declared layout), weights 1 (equal sigma0), and the
+# solution of the single pair (N and w exactly doubled) to 1e-12 relative; one noise file
+# for two orbits, and orbits over different spans, are refused naming the option or file.
+out=$("$@" "$graceloop" gfr gfr.yaml --orbit orbit.h5 --orbit orbit.h5 --noise noise.h5 --noise noise.h5 -o two.h5 2>&1); rc=$?
+[ $rc -eq 0 ] || { printf '%s\n' "$out"; echo "FAIL: two pairs exited $rc"; exit 1; }
+/usr/bin/python3 - gfr.h5 two.h5 "$tools" <<'PY' || { echo "FAIL: two.h5's pairs"; exit 1; }
+import sys
+import h5py
+import numpy as np
+sys.path.insert(0, sys.argv[3])
+import graceloop_layout as layout
+with h5py.File(sys.argv[1], "r") as one, h5py.File(sys.argv[2], "r") as two:
+    x1, x2 = one[layout.path("gfr", "solution_x")][:], two[layout.path("gfr", "solution_x")][:]
+    w = [two[layout.path("gfr", "pair_weight", k)][:] for k in ("1", "2")]
+    r = two[layout.path("gfr", "pair_residuals_m_s2", "2")][:]
+    ok = two.attrs["pairs"] == 2 and all((v == 1).all() for v in w) and len(r) == len(one[layout.path("gfr", "residuals_m_s2")][:])
+    worst = np.max(np.abs(x2 - x1) / np.abs(x1))
+print(f"two pairs: weights {w[1]}, worst relative difference to one pair {worst:.2e}")
+sys.exit(0 if ok and worst < 1e-12 else 1)
+PY
+out=$("$@" "$graceloop" gfr gfr.yaml --orbit orbit.h5 --orbit orbit.h5 --noise noise.h5 -o bad.h5 2>&1); rc=$?
+[ $rc -eq 1 ] && printf '%s\n' "$out" | grep -q "1 noise files for 2 orbit files" || { printf '%s\n' "$out"; echo "FAIL: one noise for two orbits accepted"; exit 1; }
+out=$("$@" "$graceloop" gfr gfr.yaml --orbit orbit.h5 --orbit orbit10.h5 -o bad.h5 2>&1); rc=$?
+[ $rc -eq 1 ] && printf '%s\n' "$out" | grep -q "orbit10.h5.*over one span" || { printf '%s\n' "$out"; echo "FAIL: pairs over different spans accepted"; exit 1; }
+[ ! -f bad.h5 ] || { echo "FAIL: bad.h5 written"; exit 1; }
 echo "cmd_gfr_test: ok"

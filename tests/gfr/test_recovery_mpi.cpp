@@ -8,6 +8,7 @@
 #include <random>
 
 #include "closed_loop.hpp"
+#include "core/random.hpp"
 #include "gfr/recovery.hpp"
 #include "io/layout.hpp"
 #include "parallel/gram.hpp"
@@ -637,6 +638,7 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   // Every declared dataset the recovery writes in this configuration, with the declared units.
   for (const layout::Dataset* d : layout::kind("gfr").datasets) {
     if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters || d == &G::background_m_s2) continue;  // optional
+    if (std::string_view(d->path).starts_with("/pairs/")) continue;  // several pairs only (cmd_gfr_test.sh)
     ASSERT_TRUE(in.has(layout::path(*d))) << d->path;
     if (d != &G::parameter_names && d != &G::parameter_degree && d != &G::parameter_order && d != &G::parameter_is_sine) {
       EXPECT_EQ(read(*d).units, d->units) << d->path;
@@ -653,4 +655,83 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
       if (i <= j) EXPECT_NEAR(v, nref(i, j), 1e-10 * nref.cwiseAbs().maxCoeff()) << i << "," << j;
       else EXPECT_EQ(v, 0.0);
     }
+}
+
+// Guards the recovery over two pairs (issue 21's double pair: a polar pair with white noise of
+// 1e-9 m/s^2 and one at 70 deg, node 0.5 rad, with 2e-9; 2 days at 5 s each, d/o 12, welch with
+// 2 iterations): (1) the second pair's weight is its variance component, (1e-9/2e-9)^2 = 0.25
+// to 5 %; (2) the pair's formal errors lie below each single pair's at every degree; (3) its
+// true errors agree with its formal ones over 6 noise realisations, pooled over all
+// coefficients (1,000 values: 2 % scatter) to 10 %.
+TEST(ClosedLoop, DoublePairBeatsEachPairAndItsFormalErrorsHold) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  const int degree = 12;
+  Settings s = Settings::read(config::Node::from_string("max_degree: 12\niterations: 2\nblock_size: 32\nbatch_size: 1000\nfilter_order: 20\n", "test.yaml"));
+  const Coefficients reference = fixture::synthetic_field(degree);
+  const Parameters params(2, degree);
+  const GradientBasis basis = gravity_basis(fixture::gm, fixture::radius, degree);
+  const PairOrbit polar = fixture::kepler_pair(2.0, 5.0), inclined = fixture::kepler_pair(2.0, 5.0, 70.0, 0.5);
+  auto noisy = [&](const PairOrbit& o, double sigma, int seed) {
+    std::vector<double> z = GaussianStream({static_cast<std::uint64_t>(seed), "double-pair", "test", std::to_string(sigma), ""}).samples(0, static_cast<long>(o.size()));
+    for (double& v : z) v *= sigma;
+    return synthesise(basis, params, reference, o, z, s.model, world);
+  };
+  auto true_errors = [&](const Recovery& r) {
+    std::vector<double> ref = params.values(reference), d(ref.size());
+    for (std::size_t i = 0; i < ref.size(); ++i) d[i] = r.x[i] - ref[i];
+    return d;
+  };
+  const Observations obs_p = noisy(polar, 1e-9, 1), obs_i = noisy(inclined, 2e-9, 1);
+  const Recovery one_p = recover(world, grid, s, basis, params, polar, obs_p), one_i = recover(world, grid, s, basis, params, inclined, obs_i);
+  const PairData both[] = {{&polar, &obs_p, {}}, {&inclined, &obs_i, {}}};
+  const Recovery two = recover(world, grid, s, basis, params, both);
+  ASSERT_TRUE(one_p.ok() && one_i.ok() && two.ok()) << two.problem;
+  ASSERT_EQ(two.pairs.size(), 2u);
+  EXPECT_NEAR(two.pairs[1].weight.back(), 0.25, 0.25 * 0.05);
+  const auto fp = degree_rms_geoid_m(params, one_p.formal, 1.0), fi = degree_rms_geoid_m(params, one_i.formal, 1.0),
+             f2 = degree_rms_geoid_m(params, two.formal, 1.0);
+  for (int n = 2; n <= degree; ++n) {
+    EXPECT_LT(f2[n], fp[n]) << "degree " << n;
+    EXPECT_LT(f2[n], fi[n]) << "degree " << n;
+  }
+  double se = 0, sf = 0;
+  for (int seed = 1; seed <= 6; ++seed) {
+    const Observations op = noisy(polar, 1e-9, seed), oi = noisy(inclined, 2e-9, seed);
+    const PairData pair[] = {{&polar, &op, {}}, {&inclined, &oi, {}}};
+    const Recovery r = recover(world, grid, s, basis, params, pair);
+    ASSERT_TRUE(r.ok()) << r.problem;
+    const std::vector<double> d = true_errors(r);
+    for (std::size_t i = 0; i < d.size(); ++i) se += d[i] * d[i], sf += r.formal[i] * r.formal[i];
+  }
+  const double ratio = std::sqrt(se / sf);
+  EXPECT_NEAR(ratio, 1.0, 0.1);
+  if (world.rank() == 0)
+    std::printf("double pair: weight %.4f, formal at degree 2/12: %.3e/%.3e (polar %.3e/%.3e, inclined %.3e/%.3e), true/formal %.3f\n",
+                two.pairs[1].weight.back(), f2[2], f2[12], fp[2], fp[12], fi[2], fi[12], ratio);
+}
+
+// Guards the accumulation against an analytic case: the same pair given twice doubles N and w
+// exactly, so the solution is the single pair's to round-off (1e-12 relative), both pairs keep
+// weight 1 in every iteration (equal sigma0), and the formal errors are the single pair's
+// divided by sqrt(2), times the ratio of the two sigma0 (whose redundancies differ by the
+// unknowns counted once), to 1e-12.
+TEST(ClosedLoop, SamePairTwiceHalvesTheVariance) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(10, 1.0);
+  lp.settings.iterations = 2;
+  std::vector<double> noise = GaussianStream({5, "same-pair", "test", "lri", ""}).samples(0, static_cast<long>(lp.orbit.size()));
+  for (double& v : noise) v *= 1e-9;
+  const Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, noise, lp.settings.model, world);
+  const Recovery one = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
+  const PairData twice[] = {{&lp.orbit, &obs, {}}, {&lp.orbit, &obs, {}}};
+  const Recovery two = recover(world, grid, lp.settings, lp.basis, lp.params, twice);
+  ASSERT_TRUE(one.ok() && two.ok()) << two.problem;
+  for (double w : two.pairs[1].weight) EXPECT_EQ(w, 1.0);
+  const double ratio = two.iterations.back().sigma0_m_s2 / one.iterations.back().sigma0_m_s2 / std::sqrt(2.0);
+  for (std::size_t i = 0; i < one.x.size(); ++i) {
+    EXPECT_NEAR(two.x[i], one.x[i], 1e-12 * std::abs(one.x[i])) << i;
+    EXPECT_NEAR(two.formal[i], one.formal[i] * ratio, 1e-12 * one.formal[i]) << i;
+  }
 }
