@@ -41,6 +41,12 @@ struct GfrJob {
   std::string resolved;  ///< settings (+ input identities); its hash identifies the output
 };
 
+/// `name` with "{variant}" replaced by `variant` (a campaign's variants: the pair of the same variant).
+std::string with_variant(std::string name, const std::string& variant) {
+  for (std::size_t i = name.find("{variant}"); i != std::string::npos; i = name.find("{variant}")) name.replace(i, 9, variant);
+  return name;
+}
+
 /// The keys of a gfr section, the section background among them.
 GfrJob read_job(const config::Node& node) {
   GfrJob job{gfr::Settings::read(node), {}, {}, {}, ""};
@@ -52,11 +58,12 @@ GfrJob read_job(const config::Node& node) {
   job.pairs = node.get<std::vector<std::string>>(
       "pairs", {}, "",
       "in a campaign: other scenarios of it (by name) whose pair joins this recovery, e.g. MAGIC's inclined pair beside the "
-      "polar one; each pair's normal equations are weighted by its own stochastic model (docs/gfr.md, \"Several pairs\"). "
+      "polar one; each pair's normal equations are weighted by its own stochastic model (docs/gfr.md, \"Several pairs\"); "
+      "{variant} stands for this scenario's variant (the campaign's variants). "
       "graceloop gfr takes --orbit (and --noise) once per pair instead");
   job.pairs_at = node.location("pairs");
   for (const std::string& name : job.pairs)
-    if (auto problem = config::plain_name(name)) node.fail("pairs", "'" + name + "' " + *problem);
+    if (auto problem = config::plain_name(with_variant(name, "v"))) node.fail("pairs", "'" + name + "' " + *problem);
   return job;
 }
 
@@ -212,6 +219,8 @@ std::string run_gfr(const GfrJob& job, const std::vector<PairFiles>& files, cons
   attr(G::reference_field, in.reference_path);
   attr(G::reference_time, in.reference_time);
   attr(G::reference_tide_system, in.reference_tide_system);
+  attr(G::background, job.background.summary());
+  attr(G::aliasing, job.background.label());
   attr(G::orbit_file, in.pairs.front().files.orbit.string());
   attr(G::noise_file, in.pairs.front().files.noise.empty() ? std::string("none (noise-free)") : in.pairs.front().files.noise.string());
   attr(G::wall_time_s, app::seconds_since(t0));
@@ -241,7 +250,8 @@ campaign::StageOutcome gfr_stage(const campaign::StageContext& c) {
     spdlog::warn("gfr {}: noise-free recovery (the campaign has no noise stage)", c.scenario.name);
   std::vector<PairFiles> files{{orbit, with_noise ? noise : fs::path()}};
   const GfrJob keys = read_job(gfr_section(c));
-  for (const std::string& name : keys.pairs) {
+  for (const std::string& given : keys.pairs) {
+    const std::string name = with_variant(given, c.scenario.variant);
     if (name == c.scenario.name) throw InputError(keys.pairs_at, "'" + name + "' is this scenario itself; name the other pairs' scenarios");
     const fs::path dir = c.directory.parent_path() / name;
     const PairFiles other{dir / layout::run::orbit.path, with_noise ? dir / layout::run::noise.path : fs::path()};

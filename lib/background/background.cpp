@@ -73,8 +73,17 @@ int change_degree(const dynamics::Gravitation& g, const std::vector<std::unique_
 }  // namespace
 
 std::string Settings::summary() const {
+  if (is_truth()) return "the truth (the orbit's own models)";
   std::string s = "time-variable field " + std::string(time_variable == "mean" ? "held at its mean over the span" : "as the truth");
   for (const auto& [name, build] : replaced) s += ", " + name + (build ? " its own" : " left out");
+  return s;
+}
+
+std::string Settings::label() const {
+  if (is_truth()) return "none";
+  std::string s;
+  for (const auto& [name, build] : replaced) s += (s.empty() ? "" : "_") + name;
+  if (time_variable == "mean") s += s.empty() ? "his" : "_his";
   return s;
 }
 

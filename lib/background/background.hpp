@@ -45,6 +45,10 @@ struct Settings {
   bool is_truth() const { return time_variable == "modelled" && replaced.empty(); }
   /// One line: how the background differs from the truth.
   std::string summary() const;
+  /// A short name of what aliases: "none" for the truth, else the replaced kinds and "his"
+  /// for the time-variable field held at its mean (EIGEN-6S's trend and seasons stand for the
+  /// hydrology, ice and solid Earth signal), joined by "_": e.g. "ocean_tides_his".
+  std::string label() const;
   /// Reads the section: time_variable, and for each correction kind an optional section of
   /// its own (the keys of forces.<kind>, with their defaults).
   static Settings read(const config::Node& section);

@@ -47,12 +47,18 @@ void merge_overrides(Scenario& s, const YAML::Node& overrides) {
   s.text = ss.str();
   s.source = s.file.string();
   const config::Node base = s.config();  // syntax errors name the file and line
-  if (!overrides || overrides.IsNull()) return;
+  const bool variant = s.variant_overrides && s.variant_overrides.IsMap();
+  if ((!overrides || overrides.IsNull()) && !variant) return;
+  YAML::Node merged = overrides && !overrides.IsNull() ? merge(base.yaml(), overrides) : YAML::Clone(base.yaml());
+  if (variant) {
+    merged = merge(merged, s.variant_overrides);
+    merged["name"] = s.name;  // the variant's runs are told apart in logs and identities
+  }
   YAML::Emitter e;
-  e << merge(base.yaml(), overrides);
+  e << merged;
   s.text = e.c_str();
   // Line numbers of merged files refer to the merged text; name both files in messages.
-  s.source = s.file.string() + " (with campaign overrides)";
+  s.source = s.file.string() + (variant ? " (variant " + s.variant + ", with campaign overrides)" : " (with campaign overrides)");
 }
 
 }  // namespace
@@ -68,7 +74,7 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
   auto files = n.require<std::vector<std::string>>("scenarios", "", "scenario files, relative to the campaign file");
   if (!n.documenting() && files.empty()) n.fail("scenarios", "the list is empty: name at least one scenario file");
   for (const auto& f : files) {
-    Scenario s{std::filesystem::path(f).stem().string(), resolve(f, base_dir), "", ""};  // text: merge_overrides
+    Scenario s{std::filesystem::path(f).stem().string(), resolve(f, base_dir), "", "", "", {}};  // text: merge_overrides
     if (!n.documenting() && !std::filesystem::is_regular_file(s.file))
       n.fail("scenarios", "scenario file '" + f + "' not found (looked in " + base_dir.string() + " and the source tree)");
     if (auto problem = config::plain_name(s.name); problem && !n.documenting())
@@ -77,6 +83,27 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
       if (other.name == s.name) n.fail("scenarios", "two scenarios are named '" + s.name + "'");
     c.scenarios.push_back(s);
   }
+  if (!n.documenting() && n.has("variants")) {
+    c.variants = n.yaml()["variants"];
+    if (!c.variants.IsMap() || c.variants.size() == 0)
+      n.fail("variants", "expected a mapping of variant names to the keys each merges into every scenario (e.g. {none: {}, ocean: {gfr: ...}})");
+    std::vector<Scenario> expanded;
+    for (const Scenario& base : c.scenarios)
+      for (const auto& kv : c.variants) {
+        Scenario s = base;
+        s.variant = kv.first.as<std::string>();
+        s.name = base.name + "-" + s.variant;
+        if (auto problem = config::plain_name(s.name)) n.fail("variants", "variant '" + s.variant + "' gives the scenario name '" + s.name + "', which " + *problem);
+        if (!kv.second.IsNull() && !kv.second.IsMap()) n.fail("variants", "variant '" + s.variant + "': expected a mapping (or {})");
+        s.variant_overrides = kv.second.IsMap() ? kv.second : YAML::Node(YAML::NodeType::Map);
+        for (const auto& other : expanded)
+          if (other.name == s.name) n.fail("variants", "two scenarios are named '" + s.name + "'");
+        expanded.push_back(std::move(s));
+      }
+    c.scenarios = std::move(expanded);
+  }
+  n.child_or_empty("variants", "each scenario runs once per variant, named <stem>-<variant>: variant name -> keys merged into it after "
+                               "the overrides (same layout as a scenario file; {} for none); gfr.pairs may name <stem>-{variant}");
   c.stages = n.get<std::vector<std::string>>("stages", all_stages, "", "stages to run, in pipeline order");
   for (const auto& st : c.stages)
     if (std::find(all_stages.begin(), all_stages.end(), st) == all_stages.end())
@@ -108,6 +135,7 @@ Campaign read_campaign(const config::Node& n, const std::filesystem::path& base_
   // The provenance records the overrides as given (the reader above only declares the key).
   YAML::Node resolved = YAML::Load(n.resolved_yaml());
   if (c.overrides && c.overrides.IsMap()) resolved["overrides"] = c.overrides;
+  if (c.variants && c.variants.IsMap()) resolved["variants"] = c.variants;
   YAML::Emitter e;
   e << resolved;
   c.resolved_yaml = e.c_str();

@@ -6,6 +6,8 @@
 //                                                       # campaign file's folder
 //   stages: [lut, orbit, noise, gfr, report]            # default: all, in this order
 //   overrides: {span_days: 3, gfr: {max_degree: 30}}    # merged into every scenario
+//   variants: {none: {}, ocean: {gfr: {...}}}           # each scenario once per variant, named
+//                                                       # stem-variant, its mapping merged last
 //   gfr_ranks: all                                      # all: each GFR in turn on all ranks; group
 //   slurm: {partition: ..., account: ..., prepare: {time: "02:00:00", mem: 4G}, gfr: {ntasks: 8, ...},
 //           report: {...}}                              # prepare: the lut + orbit + noise task
@@ -47,6 +49,8 @@ struct Scenario {
   std::filesystem::path file;   ///< resolved path
   std::string text;             ///< the scenario as the stages read it (YAML; the file's own text without overrides)
   std::string source;           ///< how messages name it: the file, "(with campaign overrides)" when merged
+  std::string variant;          ///< its variant of the campaign's `variants` (empty: none); name is stem-variant
+  YAML::Node variant_overrides; ///< that variant's mapping, merged after the campaign's overrides
   /// A fresh view of `text` for one stage: each stage records its own keys and defaults.
   config::Node config() const;
 };
@@ -57,6 +61,7 @@ struct Campaign {
   std::vector<Scenario> scenarios;
   std::vector<std::string> stages;
   YAML::Node overrides;  ///< mapping merged into every scenario
+  YAML::Node variants;   ///< name -> mapping: each scenario file runs once per variant (empty: none)
   std::string gfr_ranks;  ///< "all" or "group"
   SlurmSettings slurm;
   std::string resolved_yaml;  ///< the campaign as read, defaults filled in

@@ -444,6 +444,8 @@ inline constexpr auto attributes = std::to_array<Attribute>({
     {"pair_orbit_file", "/pairs/{pair}", "orbit_file", "", "the pair's orbit file (several pairs)"},
     {"pair_noise_file", "/pairs/{pair}", "noise_file", "", "the pair's noise file (several pairs)"},
     {"pairs", "/", "pairs", "1", "number of pairs whose observations the recovery combines"},
+    {"background", "/", "background", "", "what the observations were reduced by (gfr.background): the truth, or how the background differs from it"},
+    {"aliasing", "/", "aliasing", "", "what aliases, in short: none (background = truth), else the background's own kinds and his (time-variable field at its mean), e.g. ocean_tides_his"},
     {"noise_file", "/", "noise_file", "", "the noise file, or none (noise-free)"},
     {"wall_time_s", "/", "wall_time_s", "s", "wall time of the stage"},
 });
@@ -509,6 +511,8 @@ inline constexpr const Attribute& orbit_file = declared(attributes, "orbit_file"
 inline constexpr const Attribute& pair_orbit_file = declared(attributes, "pair_orbit_file");
 inline constexpr const Attribute& pair_noise_file = declared(attributes, "pair_noise_file");
 inline constexpr const Attribute& pairs = declared(attributes, "pairs");
+inline constexpr const Attribute& background = declared(attributes, "background");
+inline constexpr const Attribute& aliasing = declared(attributes, "aliasing");
 inline constexpr const Attribute& noise_file = declared(attributes, "noise_file");
 inline constexpr const Attribute& wall_time_s = declared(attributes, "wall_time_s");
 }  // namespace gfr

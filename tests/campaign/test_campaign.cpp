@@ -84,6 +84,39 @@ TEST(Campaign, OverridesMergeKeyByKey) {
   EXPECT_EQ(n.yaml()["name"].as<std::string>(), "a");
 }
 
+// Guards the variants: each scenario once per variant, in file-then-variant order, named
+// <stem>-<variant> (the name inside too), the variant's keys merged after the campaign's
+// overrides (and winning), the others untouched; a variant that is not a mapping is refused;
+// a campaign whose recovery joins other pairs makes Slurm wait for every prepare task.
+TEST(Campaign, VariantsRunEachScenarioOncePerVariant) {
+  auto dir = setup("campaign_variants", "name: v\nscenarios: [a.yaml, b.yaml]\noverrides: {span_days: 3, gfr: {max_degree: 20}}\n"
+                                        "variants: {low: {}, high: {gfr: {max_degree: 40}}}\n");
+  Campaign c = read_campaign(dir / "job.yaml");
+  ASSERT_EQ(c.scenarios.size(), 4u);
+  EXPECT_EQ(c.scenarios[0].name, "a-low");
+  EXPECT_EQ(c.scenarios[1].name, "a-high");
+  EXPECT_EQ(c.scenarios[3].name, "b-high");
+  EXPECT_EQ(c.scenarios[1].variant, "high");
+  EXPECT_EQ(c.scenarios[0].config().yaml()["gfr"]["max_degree"].as<int>(), 20);
+  EXPECT_EQ(c.scenarios[1].config().yaml()["gfr"]["max_degree"].as<int>(), 40);
+  EXPECT_EQ(c.scenarios[1].config().yaml()["gfr"]["sampling_s"].as<int>(), 5);
+  EXPECT_EQ(c.scenarios[1].config().yaml()["span_days"].as<double>(), 3.0);
+  EXPECT_EQ(c.scenarios[1].config().yaml()["name"].as<std::string>(), "a-high");
+  EXPECT_NE(c.resolved_yaml.find("variants"), std::string::npos);
+  write(dir / "job.yaml", "name: v\nscenarios: [a.yaml]\nvariants: {x: 3}\n");
+  const std::string e = error_of(dir / "job.yaml");
+  EXPECT_NE(e.find("variant 'x': expected a mapping"), std::string::npos) << e;
+  write(dir / "p.yaml", "name: p\nspan_days: 30\ngfr: {pairs: [\"b-{variant}\"]}\n");
+  write(dir / "job.yaml", "name: v\nscenarios: [p.yaml, b.yaml]\nvariants: {one: {}}\n");
+  SlurmScriptOptions o;
+  o.run_directory = dir / "run";
+  const Campaign paired = read_campaign(dir / "job.yaml");
+  bool waits_for_all = false;
+  for (const SlurmScript& sc : slurm_scripts(paired, o))
+    if (sc.name == "submit.sh") waits_for_all = sc.text.find("--dependency=afterok:$prepare") != std::string::npos;
+  EXPECT_TRUE(waits_for_all);
+}
+
 TEST(Plan, GroupsTakeWholeScenarios) {
   // 2 ranks, 9 scenarios: two groups of one rank; scenarios alternate.
   Assignment r0 = assign(2, 0, 9), r1 = assign(2, 1, 9);

@@ -13,6 +13,7 @@ Modules, in the order the report uses them (docs/report.md, "The code"):
   figures_asd         asd_sgrs.png, asd_lri.png
   figures_degree_rms  degree_rms_<family>.png, the c_D and epoch studies, ratio_to_reference.png
   figures_stochastic  stochastic_model.png
+  figures_aliasing    degree_rms_aliasing.png
   table               the row per scenario, summary.csv and summary.json
   page                index.html
   cli                 the command line: load, draw, write summary.csv, summary.json, index.html

@@ -5,6 +5,7 @@ import os
 import sys
 
 from . import load, spectra
+from .figures_aliasing import aliasing_figure
 from .figures_area import area_figure
 from .figures_asd import asd_figures
 from .figures_degree_rms import degree_rms_figures
@@ -47,6 +48,7 @@ def main(argv=None, description=None):
     asd_figures(w, scenarios, col)
     degree_rms_figures(w, scenarios, std, col)
     stochastic_figure(w, scenarios)
+    aliasing_figure(w, scenarios, std)
     w.remove_stale()
     rows = [summary_row(sc, std) for sc in scenarios]
     generated = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")

@@ -50,12 +50,16 @@ def yaml_text_name(path):
 
 
 def campaign_of(run_dir):
-    """(campaign name, scenario names in campaign order) from RUN_DIR/campaign.yaml."""
+    """(campaign name, scenario names in campaign order) from RUN_DIR/campaign.yaml (with
+    `variants`, each scenario's runs <stem>-<variant>)."""
     path = layout.run_path("campaign", run_dir)
     data = read_yaml(path)
     if data is None:  # FALLBACK: without python3-yaml or a readable file, the name by a line match
         return yaml_text_name(path), []
-    names = [os.path.splitext(os.path.basename(str(s)))[0] for s in data.get("scenarios") or []]
+    stems = [os.path.splitext(os.path.basename(str(s)))[0] for s in data.get("scenarios") or []]
+    variants = list((data.get("variants") or {}).keys())
+    # each scenario once per variant, named <stem>-<variant> (graceloop's campaign reader)
+    names = [f"{stem}-{v}" for stem in stems for v in variants] if variants else stems
     return data.get("name"), names
 
 

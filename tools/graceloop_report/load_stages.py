@@ -126,6 +126,9 @@ def load_gfr(path):
                 "formal_m": f[formal][:] if formal in f else None,
                 "model": text(f.attrs.get(root("functional_model"), "")),
                 "stochastic_model": text(f.attrs.get(root("stochastic_model"), "paper")),
+                # FALLBACK: files from before truth and background, and before several pairs.
+                "aliasing": text(f.attrs.get(root("aliasing"), "none")),
+                "pairs": int(f.attrs.get(root("pairs"), 1)),
                 "signal_m": finite(f, SIGNAL) if SIGNAL in f else None,
                 "signal_year": float(f[SIGNAL].attrs[year]) if SIGNAL in f and year in f[SIGNAL].attrs else None,
                 "stochastic": {k: f[gfr(key)][:] for k, key in stochastic.items() if gfr(key) in f},

@@ -53,6 +53,8 @@ def summary_row(sc, std):
     row["sigma0_m_s2"] = gfr["sigma0"] if gfr else None
     row["sigma0_last_m_s2"] = gfr["sigma0"][-1] if gfr and gfr["sigma0"] else None
     row["stochastic_model"] = gfr["stochastic_model"] if gfr else None
+    row["aliasing"] = gfr["aliasing"] if gfr else None
+    row["pairs"] = gfr["pairs"] if gfr else None
     for n in TABLE_DEGREES:
         row[f"degree_rms_{n}_m"] = degree_rms_at(gfr, n)
         row[f"formal_rms_{n}_m"] = degree_rms_at(gfr, n, "formal_m")
@@ -70,7 +72,7 @@ def summary_row(sc, std):
 
 
 CSV_COLUMNS = ["scenario", "shape", "c_d", "epoch_utc", "area_A_m2", "area_B_m2", "decay_A_m", "decay_B_m", "extra_decay_A_m",
-               "extra_decay_B_m", "stochastic_model", "sigma0_last_m_s2", "sigma0_m_s2"] \
+               "extra_decay_B_m", "stochastic_model", "aliasing", "pairs", "sigma0_last_m_s2", "sigma0_m_s2"] \
     + [f"degree_rms_{n}_m" for n in TABLE_DEGREES] + [f"formal_rms_{n}_m" for n in TABLE_DEGREES] \
     + ["signal_proxy_year", "signal_crossing_degree", "signal_crossing_limit", "signal_crossing_limited_by_proxy"] \
     + [f"wall_time_{st}_s" for st in STAGES] + ["wall_time_total_s"]

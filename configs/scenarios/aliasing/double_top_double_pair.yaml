@@ -1,0 +1,46 @@
+# Aliasing study (jobs/aliasing.yaml): the polar pair of aliasing/double_top.yaml and the inclined pair of
+# aliasing/double_top_inclined.yaml in one recovery (a Bender double pair, as MAGIC and NGGM plan it).
+# Orbit-stage keys: docs/orbit.md; the lut, noise and gfr sections: docs/config.md (read by their stages).
+name: double_top_double_pair
+epoch_utc: "2008-01-08T00:00:00"
+span_days: 30
+output_step_s: 5
+satellites:
+  A:
+    shape: ../../shapes/double_top.yaml
+    c_d: 3.0
+    r_gcrf_m: [1.04106912e6, 3.37233841e6, -5.87039994e6]
+    v_gcrf_m_s: [1.68961e3, 6.30209e3, 3.93698e3]
+  B:
+    shape: ../../shapes/double_top.yaml
+    c_d: 3.0
+    r_gcrf_m: [1.09381033e6, 3.57174758e6, -5.74121787e6]
+    v_gcrf_m_s: [1.64626e3, 6.16464e3, 4.16732e3]
+forces:
+  gravity: {model: spherical_harmonics, file: gravity/eigen-6s.gfc, degree: 90}
+  sun: {enabled: true}
+  moon: {enabled: true}
+  drag: {enabled: true, density: nrlmsise00}
+  srp: {enabled: true, flux_w_m2: 1368, eclipse: conical}
+  relativity: {enabled: true}
+  solid_earth_tides: {enabled: true}
+  ocean_tides: {enabled: true, file: tides/fes2004_Cnm-Snm.dat}
+  pole_tides: {enabled: true}
+earth_rotation: {model: iers}
+attitude:
+  enabled: true
+  controller: {rate_hz: 1.0, bandwidth_rad_s: 0.05, torque_limit_N_m: 0.01, rate_limit_rad_s: 0.01}
+  torques: {drag: true, srp: true, gravity_gradient: true}
+integrator: {method: adams, step_s: 5, order: 12}
+checkpoint: {interval_h: 24}
+lut:
+  resolution_deg: 1.0   # force LUT grid (docs/geometry.md: the bottom-panel shapes need 0.5 deg for 0.5 % interpolation error)
+noise:
+  accelerometer: ../../instruments/sgrs.yaml
+  lri: ../../instruments/lri_2033.yaml
+  seed: 20080108
+  scenario: paper-2008-01   # keys the random streams: the same streams in every scenario (common random numbers)
+gfr:
+  pairs: ["double_top_inclined-{variant}"]   # the inclined pair of the same variant joins the recovery
+  max_degree: 90
+  iterations: 4
