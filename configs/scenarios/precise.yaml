@@ -20,7 +20,7 @@ satellites:
     r_gcrf_m: [1.09381033e6, 3.57174758e6, -5.74121787e6]
     v_gcrf_m_s: [1.64626e3, 6.16464e3, 4.16732e3]
 forces:
-  gravity: {model: spherical_harmonics, file: gravity/eigen-6s.gfc, degree: 90}
+  gravity: {model: spherical_harmonics, file: gravity/eigen-6s.gfc, degree: 90, correction_step_s: 60}   # tides every 60 s, linear between (docs/orbit.md)
   sun: {enabled: true}
   moon: {enabled: true}
   drag: {enabled: true, density: nrlmsise00}

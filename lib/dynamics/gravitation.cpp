@@ -109,14 +109,26 @@ std::vector<std::unique_ptr<const FieldCorrection>> Gravitation::build(
   return corrections;
 }
 
-PairInstant Gravitation::instant(double t_s) const {
+namespace {
+
+PairInstant instant_of(const Epoch& epoch, const EarthRotationModel& rotation, const ephemeris::SunMoonTable& sun_moon, double t_s) {
   PairInstant x;
   x.t_s = t_s;
-  x.epoch = &epoch_;
-  x.rotation = rotation_.at(t_s);
-  x.r_sun_gcrf_m = sun_moon_->sun_gcrf_m(epoch_.tt_at(t_s));
-  x.r_moon_gcrf_m = sun_moon_->moon_gcrf_m(epoch_.tt_at(t_s));
+  x.epoch = &epoch;
+  x.rotation = rotation.at(t_s);
+  x.r_sun_gcrf_m = sun_moon.sun_gcrf_m(epoch.tt_at(t_s));
+  x.r_moon_gcrf_m = sun_moon.moon_gcrf_m(epoch.tt_at(t_s));
   return x;
+}
+
+}  // namespace
+
+PairInstant Gravitation::instant(double t_s) const { return instant_of(epoch_, rotation_, *sun_moon_, t_s); }
+
+std::function<PairInstant(double)> Gravitation::instants() const {
+  return [epoch = std::make_shared<const Epoch>(epoch_), rotation = rotation_, sun_moon = sun_moon_](double t_s) {
+    return instant_of(*epoch, rotation, *sun_moon, t_s);
+  };
 }
 
 gravity::Coefficients sum_at(const std::vector<std::unique_ptr<const FieldCorrection>>& corrections, const PairInstant& x,

@@ -7,6 +7,7 @@
 // background it reduces them by (background/background.hpp).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -78,6 +79,8 @@ class Gravitation {
   /// The instant t_s (TT s since the epoch) without satellites: rotation, Sun, Moon (what a
   /// correction reads).
   PairInstant instant(double t_s) const;
+  /// The same as a function that holds what it needs (it outlives this object).
+  std::function<PairInstant(double)> instants() const;
 
   const Epoch& epoch() const { return epoch_; }
   const EarthRotationModel& rotation() const { return rotation_; }

@@ -72,6 +72,10 @@ struct GravityModel {
   /// with them, so that the corrected field costs one pass.
   std::function<gravity::WeightPrefix(double t_s, const gravity::Coefficients& delta)> corrected;
   std::function<GravityValue(const Eigen::Vector3d& r_itrf_m, const gravity::WeightPrefix& prefix)> evaluate_corrected;
+  /// The same with the prefix base + w rate (two instants' corrected weights, base and their
+  /// difference): corrections interpolated between nodes (GravityConfig::correction_step_s).
+  std::function<GravityValue(const Eigen::Vector3d& r_itrf_m, const gravity::WeightPrefix& base, const gravity::WeightPrefix& rate, double w)>
+      evaluate_between;
   /// Spherical-harmonic models only (empty otherwise): the coefficients at t_s the synthesis
   /// uses (interpolated: the interpolated ones; epoch and none: the held ones).
   std::function<gravity::Coefficients(double t_s)> coefficients;

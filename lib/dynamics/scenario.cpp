@@ -330,7 +330,7 @@ ForceModel prepare_models(const Scenario& sc) {
   std::vector<std::unique_ptr<const FieldCorrection>> corrections = g.build(sc.corrections);
   std::vector<std::unique_ptr<const ForceTerm>> terms;
   if (sc.gravity.enabled || !corrections.empty())
-    terms.push_back(central_field_term(g.field(), std::move(corrections), sc.gravity.enabled));
+    terms.push_back(central_field_term(g.field(), std::move(corrections), sc.gravity.enabled, sc.gravity.correction_step_s, g.instants()));
   for (const auto& [name, build] : sc.forces) terms.push_back(build(g.context()));
   std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
   return ForceModel(g.epoch(), g.rotation(), g.field(), std::move(terms), sc.shadow, bodies, g.sun_moon());

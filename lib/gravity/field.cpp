@@ -206,6 +206,18 @@ PotentialAcceleration SphericalHarmonicField::potential_acceleration(const Eigen
   return {o[0], {o[1], o[2], o[3]}};
 }
 
+PotentialAcceleration SphericalHarmonicField::potential_acceleration(const Eigen::Vector3d& r_itrf_m, const WeightPrefix& base,
+                                                                   const WeightPrefix& rate, double w) const {
+  GRACELOOP_REQUIRE(base.rows >= 0 && base.rows <= acc_.lmax && base.g.size() == prefix_size(acc_, base.rows) && rate.rows == base.rows &&
+                        rate.g.size() == base.g.size(),
+                    "interpolated weight prefixes must come from this field's corrected(), with equal rows");
+  const auto terms = checked_terms(r_itrf_m, radius_m_, min_radius_m_);
+  const detail::PrefixView pre{base.g.data(), rate.g.data(), base.rows, w};
+  double o[4];
+  kernels_->acceleration_tv(view(acc_, rec_), pre, terms, workspace(acc_.lmax), o);
+  return {o[0], {o[1], o[2], o[3]}};
+}
+
 TimeVariableField::TimeVariableField(const IcgemModel& model, double epoch_mjd_tt, double step_s, double t_begin_s,
                                      double t_end_s, Isa isa)
     : model_(model),

@@ -88,6 +88,10 @@ class SphericalHarmonicField {
   /// The synthesis with the rows of a prefix of this field (corrected() here or of the
   /// TimeVariableField around it) in place of its own.
   PotentialAcceleration potential_acceleration(const Eigen::Vector3d& r_itrf_m, const WeightPrefix& prefix) const;
+  /// The same with the rows base + w (next - base) of two prefixes of equal rows (corrections
+  /// linearly interpolated between two instants, w in [0, 1]), in one pass.
+  PotentialAcceleration potential_acceleration(const Eigen::Vector3d& r_itrf_m, const WeightPrefix& base, const WeightPrefix& rate,
+                                               double w) const;
 
  private:
   friend class TimeVariableField;

@@ -128,6 +128,47 @@ TEST(SolidEarthTides, FieldTermIsTheFieldOfTheSummedCoefficients) {
   }
 }
 
+// Guards the corrections interpolated between nodes (forces.gravity.correction_step_s: 60, the
+// solid Earth tide on EIGEN-6S d/o 30 with its time-variable terms interpolated daily): at the
+// nodes (t = 0, 120, 7200 s) the field term equals the per-instant one to 1e-15 of the field;
+// between them (t = 30, 150, 7230 s, after and out of order) it differs from it by less than
+// the bound of linear interpolation, h^2/8 (2 pi / 12 h)^2 = 2.1e-5 of the tidal acceleration
+// for the semi-diurnal waves (doubled for the margin of the diurnal and the Moon's motion), and
+// by more than zero (the interpolation does act); a step that does not divide the daily
+// time-variable nodes is refused, naming the key.
+TEST(SolidEarthTides, CorrectionsInterpolatedBetweenNodes) {
+  GRACELOOP_REQUIRE_DATA("gravity/eigen-6s.gfc");
+  const std::string file = test::data().file("gravity/eigen-6s.gfc").string();
+  const std::string base = "{file: '" + file + "', degree: 30";
+  const ForceModel every = model(scenario(base + "}", "{enabled: true}"));
+  const ForceModel nodes = model(scenario(base + ", correction_step_s: 60}", "{enabled: true}"));
+  const ForceModel none = model(scenario(base + "}", "{enabled: false}"));
+  double worst = 0, moved = 0;
+  for (double t : {0.0, 30.0, 120.0, 150.0, 7200.0, 7230.0, 30.0}) {
+    const PairState s = state(t / 3000.0);
+    const auto a = every.evaluate(t, s, kNoError), b = nodes.evaluate(t, s, kNoError), c = none.evaluate(t, s, kNoError);
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d exact = a[k].term("gravity").a_gcrf_m_s2, got = b[k].term("gravity").a_gcrf_m_s2;
+      const double tide = (exact - c[k].term("gravity").a_gcrf_m_s2).norm();
+      if (std::fmod(t, 60.0) == 0.0) {
+        EXPECT_LT((got - exact).norm(), 1e-15 * exact.norm()) << "node t " << t;
+      } else {
+        EXPECT_LT((got - exact).norm(), 4.2e-5 * tide) << "t " << t;
+        worst = std::max(worst, (got - exact).norm() / tide);
+        moved = std::max(moved, (got - exact).norm());
+      }
+    }
+  }
+  EXPECT_GT(moved, 0.0);
+  std::printf("interpolated corrections: worst %.2e of the tidal acceleration between nodes 60 s apart\n", worst);
+  try {
+    model(scenario(base + ", correction_step_s: 7}", "{enabled: true}"));
+    ADD_FAILURE() << "a step that does not divide the daily nodes was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("correction_step_s"), std::string::npos) << e.what();
+  }
+}
+
 // Guards the permanent tide's resolution: permanent_tide: field takes the field's tide system
 // (a tide-free point mass keeps it: the mean of the tide is in the correction), remove takes
 // A0 H0 k20 = -4.2007e-9 out of dC20 (the term changes by that C20's acceleration), and a field

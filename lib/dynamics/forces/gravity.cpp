@@ -1,6 +1,7 @@
 // The central body's field and its term (see gravity.hpp).
 #include "dynamics/forces/gravity.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "core/datadir.hpp"
@@ -28,6 +29,18 @@ GravityConfig GravityConfig::read(const config::Node& g) {
                                        config::one_of({"interpolated", "epoch"}));
   c.time_variable_step_s =
       g.get<double>("time_variable_step_h", 24.0, "h", "node spacing of time_variable: interpolated", config::positive) * 3600.0;
+  c.correction_step_s = g.get<double>(
+      "correction_step_s", 0.0, "s",
+      "the tides (field corrections) evaluated every this many seconds from the epoch and linearly interpolated in between, "
+      "in the one-pass synthesis (error below 4e-5 of the fastest wave, M4, at 60 s); 0: evaluated at every instant. With "
+      "time_variable interpolated it must divide time_variable_step_h",
+      config::within(0, 3600, "s"));
+  if (!g.documenting() && c.correction_step_s > 0 && c.time_variable == "interpolated") {
+    const double ratio = c.time_variable_step_s / c.correction_step_s;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9)
+      g.fail("correction_step_s", "value " + std::to_string(c.correction_step_s) + " must divide time_variable_step_h (" +
+                                      std::to_string(c.time_variable_step_s) + " s): the nodes of both interpolations must coincide");
+  }
   return c;
 }
 
@@ -51,6 +64,9 @@ GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_
     m.evaluate_corrected = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& p) {
       return value(field->static_field().potential_acceleration(r, p));
     };
+    m.evaluate_between = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& b, const gravity::WeightPrefix& d, double w) {
+      return value(field->static_field().potential_acceleration(r, b, d, w));
+    };
     m.coefficients = [field](double t) { return field->coefficients_at(t); };
     return m;
   }
@@ -64,6 +80,9 @@ GravityModel build_gravity(const GravityConfig& g, const Epoch& epoch, double t_
   m.evaluate_corrected = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& p) {
     return value(field->potential_acceleration(r, p));
   };
+  m.evaluate_between = [field, value](const Eigen::Vector3d& r, const gravity::WeightPrefix& b, const gravity::WeightPrefix& d, double w) {
+    return value(field->potential_acceleration(r, b, d, w));
+  };
   m.coefficients = [held](double) { return *held; };
   return m;
 }
@@ -73,12 +92,20 @@ namespace {
 /// a = R_itrf_gcrf^T grad U(r_itrf): the field evaluated Earth-fixed, rotated to GCRF.
 class CentralField final : public ForceTerm {
  public:
-  CentralField(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections, bool static_field)
-      : field_(std::move(field)), corrections_(std::move(corrections)), static_(static_field) {}
+  CentralField(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections, bool static_field, double step_s,
+               std::function<PairInstant(double)> instant_at)
+      : field_(std::move(field)), corrections_(std::move(corrections)), static_(static_field), step_(step_s), instant_at_(std::move(instant_at)) {}
   std::string_view name() const override { return "gravity"; }
   std::array<ForceContribution, 2> at(const PairInstant& x) const override {
-    if (!corrections_.empty() && !(held_.t_s == x.t_s)) held_ = hold(x);
     std::array<ForceContribution, 2> c;
+    if (interpolating()) {
+      const double w = hold_interval(x.t_s);
+      for (int k = 0; k < 2; ++k)
+        c[k].a_gcrf_m_s2 = x.rotation.R_itrf_gcrf.transpose() *
+                           field_.evaluate_between(x.satellites[k].r_itrf_m, base_, rate_, w).acceleration_itrf_m_s2;
+      return c;
+    }
+    if (!corrections_.empty() && !(held_.t_s == x.t_s)) held_ = hold(x);
     for (int k = 0; k < 2; ++k)
       c[k].a_gcrf_m_s2 = x.rotation.R_itrf_gcrf.transpose() * acceleration_itrf(x.t_s, x.satellites[k].r_itrf_m);
     return c;
@@ -109,17 +136,46 @@ class CentralField final : public ForceTerm {
     return a;
   }
 
+  /// Corrections interpolated between nodes k step: a spherical-harmonic field with its own term on.
+  bool interpolating() const {
+    return step_ > 0 && !corrections_.empty() && static_ && field_.corrected && field_.evaluate_between && instant_at_;
+  }
+  /// The corrected weights at node k (its own instant: rotation, Sun and Moon at k step).
+  gravity::WeightPrefix prefix_at(long k) const {
+    const double t = static_cast<double>(k) * step_;
+    return field_.corrected(t, sum_at(corrections_, instant_at_(t), field_));
+  }
+  /// Holds the weights of the interval of t (base at its first node, rate to the next);
+  /// returns w = (t - t_k)/step.
+  double hold_interval(double t) const {
+    const long k = static_cast<long>(std::floor(t / step_));
+    if (k != node_) {
+      base_ = k == node_ + 1 ? std::move(next_) : prefix_at(k);
+      next_ = prefix_at(k + 1);
+      rate_.rows = base_.rows;
+      rate_.g.resize(base_.g.size());
+      for (std::size_t i = 0; i < rate_.g.size(); ++i) rate_.g[i] = next_.g[i] - base_.g[i];
+      node_ = k;
+    }
+    return (t - static_cast<double>(k) * step_) / step_;
+  }
+
   GravityModel field_;
   std::vector<std::unique_ptr<const FieldCorrection>> corrections_;
   bool static_;
+  double step_;
+  std::function<PairInstant(double)> instant_at_;
   mutable Held held_;
+  mutable long node_ = std::numeric_limits<long>::min();
+  mutable gravity::WeightPrefix base_, next_, rate_;
 };
 
 }  // namespace
 
 std::unique_ptr<const ForceTerm> central_field_term(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections,
-                                                    bool static_field) {
-  return std::make_unique<CentralField>(std::move(field), std::move(corrections), static_field);
+                                                    bool static_field, double correction_step_s,
+                                                    std::function<PairInstant(double)> instant_at) {
+  return std::make_unique<CentralField>(std::move(field), std::move(corrections), static_field, correction_step_s, std::move(instant_at));
 }
 
 }  // namespace graceloop::dynamics

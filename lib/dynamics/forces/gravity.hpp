@@ -4,6 +4,7 @@
 // gravity-gradient torque take their GM from it even when its term is off.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct GravityConfig {
   /// the epoch, linear in between) or "epoch" (evaluated at the epoch and held).
   std::string time_variable = "interpolated";
   double time_variable_step_s = 86400.0;      ///< node spacing of "interpolated" [s]
+  /// The corrections (tides) evaluated at nodes k * correction_step_s and linearly
+  /// interpolated in between (0: at every instant) [s].
+  double correction_step_s = 0;
 
   /// Reads the keys of forces.gravity.
   static GravityConfig read(const config::Node& section);
@@ -41,8 +45,14 @@ GravityModel build_gravity(const GravityConfig& config, const Epoch& epoch, doub
 /// (the integrator's predictor and corrector share one; an instant is its TT time t_s) and
 /// synthesised with a spherical-harmonic field in one pass; with a point_mass or low_degree
 /// field, or with the field itself off (static_field false: the corrections alone), they are
-/// a second synthesis. Not for concurrent use (the instant's corrections are held).
+/// a second synthesis. With correction_step_s > 0 and a spherical-harmonic field whose term
+/// is on, the corrected weights are made at the nodes k correction_step_s (from instant_at's
+/// instants: rotation, Sun and Moon at the node) and blended linearly in the synthesis, so an
+/// interval of 12 steps costs two corrections instead of 12; error of linear interpolation,
+/// h^2/8 (2 pi/P)^2 of a wave of period P. Not for concurrent use (the instant's corrections
+/// are held).
 std::unique_ptr<const ForceTerm> central_field_term(GravityModel field, std::vector<std::unique_ptr<const FieldCorrection>> corrections = {},
-                                                    bool static_field = true);
+                                                    bool static_field = true, double correction_step_s = 0,
+                                                    std::function<PairInstant(double)> instant_at = {});
 
 }  // namespace graceloop::dynamics
