@@ -210,6 +210,16 @@ def ratio_figure(w, scenarios, ref, col):
         w.skip(name, f"fewer than {k} common degrees with the reference")
         return
     ax.axhline(1.0, color="black", lw=0.8)
+    # The scatter of a ratio of two independent draws of the same noise: each degree RMS is the
+    # RMS of 2n+1 normal coefficients (relative standard deviation 1/sqrt(2(2n+1))), so their
+    # ratio scatters by 1/sqrt(2n+1), and its running mean over k degrees by
+    # sqrt(sum 1/(2j+1))/k; the band is +-2 of that (95 %). Common random numbers make the
+    # scenarios' draws far closer than independent ones: a ratio outside the band is the
+    # scenario's, one inside may still be.
+    nb = np.arange(max(int(base["min_degree"]), 1) + k // 2, int(base["degree"].max()) - k // 2 + 1)
+    if len(nb):
+        sd = np.array([np.sqrt(np.sum(1.0 / (2 * np.arange(n - k // 2, n + k // 2 + 1) + 1))) / k for n in nb])
+        ax.fill_between(nb, 1 - 2 * sd, 1 + 2 * sd, color="0.85", zorder=0, label="95 % of independent draws (running mean)")
     ax.set_xlabel("degree")
     ax.set_ylabel(f"true error / {ref['name']}'s")
     ax.set_title(f"Degree RMS of the true errors relative to {ref['name']}")
@@ -220,7 +230,8 @@ def ratio_figure(w, scenarios, ref, col):
              f"scenario {html.escape(ref['name'])} (the campaign's first), per degree (thin) and as a running mean "
              f"over {k} degrees (thick). Every scenario of a campaign draws its noise from the same random "
              f"streams, so the ratio shows what the scenario's own budget and orbit did, not a different draw; "
-             f"a single realisation still scatters by a few per cent per degree.", scenarios=drawn,
+             f"a single realisation still scatters by a few per cent per degree. The grey band is where the running "
+             f"mean of the ratio of two independent draws of one noise would fall (95 %): 1 +- 2 sqrt(sum 1/(2n+1))/{k}.", scenarios=drawn,
              reference=ref["name"], smoothing_degrees=k)
 
 
