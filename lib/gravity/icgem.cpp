@@ -142,6 +142,15 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   if (!(h.radius_m >= plausible_radius_m[0] && h.radius_m <= plausible_radius_m[1]))
     p.fail(r_line, "radius", "radius " + r_text + " m is not the Earth's: expected 6.3e6..6.4e6 m (6378136.3; km is the wrong unit)");
   if (h.max_degree < 0) p.fail(n_line, "max_degree", "max_degree must be >= 0");
+  // A header's degree sizes the reader's tables (a line number per coefficient): a degree the
+  // file could not hold (each coefficient line has at least 10 bytes) is refused before they are
+  // made, instead of trying to allocate for a corrupt or hostile header.
+  const double declared = 0.5 * (h.max_degree + 1.0) * (h.max_degree + 2.0);
+  const std::uintmax_t bytes = std::filesystem::file_size(file);
+  if (declared * 10.0 > static_cast<double>(bytes))
+    p.fail(n_line, "max_degree",
+           "max_degree " + n_text + " declares " + std::to_string(static_cast<long long>(declared)) + " coefficients, more than the file's " +
+               std::to_string(bytes) + " bytes can hold (a coefficient line has at least 10)");
   if (h.errors != "no" && h.errors != "formal" && h.errors != "calibrated" && h.errors != "calibrated_and_formal")
     p.fail(e_line, "errors", "'" + h.errors + "': expected no, formal, calibrated or calibrated_and_formal");
   h.norm = keys.count("norm") ? keys["norm"].first : "fully_normalized";

@@ -212,6 +212,8 @@ TEST(Icgem, RejectsMalformedFiles) {
   expect_rejected("nan.gfc", replace(ok, "9.0e-7", "nan"), 22, "not finite");
   expect_rejected("bad_radius.gfc", replace(ok, "radius 6378136.3", "radius six"), 6, "radius");
   expect_rejected("degree_too_high.gfc", ok + "gfc 4 0 1e-7 0 0 0\n", 24, "exceeds the header's max_degree 3");
+  // a header degree the file could not hold (found by fuzz_icgem: 222222222 asked for a 1e17-entry table)
+  expect_rejected("degree_beyond_file.gfc", replace(ok, "max_degree 3", "max_degree 222222222"), 7, "more than the file's");
   expect_rejected("duplicate_key.gfc", replace(ok, "norm fully", "radius 6378136.3\nnorm fully"), 8, "duplicate header key");
   expect_rejected("duplicate_coefficient.gfc", ok + "gfc 3 1 2.0e-6 2.5e-7 1e-12 1e-12\n", 24, "duplicate coefficient (3,1)");
   expect_rejected("duplicate_term.gfc", ok + "acos 2 0 2.0e-11 0.0 1e-13 0.0 1.0\n", 24, "duplicate 'acos'");
