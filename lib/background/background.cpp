@@ -134,25 +134,15 @@ std::vector<double> mismatch(const Settings& s, const gfr::PairOrbit& orbit, con
   }
   const int degree = change_degree(g, truth_corrections, background_corrections, tv_degree);
   const gfr::GradientBasis basis = gfr::gravity_basis(g.field().gm_m3_s2, g.field().radius_m, degree);
-  const std::size_t size = gfr::tri(degree + 1, 0);
-  std::vector<double> dc(size), ds(size), dc_a(size), ds_a(size), b(n, 0.0);
-
-  const std::size_t per = (n + static_cast<std::size_t>(comm.size()) - 1) / static_cast<std::size_t>(comm.size());
-  const std::size_t lo = std::min(n, per * static_cast<std::size_t>(comm.rank())), hi = std::min(n, lo + per);
+  gfr::LineOfSightBasis d(degree);
+  std::vector<double> b(n, 0.0);
+  const auto [lo, hi] = gfr::my_epochs(n, comm);
   for (std::size_t i = lo; i < hi; ++i) {
     const dynamics::PairInstant x = g.instant(orbit.t_tt_s[i]);
     gravity::Coefficients delta = minus(dynamics::sum_at(truth_corrections, x, g.field()), dynamics::sum_at(background_corrections, x, g.field()));
     if (mean_field) delta = gravity::plus(std::move(delta), minus(g.field().coefficients(x.t_s), mean));
-    const Eigen::Vector3d& r_a = orbit.r_a_itrf_m[i];
-    const Eigen::Vector3d& r_b = orbit.r_b_itrf_m[i];
-    const Eigen::Vector3d e = (r_b - r_a).normalized();
-    basis.projected(r_b, e, dc, ds);
-    basis.projected(r_a, e, dc_a, ds_a);
-    long double sum = 0;
-    const std::size_t held = std::min(size, delta.c.size());
-    for (std::size_t k = 0; k < held; ++k)
-      sum += static_cast<long double>(delta.c[k]) * (dc[k] - dc_a[k]) + static_cast<long double>(delta.s[k]) * (ds[k] - ds_a[k]);
-    b[i] = static_cast<double>(sum);
+    d.compute(basis, orbit.r_a_itrf_m[i], orbit.r_b_itrf_m[i]);
+    b[i] = d.contract(delta.c, delta.s, 0, std::min(degree, delta.degree));
   }
   comm.sum_in_place(b);
   if (comm.rank() == 0)

@@ -55,37 +55,34 @@ double centrifugal_term(const Eigen::Vector3d& r_ab_m, const Eigen::Vector3d& v_
   return (v_ab_m_s.squaredNorm() - ve * ve) / rho;
 }
 
-namespace {
+LineOfSightBasis::LineOfSightBasis(int degree)
+    : dc_(tri(degree + 1, 0)), ds_(tri(degree + 1, 0)), work_c_(tri(degree + 1, 0)), work_s_(tri(degree + 1, 0)) {}
 
-/// The per-epoch basis differences (B minus A) by tri index, degrees 0..basis.max_degree.
-struct Difference {
-  std::vector<double> dc, ds, work_c, work_s;
-  explicit Difference(int degree)
-      : dc(tri(degree + 1, 0)), ds(tri(degree + 1, 0)), work_c(tri(degree + 1, 0)), work_s(tri(degree + 1, 0)) {}
-  void compute(const GradientBasis& basis, const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) {
-    Eigen::Vector3d e = (r_b - r_a).normalized();
-    basis.projected(r_b, e, dc, ds);
-    basis.projected(r_a, e, work_c, work_s);
-    for (std::size_t k = 0; k < dc.size(); ++k) {
-      dc[k] -= work_c[k];
-      ds[k] -= work_s[k];
-    }
+void LineOfSightBasis::compute(const GradientBasis& basis, const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) {
+  Eigen::Vector3d e = (r_b - r_a).normalized();
+  basis.projected(r_b, e, dc_, ds_);
+  basis.projected(r_a, e, work_c_, work_s_);
+  for (std::size_t k = 0; k < dc_.size(); ++k) {
+    dc_[k] -= work_c_[k];
+    ds_[k] -= work_s_[k];
   }
-  /// Sum over degrees lo..hi of the field's coefficients times the differences, accumulated
-  /// in extended precision (x87 long double) and rounded once: the noise-free observation is
-  /// then the design row times the coefficients to within half an ulp of the result,
-  /// instead of the ~sqrt(terms) ulps of the C20-dominated terms of a double sum (which limit
-  /// an ill-conditioned noise-free recovery, docs/gfr.md "Accuracy").
-  double contract(const Coefficients& f, int lo, int hi) const {
-    long double sum = 0;
-    for (int n = lo; n <= hi; ++n)
-      for (int m = 0; m <= n; ++m)
-        sum += static_cast<long double>(f.c[tri(n, m)]) * dc[tri(n, m)] + static_cast<long double>(f.s[tri(n, m)]) * ds[tri(n, m)];
-    return static_cast<double>(sum);
-  }
-};
+}
 
-}  // namespace
+double LineOfSightBasis::contract(std::span<const double> c, std::span<const double> s, int lo, int hi) const {
+  GRACELOOP_REQUIRE(hi < 0 || (tri(hi, hi) < c.size() && tri(hi, hi) < s.size() && tri(hi, hi) < dc_.size()),
+                    "contract: coefficients or basis below the degree asked for");
+  long double sum = 0;
+  for (int n = lo; n <= hi; ++n)
+    for (int m = 0; m <= n; ++m)
+      sum += static_cast<long double>(c[tri(n, m)]) * dc_[tri(n, m)] + static_cast<long double>(s[tri(n, m)]) * ds_[tri(n, m)];
+  return static_cast<double>(sum);
+}
+
+std::pair<std::size_t, std::size_t> my_epochs(std::size_t n, const parallel::Comm& comm) {
+  const std::size_t per = (n + static_cast<std::size_t>(comm.size()) - 1) / static_cast<std::size_t>(comm.size());
+  const std::size_t lo = std::min(n, per * static_cast<std::size_t>(comm.rank()));
+  return {lo, std::min(n, lo + per)};
+}
 
 Eigen::MatrixXd design_rows(const GradientBasis& basis, const Parameters& params, const PairOrbit& orbit,
                             std::size_t first, std::size_t count, std::span<const double> last_column) {
@@ -158,14 +155,13 @@ Observations synthesise(const GradientBasis& basis, const Parameters& params, co
   const bool split = model_degree >= params.min_degree() && model_degree < degree;
   obs.model_degree = split ? model_degree : degree;
   if (split) obs.l_model_m_s2.assign(n, 0.0);
-  Difference d(basis.max_degree);
-  // Contiguous share of the epochs per rank; the others stay zero and the sum fills them.
-  std::size_t per = (n + static_cast<std::size_t>(comm.size()) - 1) / static_cast<std::size_t>(comm.size());
-  std::size_t lo = std::min(n, per * static_cast<std::size_t>(comm.rank())), hi = std::min(n, lo + per);
+  LineOfSightBasis d(basis.max_degree);
+  // This rank's share of the epochs; the others stay zero and the sum fills them.
+  const auto [lo, hi] = my_epochs(n, comm);
   for (std::size_t i = lo; i < hi; ++i) {
     d.compute(basis, orbit.r_a_itrf_m[i], orbit.r_b_itrf_m[i]);
-    double known = params.min_degree() > 0 ? d.contract(reference, 0, params.min_degree() - 1) : 0.0;
-    double unknown = d.contract(reference, params.min_degree(), degree);
+    double known = params.min_degree() > 0 ? d.contract(reference.c, reference.s, 0, params.min_degree() - 1) : 0.0;
+    double unknown = d.contract(reference.c, reference.s, params.min_degree(), degree);
     double c = 0;
     if (model == FunctionalModel::with_centrifugal)
       c = centrifugal_term(orbit.r_b_gcrf_m[i] - orbit.r_a_gcrf_m[i], orbit.v_b_gcrf_m_s[i] - orbit.v_a_gcrf_m_s[i]);
@@ -178,7 +174,7 @@ Observations synthesise(const GradientBasis& basis, const Parameters& params, co
     // numerical artefact far below any instrument noise but above the noise-free test's
     // tolerance.
     obs.l_m_s2[i] = unknown + obs.noise_m_s2[i];
-    if (split) obs.l_model_m_s2[i] = d.contract(reference, params.min_degree(), model_degree) + obs.noise_m_s2[i];
+    if (split) obs.l_model_m_s2[i] = d.contract(reference.c, reference.s, params.min_degree(), model_degree) + obs.noise_m_s2[i];
     if (!background.empty()) {
       obs.l_m_s2[i] += background[i];
       if (split) obs.l_model_m_s2[i] += background[i];

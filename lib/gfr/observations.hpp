@@ -24,6 +24,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gfr/orbit.hpp"
@@ -96,6 +97,27 @@ class DesignRows {
   std::vector<double> dc_, ds_, work_c_, work_s_, tile_;
   Eigen::MatrixXd a_;
 };
+
+/// The line-of-sight basis of one epoch, e_AB . (grad basis(r_B) - grad basis(r_A)), by tri
+/// index for degrees 0..the basis degree (e_AB and r Earth-fixed), and its contraction with
+/// coefficients: the observations' gradient term (synthesise) and the background's (lib/background).
+class LineOfSightBasis {
+ public:
+  explicit LineOfSightBasis(int degree);
+  void compute(const GradientBasis& basis, const Eigen::Vector3d& r_a_itrf_m, const Eigen::Vector3d& r_b_itrf_m);
+  /// Sum over degrees lo..hi of c, s (tri order) times the differences, accumulated in extended
+  /// precision (x87 long double) and rounded once: the noise-free observation is then the
+  /// design row times the coefficients to within half an ulp of the result, instead of the
+  /// ~sqrt(terms) ulps of the C20-dominated terms of a double sum (which limit an
+  /// ill-conditioned noise-free recovery, docs/gfr.md "Accuracy"). [m/s^2]
+  double contract(std::span<const double> c, std::span<const double> s, int lo, int hi) const;
+
+ private:
+  std::vector<double> dc_, ds_, work_c_, work_s_;
+};
+
+/// The epochs [first, last) of n that this rank of comm takes: a contiguous share.
+std::pair<std::size_t, std::size_t> my_epochs(std::size_t n, const parallel::Comm& comm);
 
 /// What the adjustment sees: reduced observations and what went into them.
 struct Observations {
