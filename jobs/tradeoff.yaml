@@ -26,8 +26,12 @@ variants:
     satellites:
       A: {platform: {mode: drag_compensated, thruster: ../../thrusters/mini_ion.yaml, propellant_kg: 30}}
       B: {platform: {mode: drag_compensated, thruster: ../../thrusters/mini_ion.yaml, propellant_kg: 30}}
+    lifetime: {max_years: 12}   # through solar cycle 24 (2008-12 to 2019-12): the tank (30 kg) outlasts any cap
+overrides:
+  gfr: {max_degree: 40}        # d/o 40, not 90: docs/tradeoff/README.md says why
+  lifetime: {satellites: [A]}  # A and B of one shape and height agree to 0.2 % (docs/lifetime.md)
 stages: [lut, orbit, noise, lifetime, gfr, report]
-gfr_ranks: all
+gfr_ranks: group   # each scenario's recovery on one rank, two at a time
 slurm:
   prepare: {time: "02:00:00", mem: 4G}
   gfr: {ntasks: 8, time: "04:00:00", mem: 16G}

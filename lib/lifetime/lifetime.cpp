@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -54,9 +55,17 @@ Settings Settings::read(const config::Node& n) {
   s.c_d_factors = n.get<std::vector<double>>("c_d_factors", s.c_d_factors, "1",
                                              "sensitivity runs at c_D times each factor (c_D is uncertain by tens of per cent)");
   s.srp = n.get<bool>("srp", s.srp, "", "include the scenario's solar radiation pressure");
+  s.satellites = n.get<std::vector<std::string>>("satellites", s.satellites, "", "the satellites run, by name (A, B), in this order");
   n.finish();
   for (double f : s.c_d_factors)
-    if (!(f > 0)) n.fail("c_d_factors", "value " + std::to_string(f) + " must be > 0");
+    if (!(f > 0) || f == 1.0) n.fail("c_d_factors", fmt::format("value {:g} must be > 0 and not 1 (the nominal run)", f));
+  if (s.satellites.empty()) n.fail("satellites", "the list is empty: expected one or both of A, B");
+  for (std::size_t i = 0; i < s.satellites.size(); ++i) {
+    const std::string& name = s.satellites[i];
+    if (name != "A" && name != "B") n.fail("satellites", "value '" + name + "' is not a satellite: expected A or B");
+    if (std::find(s.satellites.begin(), s.satellites.begin() + static_cast<long>(i), name) != s.satellites.begin() + static_cast<long>(i))
+      n.fail("satellites", "value '" + name + "' is named twice");
+  }
   return s;
 }
 
@@ -276,9 +285,12 @@ std::string summary_line(const Scenario& sc, const Run& nominal, const std::vect
 std::string configuration(const Scenario& sc, const Settings& s, double span_s) {
   std::string factors;
   for (double f : s.c_d_factors) factors += fmt::format("{}{:.17g}", factors.empty() ? "" : ", ", f);
+  std::string satellites;
+  for (const std::string& name : s.satellites) satellites += (satellites.empty() ? "" : ", ") + name;
   return sc.resolved_yaml + fmt::format("# graceloop lifetime\nlifetime_run: {{floor_height_m: {:.17g}, max_years: {:.17g}, step_s: {:.17g}, "
-                                        "gravity_degree: {}, c_d_factors: [{}], srp: {}, span_s: {:.17g}}}\n",
-                                        s.floor_height_m, s.max_years, s.step_s, s.gravity_degree, factors, s.srp, span_s);
+                                        "gravity_degree: {}, c_d_factors: [{}], srp: {}, satellites: [{}], span_s: {:.17g}}}\n",
+                                        s.floor_height_m, s.max_years, s.step_s, s.gravity_degree, factors, s.srp,
+                                        satellites, span_s);
 }
 
 void write_lifetime_file(const std::filesystem::path& output, const Scenario& sc, const Settings& s, double span_s,

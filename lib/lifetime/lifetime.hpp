@@ -14,6 +14,8 @@
 //   - the fixed-step Adams method at `step_s` (30 s), no attitude dynamics, Sun and Moon off.
 // A drag-compensated platform runs its loop (platform/platform.hpp) once per step, without
 // thrust noise, its bandwidth kept within what the step samples (f_c T <= 0.25).
+// The satellites run are `satellites` (both; a pair of one shape at one height may need only
+// one: A and B of the paper's pair agree to 0.2 %).
 // Every run is repeated with c_D times each sensitivity factor (0.8, 1.2: c_D is uncertain by
 // tens of per cent, and a lifetime through a solar maximum is sensitive to it).
 // The scenario's section `lifetime` holds the settings; other sections are the orbit stage's.
@@ -37,6 +39,7 @@ struct Settings {
   int gravity_degree = 8;                    ///< degree and order of the field [1]
   std::vector<double> c_d_factors{0.8, 1.2}; ///< sensitivity runs at c_D times these [1]
   bool srp = true;                           ///< include the scenario's SRP
+  std::vector<std::string> satellites{"A", "B"}; ///< the satellites run, by name, in this order
   /// Reads the scenario's section `lifetime` (absent: the defaults).
   static Settings read(const config::Node& section);
 };

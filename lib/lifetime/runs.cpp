@@ -67,7 +67,8 @@ std::optional<std::vector<std::string>> run_all(const parallel::Comm& world, con
   const std::string identity = sha256_hex(configuration(sc, settings, span_s));
   parallel::collective(world, [&] { std::filesystem::create_directories(parts_dir(output)); });
   std::vector<Unit> units;
-  for (int k = 0; k < 2; ++k) {
+  for (const std::string& name : settings.satellites) {
+    const int k = name == sc.satellites[0].name ? 0 : 1;
     units.push_back({k, 1.0});
     for (double f : settings.c_d_factors) units.push_back({k, f});
   }
@@ -103,14 +104,18 @@ std::optional<std::vector<std::string>> run_all(const parallel::Comm& world, con
   std::vector<std::string> lines;
   parallel::collective(world, [&] {
     if (world.rank() != 0) return;
-    std::vector<Run> nominal;
-    std::vector<std::vector<Run>> sensitivity(2);
-    for (const Unit& u : units) {
+    std::vector<Run> nominal;                   // per satellite run, in the settings' order
+    std::vector<std::vector<Run>> sensitivity;  // its sensitivity runs
+    for (const Unit& u : units) {  // each satellite's nominal unit comes first
       const auto part = part_path(output, sc.satellites[u.satellite].name, u.factor);
       std::optional<Run> r = read_part(part, identity);
       if (!r) throw Error("lifetime: the run " + part.string() + " is missing after all ranks finished");
-      if (u.factor == 1.0) nominal.push_back(*r);
-      else sensitivity[u.satellite].push_back(*r);
+      if (u.factor == 1.0) {
+        nominal.push_back(*r);
+        sensitivity.emplace_back();
+      } else {
+        sensitivity.back().push_back(*r);
+      }
     }
     write_lifetime_file(output, sc, settings, span_s, nominal, sensitivity);
     for (std::size_t k = 0; k < nominal.size(); ++k) lines.push_back(summary_line(sc, nominal[k], sensitivity[k]));

@@ -3,7 +3,8 @@
 # circular orbit 300 km above the equator, exponential atmosphere, 200 km floor; about 44 days)
 # with one sensitivity run. Guards: the printed line per satellite (the format, both
 # satellites ending at the floor, c_D x 1.2 shorter), the file (complete, its years equal to the
-# line's), no part files left; a run stopped after one run per rank and run again gives the
+# line's), no part files left; lifetime.satellites runs only the satellites named (and refuses a
+# name that is not one); a run stopped after one run per rank and run again gives the
 # same file contents as the unbroken one (resume from the part files), and a part of another
 # configuration is not taken; a campaign naming the lifetime stage writes the same file and
 # skips it when run again.
@@ -46,6 +47,17 @@ cat unbroken.txt
 grep -Eq '^A end_utc=[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2} years=0\.12 reason=floor years_c_d_x1\.20=0\.10 reason_c_d_x1\.20=floor$' unbroken.txt
 grep -Eq '^B end_utc=.* years=0\.12 reason=floor ' unbroken.txt
 test -f unbroken.h5 && test ! -e unbroken.h5.parts
+# lifetime.satellites: [B] runs B alone, the same line as B's in the run of both; a name that is
+# not a satellite is refused, naming the key and the value.
+sed 's/c_d_factors: \[1.2\]}/c_d_factors: [1.2], satellites: [B]}/' scenario.yaml > only_b.yaml
+grep -q 'satellites: \[B\]' only_b.yaml
+"${mpi[@]}" "$exe" lifetime only_b.yaml -o only_b.h5 > only_b.txt
+test "$(wc -l < only_b.txt)" -eq 1 && grep '^B ' unbroken.txt | cmp - only_b.txt
+"$py" -c 'import sys, h5py; f = h5py.File(sys.argv[1], "r"); assert "satellites/B/years" in f and "satellites/A" not in f' only_b.h5
+sed 's/satellites: \[B\]/satellites: [B, C]/' only_b.yaml > bad.yaml
+if "${mpi[@]}" "$exe" lifetime bad.yaml -o bad.h5 > /dev/null 2> bad.log; then echo "satellites [B, C] was accepted"; exit 1; fi
+grep -q "bad.yaml.*satellites.*'C' is not a satellite: expected A or B" bad.log
+test ! -e bad.h5
 # Stopped after one run per rank (exit 3, parts kept), a stale part of another configuration
 # put beside them, then run again.
 set +e

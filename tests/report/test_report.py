@@ -255,7 +255,8 @@ def build_shapes(run):
         write_scenario(run, i, name, shape, cd, area, rate, None, epoch=epoch, orbit_epoch=orbit_epoch, k=k,
                        flux=SHAPES_FLUX_W_M2 if name == "box" else None)
     add_platform(layout.run_path("orbit", run, "plate"))
-    write_lifetime(layout.run_path("lifetime", run, "plate"))
+    write_lifetime(layout.run_path("lifetime", run, "plate"), LIFETIME)
+    write_lifetime(layout.run_path("lifetime", run, "box_wide"), LIFETIME_B_ONLY)
 
 
 # plate's satellite A is drag compensated: thrust 0.1 mN varying by 10 % once per revolution
@@ -264,15 +265,18 @@ def build_shapes(run):
 THRUST_N, PROPELLANT_KG_PER_YEAR = 1e-4, 0.5
 
 
-# plate's lifetime file: A lives 9.5 years (8.0 and 12.0 at c_D x 1.2 and 0.8), B 10.0 (8.5, 12.5):
-# the table gives the shorter, A's, and the range over all runs, 8.0 to 12.5.
-LIFETIME = {"A": (9.5, [12.0, 8.0]), "B": (10.0, [12.5, 8.5])}
+# plate's lifetime file: A lives 9.5 years (8.0 and 12.0 at c_D x 1.2 and 0.8) on 4.75 kg of
+# propellant, B 10.0 (8.5, 12.5): the table gives the shorter, A's, its propellant (A is
+# compensated) and the range over all runs, 8.0 to 12.5. box_wide's file has B alone
+# (lifetime.satellites: [B]), 7.0 years (8.0, 6.0), free: no propellant in the table.
+LIFETIME = {"A": (9.5, [12.0, 8.0], 4.75), "B": (10.0, [12.5, 8.5], 0.0)}
+LIFETIME_B_ONLY = {"B": (7.0, [8.0, 6.0], 0.0)}
 
 
-def write_lifetime(path):
+def write_lifetime(path, runs):
     with h5py.File(path, "w") as f:
         provenance(f, "lifetime", 3.0)
-        for s, (years, sens) in LIFETIME.items():
+        for s, (years, sens, propellant) in runs.items():
             def L(key):
                 return layout.path("lifetime", key, s)
             t = np.linspace(0.0, years * 365.25 * DAY, 50)
@@ -281,7 +285,7 @@ def write_lifetime(path):
             f[L("years")] = np.array([years])
             f[L("end_t_s")] = np.array([t[-1]])
             f[L("c_d")] = np.array([2.25])
-            f[L("propellant_used_kg")] = np.array([0.0])
+            f[L("propellant_used_kg")] = np.array([propellant])
             f[L("mean_thrust_N")] = np.array([0.0])
             f[L("sensitivity_c_d_factor")] = np.array([0.8, 1.2])
             f[L("sensitivity_years")] = np.array(sens)
@@ -379,10 +383,16 @@ def check_shapes(tmp, report):
           f"shapes: plate's propellant {plate['propellant_A_kg_per_year']} kg/yr, expected {PROPELLANT_KG_PER_YEAR}")
     check(by_file.get("platform.png", {}).get("scenarios") == ["plate"], f"shapes: platform.png {by_file.get('platform.png')}")
     # the lifetime: plate's file (A the shorter, the range over all runs), nobody else's
-    check((plate["lifetime_years"], plate["lifetime_years_low"], plate["lifetime_years_high"], plate["lifetime_reason"])
-          == (9.5, 8.0, 12.5, "floor") and rows["box"]["lifetime_years"] is None,
-          f"shapes: plate's lifetime {plate['lifetime_years']} ({plate['lifetime_years_low']}-{plate['lifetime_years_high']})")
-    check(by_file.get("lifetime.png", {}).get("scenarios") == ["plate"], f"shapes: lifetime.png {by_file.get('lifetime.png')}")
+    check((plate["lifetime_years"], plate["lifetime_years_low"], plate["lifetime_years_high"], plate["lifetime_reason"],
+           plate["lifetime_propellant_kg"]) == (9.5, 8.0, 12.5, "floor", 4.75) and rows["box"]["lifetime_years"] is None,
+          f"shapes: plate's lifetime {plate['lifetime_years']} ({plate['lifetime_years_low']}-{plate['lifetime_years_high']}), "
+          f"{plate['lifetime_propellant_kg']} kg")
+    wide = rows["box_wide"]  # B alone in its file, free
+    check((wide["lifetime_years"], wide["lifetime_years_low"], wide["lifetime_years_high"], wide["lifetime_propellant_kg"])
+          == (7.0, 6.0, 8.0, None), f"shapes: box_wide's lifetime of B alone {wide['lifetime_years']} "
+          f"({wide['lifetime_years_low']}-{wide['lifetime_years_high']}), {wide['lifetime_propellant_kg']} kg")
+    check(by_file.get("lifetime.png", {}).get("scenarios") == ["box_wide", "plate"],
+          f"shapes: lifetime.png {by_file.get('lifetime.png')}")
     check("epoch" not in rows["box"]["label"] and "epoch" not in rows["plate"]["label"],
           f"shapes: epoch in a label that needs none: {rows['box']['label']!r}")
     # crossing degrees (SHAPES): to 30 limited by the proxy, to 15 and 22 by the error, none for plate

@@ -176,16 +176,20 @@ def spectral_curves(f, gfr, root):
 
 def load_lifetime(path):
     """Per satellite: years, reason, the mean height per revolution and the sensitivity runs'
-    years (graceloop lifetime's file); "years_all": every run's years, both satellites."""
+    years (graceloop lifetime's file: the satellites its settings ran, A, B or both);
+    "years_all": every run's years, all its satellites."""
     out = {"sat": {}}
     with h5py.File(path, "r") as f:
         for s in ("A", "B"):
             def d(key):
                 return f[layout.path("lifetime", key, s)][:]
+            if layout.path("lifetime", "years", s) not in f:
+                continue
             obj, name = layout.attribute("lifetime", "reason", s)
             out["sat"][s] = {"years": float(d("years")[0]), "reason": text(f[obj].attrs[name]),
                              "revolution_t_s": d("revolution_t_s"), "mean_height_m": d("mean_height_m"),
-                             "sensitivity_years": d("sensitivity_years").tolist()}
+                             "sensitivity_years": d("sensitivity_years").tolist(),
+                             "propellant_used_kg": float(d("propellant_used_kg")[0])}
     out["years_all"] = [y for x in out["sat"].values() for y in [x["years"]] + x["sensitivity_years"]]
     return out
 

@@ -39,6 +39,11 @@ def signal_crossing(gfr):
     return last, "max_degree"
 
 
+def row_compensated(orbit):
+    """Whether a satellite of the orbit file has a drag-compensated platform (its propellant is then a number)."""
+    return bool(orbit) and any(orbit["sat"][s].get("mean_thrust_N") is not None for s in ("A", "B"))
+
+
 def summary_row(sc, std):
     orbit, gfr = sc["data"].get("orbit"), sc["data"].get("gfr")
     row = {"scenario": sc["name"], "label": sc["label"], "shape": sc["shape"], "c_d": sc["c_d"],
@@ -52,9 +57,11 @@ def summary_row(sc, std):
     if life:  # the shorter-lived satellite, and the range over both satellites' sensitivity runs
         first = min(life["sat"].values(), key=lambda x: x["years"])
         row.update(lifetime_years=first["years"], lifetime_reason=first["reason"], lifetime_years_low=min(life["years_all"]),
-                   lifetime_years_high=max(life["years_all"]))
+                   lifetime_years_high=max(life["years_all"]),
+                   lifetime_propellant_kg=first["propellant_used_kg"] if row_compensated(orbit) else None)
     else:
-        row.update(lifetime_years=None, lifetime_reason=None, lifetime_years_low=None, lifetime_years_high=None)
+        row.update(lifetime_years=None, lifetime_reason=None, lifetime_years_low=None, lifetime_years_high=None,
+                   lifetime_propellant_kg=None)
     modes = sorted({orbit["sat"][s]["platform"] for s in ("A", "B")}) if orbit else []
     row["platform"] = "/".join(modes) if modes else None
     for s in ("A", "B"):
@@ -89,7 +96,7 @@ def summary_row(sc, std):
 CSV_COLUMNS = ["scenario", "shape", "c_d", "epoch_utc", "area_A_m2", "area_B_m2", "decay_A_m", "decay_B_m", "extra_decay_A_m",
                "extra_decay_B_m", "height_km", "inclination_deg", "platform", "mean_thrust_A_N", "mean_thrust_B_N",
                "propellant_A_kg_per_year", "propellant_B_kg_per_year", "lifetime_years", "lifetime_years_low",
-               "lifetime_years_high", "lifetime_reason", "stochastic_model", "aliasing", "pairs", "sigma0_last_m_s2", "sigma0_m_s2"] \
+               "lifetime_years_high", "lifetime_reason", "lifetime_propellant_kg", "stochastic_model", "aliasing", "pairs", "sigma0_last_m_s2", "sigma0_m_s2"] \
     + [f"degree_rms_{n}_m" for n in TABLE_DEGREES] + [f"formal_rms_{n}_m" for n in TABLE_DEGREES] \
     + ["signal_proxy_year", "signal_crossing_degree", "signal_crossing_limit", "signal_crossing_limited_by_proxy"] \
     + [f"wall_time_{st}_s" for st in STAGES] + ["wall_time_total_s"]
