@@ -75,9 +75,11 @@ void print_table(const SgrsBudget& budget, const OrbitConditions& oc, const Actu
     for (double ft : table_f) std::printf(" %12.3e", component_asd(c, budget.test_mass, oc, ft));
     std::printf("\n");
   }
-  std::printf("%-18s", "total");
-  for (double ft : table_f) std::printf(" %12.3e", total_asd(budget, oc, ft));
-  std::printf("\n");
+  for (int axis = 0; axis < (budget.axes_alike() ? 1 : 3); ++axis) {
+    std::printf("%-18s", budget.axes_alike() ? "total" : (std::string("total ") + axis_names[axis]).c_str());
+    for (double ft : table_f) std::printf(" %12.3e", total_asd(budget, oc, ft, axis));
+    std::printf("\n");
+  }
   if (lri) {
     std::printf("%-18s", "LRI range acc.");
     for (double ft : table_f) std::printf(" %12.3e", lri_acceleration_asd(*lri, separation, ft));
@@ -91,7 +93,11 @@ void write_sgrs_budget(io::Writer& w, const std::vector<double>& f, const Budget
   auto write = [&w](const layout::Dataset& d, const std::vector<double>& v) { w.write(layout::path(d), v, d.units, d.description); };
   auto attribute = [&w](const layout::Attribute& a, double value) { w.attribute(a.object, a.name, value); };
   write(B::frequency_hz, f);
-  write(B::sgrs_total_asd, curves.total);
+  write(B::sgrs_total_asd, curves.total[0]);
+  std::vector<double> axes(f.size() * 3);
+  for (std::size_t i = 0; i < f.size(); ++i)
+    for (int axis = 0; axis < 3; ++axis) axes[i * 3 + axis] = curves.total[axis][i];
+  w.write(layout::path(B::sgrs_axis_total_asd), axes, {f.size(), 3}, B::sgrs_axis_total_asd.units, B::sgrs_axis_total_asd.description);
   for (std::size_t i = 0; i < curves.names.size(); ++i)
     w.write(layout::at(B::sgrs_component, curves.names[i]), curves.components[i], B::sgrs_component.units, curves.sources[i]);
   w.write_strings(layout::path(B::sgrs_component_names), curves.names, B::sgrs_component_names.description);
@@ -134,7 +140,7 @@ int run_budget(const BudgetOptions& o, const parallel::Comm& world) {
   const double separation = o.separation_m.value_or(lri ? lri->separation_m : 0.0);
   if (world.rank() != 0) return 0;
 
-  std::string resolved = node.resolved_yaml();
+  std::string resolved = node.resolved_yaml() + budget.table_identities() + (lri ? lri->table_identities() : "");
   resolved += "\norbit_used: {density_kg_m3: " + std::to_string(oc.density_kg_m3) + ", height_m: " +
               std::to_string(oc.height_m) + ", area_m2: " + std::to_string(oc.area_m2) + ", mass_kg: " +
               std::to_string(oc.mass_kg) + ", c_d: " + std::to_string(oc.c_d) + "}\n";

@@ -142,6 +142,7 @@ template <> std::string type_name<std::string>() { return "string"; }
 template <> std::string type_name<std::vector<double>>() { return "list of numbers"; }
 template <> std::string type_name<std::vector<int>>() { return "list of integers"; }
 template <> std::string type_name<std::vector<std::string>>() { return "list of strings"; }
+template <> std::string type_name<std::vector<std::vector<double>>>() { return "list of lists of numbers"; }
 
 Node::Node(YAML::Node node, std::shared_ptr<State> state, std::string path, YAML::Node resolved)
     : node_(std::move(node)), state_(std::move(state)), path_(std::move(path)), resolved_(std::move(resolved)) {}

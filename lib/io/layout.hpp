@@ -356,10 +356,11 @@ namespace noise {
 inline constexpr Kind kind{"noise", "graceloop noise series",
                            "instrument noise series at the orbit's epochs (epoch i at i * sampling_s) and their target spectra"};
 inline constexpr auto datasets = std::to_array<Dataset>({
-    {"accelerometer", "/satellites/{sat}/accelerometer/a_srf_m_s2", "m/s^2", "N x 3", "SGRS acceleration noise, SRF axes x,y,z (same budget on each axis)", 3},
+    {"accelerometer", "/satellites/{sat}/accelerometer/a_srf_m_s2", "m/s^2", "N x 3", "SGRS acceleration noise, SRF axes x,y,z (each axis its budget's total)", 3},
     {"lri", "/lri/range_acceleration_m_s2", "m/s^2", "N", "LRI range-acceleration noise"},
     {"target_frequency_hz", "/targets/frequency_hz", "Hz", "F", "frequency axis of the target ASDs"},
-    {"target_accelerometer", "/targets/satellites/{sat}/accelerometer/a_srf_m_s2", "m/s^2/sqrt(Hz)", "F", "target one-sided ASD of the accelerometer noise"},
+    {"target_accelerometer", "/targets/satellites/{sat}/accelerometer/a_srf_m_s2", "m/s^2/sqrt(Hz)", "F", "target one-sided ASD of the accelerometer noise's x axis (along the line of sight)"},
+    {"target_accelerometer_axes", "/targets/satellites/{sat}/accelerometer/a_srf_axes_m_s2", "m/s^2/sqrt(Hz)", "F x 3", "target one-sided ASD of the accelerometer noise per SRF axis x, y, z (FALLBACK: absent in files written before per-axis budgets: every axis is x's)"},
     {"target_lri", "/targets/lri/range_acceleration_m_s2", "m/s^2/sqrt(Hz)", "F", "target one-sided ASD of the LRI noise"},
 });
 inline constexpr auto attributes = std::to_array<Attribute>({
@@ -377,6 +378,7 @@ inline constexpr const Dataset& accelerometer = declared(datasets, "acceleromete
 inline constexpr const Dataset& lri = declared(datasets, "lri");
 inline constexpr const Dataset& target_frequency_hz = declared(datasets, "target_frequency_hz");
 inline constexpr const Dataset& target_accelerometer = declared(datasets, "target_accelerometer");
+inline constexpr const Dataset& target_accelerometer_axes = declared(datasets, "target_accelerometer_axes");
 inline constexpr const Dataset& target_lri = declared(datasets, "target_lri");
 inline constexpr const Attribute& sampling_s = declared(attributes, "sampling_s");
 inline constexpr const Attribute& samples = declared(attributes, "samples");
@@ -547,7 +549,8 @@ inline constexpr Kind kind{"noise_budget", "graceloop noise budget",
                            "it was evaluated at; with --lri the LRI's range and range-acceleration ASD"};
 inline constexpr auto datasets = std::to_array<Dataset>({
     {"frequency_hz", "/frequency_hz", "Hz", "F", "log frequency axis"},
-    {"sgrs_total_asd", "/sgrs/total_asd", "m/s^2/sqrt(Hz)", "F", "root sum of squares of the components"},
+    {"sgrs_total_asd", "/sgrs/total_asd", "m/s^2/sqrt(Hz)", "F", "root sum of squares of the components on the x axis (along the line of sight)"},
+    {"sgrs_axis_total_asd", "/sgrs/axis_total_asd", "m/s^2/sqrt(Hz)", "F x 3", "root sum of squares of the components on each SRF axis x, y, z"},
     {"sgrs_component", "/sgrs/components/{component}", "m/s^2/sqrt(Hz)", "F", "ASD of one component (a name of /sgrs/component_names; description: its source)"},
     {"sgrs_component_names", "/sgrs/component_names", "", "components (strings)", "component names, in budget order"},
     {"sgrs_component_sources", "/sgrs/component_sources", "", "components (strings)", "source of each component"},
@@ -570,6 +573,7 @@ inline constexpr auto attributes = std::to_array<Attribute>({
 // The declarations by name (declared(): a key not declared above does not compile).
 inline constexpr const Dataset& frequency_hz = declared(datasets, "frequency_hz");
 inline constexpr const Dataset& sgrs_total_asd = declared(datasets, "sgrs_total_asd");
+inline constexpr const Dataset& sgrs_axis_total_asd = declared(datasets, "sgrs_axis_total_asd");
 inline constexpr const Dataset& sgrs_component = declared(datasets, "sgrs_component");
 inline constexpr const Dataset& sgrs_component_names = declared(datasets, "sgrs_component_names");
 inline constexpr const Dataset& sgrs_component_sources = declared(datasets, "sgrs_component_sources");

@@ -1,6 +1,6 @@
 #include "sensors/lri.hpp"
 
-#include <array>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -10,12 +10,15 @@ namespace graceloop::sensors {
 
 namespace {
 
-std::array<double, 4> terms(const LriModel& m, double separation_m, double f) {
+/// The four parametric terms, then the user's, at f [m/sqrt(Hz)].
+std::vector<double> terms(const LriModel& m, double separation_m, double f) {
   GRACELOOP_REQUIRE(f > 0, "noise ASD needs a frequency > 0");
   const double nu0 = constants::speed_of_light_m_s / m.wavelength_m;
-  return {separation_m * m.frequency_noise.at(f) / nu0, m.readout.at(f),
-          m.range_rate_m_s * m.clock.at(f) / (2.0 * std::numbers::pi * f),
-          m.ttl_coupling_m_rad * m.pointing_jitter.at(f)};
+  std::vector<double> t{separation_m * m.frequency_noise.at(f) / nu0, m.readout.at(f),
+                        m.range_rate_m_s * m.clock.at(f) / (2.0 * std::numbers::pi * f),
+                        m.ttl_coupling_m_rad * m.pointing_jitter.at(f)};
+  for (const UserTerm& u : m.terms) t.push_back(u.asd.at(f));
+  return t;
 }
 
 }  // namespace
@@ -43,11 +46,32 @@ LriModel read_lri(const config::Node& n) {
   auto [jit, tn] = section("tilt_to_length", "pointing jitter", "jitter_rad_rthz", "rad/sqrt(Hz)", 1e-6);
   m.ttl_coupling_m_rad = tn.get<double>("coupling_m_rad", 1e-5, "m/rad", "tilt-to-length coupling", config::non_negative);
   tn.finish();
+  // Optional; read only when given, so that a file without it keeps its resolved text (and the
+  // identity of the noise files made from it).
+  if (n.documenting() || n.has("terms")) {
+    m.terms_location = n.location("terms");
+    for (const config::Node& t : n.sequence("terms", "range noise terms of the user's own (optional): name, source, points | file | expression")) {
+      UserTerm u = read_user_term(t, "m/sqrt(Hz)", "range noise");
+      const std::vector<std::string> taken{"laser_frequency", "readout", "clock", "tilt_to_length"};
+      const bool repeated = std::any_of(m.terms.begin(), m.terms.end(), [&](const UserTerm& o) { return o.name == u.name; });
+      if (!t.documenting() && (repeated || std::find(taken.begin(), taken.end(), u.name) != taken.end()))
+        t.fail("name", "value '" + u.name + "' is taken: every LRI term needs its own name (the model's are laser_frequency, readout, clock, tilt_to_length)");
+      m.sources.push_back(u.source);
+      m.terms.push_back(std::move(u));
+      t.finish();
+    }
+  }
   m.frequency_noise = freq;
   m.readout = ro;
   m.clock = clk;
   m.pointing_jitter = jit;
   return m;
+}
+
+std::string LriModel::table_identities() const {
+  std::vector<const UserAsd*> list;
+  for (const UserTerm& t : terms) list.push_back(&t.asd);
+  return identity_lines(list);
 }
 
 LriModel load_lri(const std::filesystem::path& file) {
@@ -73,10 +97,11 @@ LriCurves evaluate_lri(const LriModel& m, double separation_m, const std::vector
   LriCurves c;
   c.frequency_hz = f;
   c.names = {"laser_frequency", "readout", "clock", "tilt_to_length"};
-  c.range_m_rthz.assign(4, std::vector<double>(f.size()));
+  for (const UserTerm& u : m.terms) c.names.push_back(u.name);
+  c.range_m_rthz.assign(c.names.size(), std::vector<double>(f.size()));
   for (std::size_t i = 0; i < f.size(); ++i) {
     const auto t = terms(m, separation_m, f[i]);
-    for (int k = 0; k < 4; ++k) c.range_m_rthz[k][i] = t[k];
+    for (std::size_t k = 0; k < t.size(); ++k) c.range_m_rthz[k][i] = t[k];
     c.total_range_m_rthz.push_back(lri_range_asd(m, separation_m, f[i]));
     c.total_acceleration_m_s2_rthz.push_back(lri_acceleration_asd(m, separation_m, f[i]));
   }

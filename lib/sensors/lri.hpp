@@ -8,6 +8,9 @@
 //   clock (USO)             x = |rho_dot| * y(f) / (2 pi f): a timing jitter y/(2 pi f) of the
 //                           clock of fractional frequency noise y(f) times the range rate
 //   tilt-to-length          x = C_TTL * theta(f), pointing jitter theta(f) [rad/sqrt(Hz)]
+//   terms of the user's own range noise x(f) [m/sqrt(Hz)], a table or an expression of f
+//                           (`terms`, sensors/user_asd.hpp); a parametric term's level 0
+//                           removes it, so a user's ASD may replace the model
 // Range acceleration: a(f) = (2 pi f)^2 x(f) (the second derivative in the Fourier domain).
 #pragma once
 
@@ -17,6 +20,7 @@
 
 #include "core/config.hpp"
 #include "sensors/shape.hpp"
+#include "sensors/user_asd.hpp"
 
 namespace graceloop::sensors {
 
@@ -31,6 +35,11 @@ struct LriModel {
   double ttl_coupling_m_rad = 0;   ///< tilt-to-length coupling C_TTL [m/rad]
   ShapedLevel pointing_jitter;     ///< pointing jitter theta(f) [rad/sqrt(Hz)]
   std::vector<std::string> sources;  ///< source of each term (laser, readout, clock, ttl)
+  std::vector<UserTerm> terms;       ///< range noise of the user's own [m/sqrt(Hz)]
+  /// Where the noise series needs the user terms to be given (the file and key of `terms`).
+  InputLocation terms_location;
+  /// The identities of the user terms' table files, one comment line each (UserAsd::identity).
+  std::string table_identities() const;
 };
 
 LriModel read_lri(const config::Node& n);
@@ -39,7 +48,7 @@ LriModel load_lri(const std::filesystem::path& file);
 /// The LRI terms on a frequency axis, for separation L [m].
 struct LriCurves {
   std::vector<double> frequency_hz;               ///< [Hz]
-  std::vector<std::string> names;                 ///< laser_frequency, readout, clock, tilt_to_length
+  std::vector<std::string> names;                 ///< laser_frequency, readout, clock, tilt_to_length, then the user terms
   std::vector<std::vector<double>> range_m_rthz;  ///< per term [m/sqrt(Hz)]
   std::vector<double> total_range_m_rthz;         ///< [m/sqrt(Hz)]
   std::vector<double> total_acceleration_m_s2_rthz;  ///< (2 pi f)^2 * total range [m/s^2/sqrt(Hz)]

@@ -1,5 +1,6 @@
 #include "sensors/sgrs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -22,16 +23,32 @@ TestMass read_test_mass(const config::Node& n) {
   return t;
 }
 
+std::array<bool, 3> read_axes(const config::Node& n) {
+  const auto names = n.get<std::vector<std::string>>("axes", {"x", "y", "z"}, "", "the SRF axes the component acts on (x along the line of sight)");
+  std::array<bool, 3> on{false, false, false};
+  for (const std::string& a : names) {
+    const auto it = std::find(axis_names.begin(), axis_names.end(), a);
+    if (it == axis_names.end()) n.fail("axes", "value '" + a + "' is not an axis: expected x, y or z");
+    if (on[static_cast<std::size_t>(it - axis_names.begin())]) n.fail("axes", "value '" + a + "' is named twice");
+    on[static_cast<std::size_t>(it - axis_names.begin())] = true;
+  }
+  if (names.empty() && !n.documenting()) n.fail("axes", "the list is empty: expected one or more of x, y, z");
+  return on;
+}
+
 Component read_component(const config::Node& n) {
   Component c;
   const std::string kind = n.require<std::string>(
-      "kind", "", "power_law, readout, actuation or brownian",
-      config::one_of({"power_law", "readout", "actuation", "brownian"}));
+      "kind", "", "power_law, readout, actuation, brownian or user_asd",
+      config::one_of({"power_law", "readout", "actuation", "brownian", "user_asd"}));
   c.name = n.require<std::string>("name", "", "component name");
   c.source = n.require<std::string>("source", "", "literature the values come from, or 'assumption: why'");
   c.assumption = n.get<bool>("assumption", false, "", "true where no source gives the value");
   // In documentation mode every kind's keys are declared (and the last model kept).
   const bool doc = n.documenting();
+  // `axes` is read only when given, so that a component without it keeps its resolved text
+  // (and the identity of the noise files made from it).
+  if (doc || n.has("axes")) c.axes = read_axes(n);
   if (doc || kind == "power_law") {
     PowerLaw p;
     p.level = n.require<double>("level_m_s2_rthz", "m/s^2/sqrt(Hz)", "ASD at f_ref", config::non_negative);
@@ -62,6 +79,7 @@ Component read_component(const config::Node& n) {
                                        config::positive);
     c.model = b;
   }
+  if (doc || kind == "user_asd") c.model = UserAsd::read(n, "m/s^2/sqrt(Hz)", "acceleration noise");
   n.finish();
   return c;
 }
@@ -78,10 +96,25 @@ SgrsBudget read_sgrs(const config::Node& n) {
   const config::Node orbit = n.child_or_empty("orbit", "default orbit conditions (an orbit file overrides them)");
   b.orbit = read_orbit_conditions(orbit);
   orbit.finish();
+  b.components_location = n.location("components");
   for (const config::Node& c : n.sequence("components", "noise components (total = root sum of squares)"))
     b.components.push_back(read_component(c));
   if (b.components.empty() && !n.documenting()) n.fail("components", "needs at least one noise component");
+  for (int axis = 0; axis < 3 && !n.documenting(); ++axis)
+    if (std::none_of(b.components.begin(), b.components.end(), [axis](const Component& c) { return c.axes[axis]; }))
+      n.fail("components", std::string("no component acts on the axis ") + axis_names[axis] + ": every axis needs one");
   return b;
+}
+
+std::string SgrsBudget::table_identities() const {
+  std::vector<const UserAsd*> terms;
+  for (const Component& c : components)
+    if (const auto* u = std::get_if<UserAsd>(&c.model)) terms.push_back(u);
+  return identity_lines(terms);
+}
+
+bool SgrsBudget::axes_alike() const {
+  return std::all_of(components.begin(), components.end(), [](const Component& c) { return c.axes[0] && c.axes[1] && c.axes[2]; });
 }
 
 SgrsBudget load_sgrs(const std::filesystem::path& file) {
@@ -111,6 +144,7 @@ double component_asd(const Component& c, const TestMass& tm, const OrbitConditio
   }
   if (const auto* a = std::get_if<Actuation>(&c.model))
     return 2.0 * balanced_acceleration_m_s2(o) * a->relative_voltage_noise.at(f);
+  if (const auto* u = std::get_if<UserAsd>(&c.model)) return u->at(f);
   const auto& b = std::get<Brownian>(c.model);
   const double s = tm.side_m;
   const double sf = b.pressure_pa * s * s * (1.0 + std::numbers::pi / 8.0) *
@@ -119,9 +153,11 @@ double component_asd(const Component& c, const TestMass& tm, const OrbitConditio
   return std::sqrt(sf) / tm.mass_kg();
 }
 
-double total_asd(const SgrsBudget& b, const OrbitConditions& o, double f) {
+double total_asd(const SgrsBudget& b, const OrbitConditions& o, double f, int axis) {
+  GRACELOOP_REQUIRE(axis >= 0 && axis < 3, "an SRF axis is 0, 1 or 2");
   double sum = 0;
   for (const Component& c : b.components) {
+    if (!c.axes[axis]) continue;
     const double a = component_asd(c, b.test_mass, o, f);
     sum += a * a;
   }
@@ -133,18 +169,20 @@ BudgetCurves evaluate(const SgrsBudget& b, const OrbitConditions& o, const std::
   BudgetCurves out;
   out.frequency_hz = f;
   out.actuation = actuation_state(b.test_mass, o);
-  out.total.assign(f.size(), 0.0);
+  for (auto& t : out.total) t.assign(f.size(), 0.0);
   for (const Component& c : b.components) {
     out.names.push_back(c.name);
     out.sources.push_back(c.source);
     std::vector<double> v(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
       v[i] = component_asd(c, b.test_mass, o, f[i]);
-      out.total[i] += v[i] * v[i];
+      for (int axis = 0; axis < 3; ++axis)
+        if (c.axes[axis]) out.total[axis][i] += v[i] * v[i];
     }
     out.components.push_back(std::move(v));
   }
-  for (double& t : out.total) t = std::sqrt(t);
+  for (auto& t : out.total)
+    for (double& x : t) x = std::sqrt(x);
   return out;
 }
 

@@ -14,8 +14,13 @@
 //   brownian   sqrt(S_F)/m, S_F = p s^2 (1 + pi/8) sqrt(512 m0 k_B T / pi) * proximity
 //              (gas damping of a cube, Cavalleri et al. 2009, PRL 103:140601; the enhancement
 //              in a narrow housing, Dolesi et al. 2011, PRD 84:063007, as a factor)
+//   user_asd   a table or an expression of f of the user's own (sensors/user_asd.hpp)
+// Each component acts on the SRF axes of its `axes` (x, y, z: all three unless given), so
+// that a budget may differ per axis; the total of an axis is the root sum of squares of its
+// components.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,6 +30,7 @@
 #include "core/config.hpp"
 #include "sensors/orbit_conditions.hpp"
 #include "sensors/shape.hpp"
+#include "sensors/user_asd.hpp"
 
 namespace graceloop::sensors {
 
@@ -58,11 +64,15 @@ struct Brownian {
   double proximity_factor = 1;     ///< PSD enhancement by the narrow gap [1]
 };
 
+/// The SRF axes x, y, z (x along the line of sight, the axis the ranging sees).
+inline constexpr std::array<const char*, 3> axis_names{"x", "y", "z"};
+
 struct Component {
   std::string name;        ///< e.g. "actuation"
   std::string source;      ///< literature or "assumption: ..."
   bool assumption = false; ///< true where no source gives the value
-  std::variant<PowerLaw, Readout, Actuation, Brownian> model;
+  std::array<bool, 3> axes{true, true, true};  ///< the SRF axes it acts on
+  std::variant<PowerLaw, Readout, Actuation, Brownian, UserAsd> model;
 };
 
 struct SgrsBudget {
@@ -70,6 +80,11 @@ struct SgrsBudget {
   TestMass test_mass;
   std::vector<Component> components;
   OrbitConditions orbit;  ///< default orbit conditions (from the YAML's `orbit` section)
+  InputLocation components_location;  ///< the file and key of `components`, for later checks
+  /// Whether every component acts on all three axes (then the axes share one budget).
+  bool axes_alike() const;
+  /// The identities of the components' table files, one comment line each (UserAsd::identity).
+  std::string table_identities() const;
 };
 
 /// Reads an accelerometer instrument config (see configs/instruments/sgrs.yaml).
@@ -87,15 +102,15 @@ ActuationState actuation_state(const TestMass& tm, const OrbitConditions& o);
 
 /// ASD of one component at f > 0 [m/s^2/sqrt(Hz)].
 double component_asd(const Component& c, const TestMass& tm, const OrbitConditions& o, double f_hz);
-/// Root sum of squares of all components at f > 0 [m/s^2/sqrt(Hz)].
-double total_asd(const SgrsBudget& b, const OrbitConditions& o, double f_hz);
+/// Root sum of squares of the components on SRF axis `axis` (0 x, 1 y, 2 z) at f > 0 [m/s^2/sqrt(Hz)].
+double total_asd(const SgrsBudget& b, const OrbitConditions& o, double f_hz, int axis);
 
 /// The budget on a frequency axis.
 struct BudgetCurves {
   std::vector<double> frequency_hz;               ///< [Hz]
   std::vector<std::string> names, sources;
   std::vector<std::vector<double>> components;    ///< per component, per frequency [m/s^2/sqrt(Hz)]
-  std::vector<double> total;                      ///< [m/s^2/sqrt(Hz)]
+  std::array<std::vector<double>, 3> total;       ///< per SRF axis x, y, z, per frequency [m/s^2/sqrt(Hz)]
   ActuationState actuation;
 };
 /// Evaluates every component on the axis (PreconditionError when it is empty or not > 0).

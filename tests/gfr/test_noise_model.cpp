@@ -152,7 +152,7 @@ TEST(NoiseModel, DefaultModelFollowsTheCampaignBudget) {
   oc.area_m2 = 1.133;
   oc.density_kg_m3 = 1.726e-13;
   const sensors::LriModel lri = sensors::load_lri(GRACELOOP_SOURCE_DIR "/configs/instruments/lri_2033.yaml");
-  auto acc_asd = [&](double f) { return sensors::total_asd(sgrs, oc, f); };
+  auto acc_asd = [&](double f) { return sensors::total_asd(sgrs, oc, f, 0); };
   auto lri_asd = [&](double f) { return sensors::lri_acceleration_asd(lri, lri.separation_m, f); };
   auto acc_filter = std::make_shared<const sensors::ShapingFilter>(sensors::design_filter(acc_asd, dt, 1e-5));
   auto lri_filter = std::make_shared<const sensors::ShapingFilter>(sensors::design_filter(lri_asd, dt, 1e-5));

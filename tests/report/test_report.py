@@ -167,6 +167,8 @@ def write_noise(path, level, wall):
         for s in ("A", "B"):
             f[NZ("accelerometer", s)] = level * rng.standard_normal((n, 3))
             f[NZ("target_accelerometer", s)] = np.full(50, level * np.sqrt(2 * dt))
+            if s == "A":  # per-axis targets, y with a budget of its own (the report draws it dashed)
+                f[NZ("target_accelerometer_axes", s)] = level * np.sqrt(2 * dt) * np.tile([1.0, 2.0, 1.0], (50, 1))
 
 
 def proxy_signal(deg):

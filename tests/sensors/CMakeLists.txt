@@ -1,4 +1,4 @@
-graceloop_test(test_sensors SOURCES test_budget.cpp test_lri.cpp test_noise.cpp
+graceloop_test(test_sensors SOURCES test_budget.cpp test_lri.cpp test_noise.cpp test_user_asd.cpp
   DEPS graceloop::sensors graceloop::spectra graceloop::io GTest::gtest_main)
 target_compile_definitions(test_sensors PRIVATE GRACELOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
@@ -39,3 +39,9 @@ add_test(NAME sensors.orbit_file_conditions
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/orbit_cli.sh $<TARGET_FILE:graceloop> ${GRACELOOP_SYSTEM_PYTHON}
           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/orbit)
 set_tests_properties(sensors.orbit_file_conditions PROPERTIES LABELS "unit" TIMEOUT 60)
+
+# Noise of the user's own (tables, expressions, per-axis components) through the noise stage.
+add_test(NAME sensors.user_asd_series
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/user_asd_series.sh $<TARGET_FILE:graceloop> ${GRACELOOP_SYSTEM_PYTHON}
+          ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/user_asd)
+set_tests_properties(sensors.user_asd_series PROPERTIES LABELS "unit" TIMEOUT 120)

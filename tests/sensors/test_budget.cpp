@@ -60,8 +60,8 @@ TEST(SgrsBudget, ActuationScalesWithDragAreaAndDensity) {
   EXPECT_DOUBLE_EQ(component_asd(find(b, "thermal"), b.test_mass, dbl, f),
                    component_asd(find(b, "thermal"), b.test_mass, s, f));
   // the totals of the three shapes are ordered above 1 mHz (paper's figure)
-  EXPECT_LT(total_asd(b, s, f), total_asd(b, single, f));
-  EXPECT_LT(total_asd(b, single, f), total_asd(b, dbl, f));
+  EXPECT_LT(total_asd(b, s, f, 0), total_asd(b, single, f, 0));
+  EXPECT_LT(total_asd(b, single, f, 0), total_asd(b, dbl, f, 0));
 }
 
 // Guards the readout dynamics: a = x_n ((2 pi f)^2 + omega^2), omega^2 = parasitic + 2 a/d.
@@ -84,12 +84,12 @@ TEST(SgrsBudget, ReadoutThroughTestMassDynamics) {
 TEST(SgrsBudget, ThermalLevelAndTotalAgainstIndependentValues) {
   const SgrsBudget b = load_sgrs(sgrs_yaml);
   EXPECT_NEAR(component_asd(find(b, "thermal"), b.test_mass, standard(), 1e-4), 1e-10, 1e-22);
-  EXPECT_NEAR(total_asd(b, standard(), 1e-3) / 1.0114805010248268e-12, 1.0, 1e-12);
-  EXPECT_NEAR(total_asd(b, standard(), 1e-1) / 4.233316719000225e-13, 1.0, 1e-12);
+  EXPECT_NEAR(total_asd(b, standard(), 1e-3, 0) / 1.0114805010248268e-12, 1.0, 1e-12);
+  EXPECT_NEAR(total_asd(b, standard(), 1e-1, 0) / 4.233316719000225e-13, 1.0, 1e-12);
   const BudgetCurves c = evaluate(b, standard(), {1e-3, 1e-1});
-  ASSERT_EQ(c.total.size(), 2u);
-  EXPECT_NEAR(c.total[0] / 1.0114805010248268e-12, 1.0, 1e-12);
-  EXPECT_NEAR(c.total[1] / 4.233316719000225e-13, 1.0, 1e-12);
+  ASSERT_EQ(c.total[0].size(), 2u);
+  EXPECT_NEAR(c.total[0][0] / 1.0114805010248268e-12, 1.0, 1e-12);
+  EXPECT_NEAR(c.total[0][1] / 4.233316719000225e-13, 1.0, 1e-12);
   const std::vector<double> f = log_axis(1e-5, 1.0, 50);
   ASSERT_EQ(f.size(), 50u);
   EXPECT_NEAR(f.front(), 1e-5, 1e-20);
@@ -102,7 +102,7 @@ TEST(SgrsBudget, ThermalLevelAndTotalAgainstIndependentValues) {
 // 1e-6 Pa the formula gives ~0.3 fm/s^2/sqrt(Hz), the infinite-volume value of that paper's
 // order (a sanity band, not a precise reference).
 TEST(SgrsBudget, BrownianScalesWithSqrtPressure) {
-  Component c{"gas", "test", false, Brownian{1e-6, 293, 18.015 * 1.66053906660e-27, 1.0}};
+  Component c{"gas", "test", false, {true, true, true}, Brownian{1e-6, 293, 18.015 * 1.66053906660e-27, 1.0}};
   TestMass lpf;
   lpf.side_m = 0.046;
   lpf.density_kg_m3 = 1.928 / std::pow(0.046, 3);

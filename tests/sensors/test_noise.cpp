@@ -9,7 +9,7 @@
 #include "sensors/noise.hpp"
 #include "sensors/settings.hpp"
 #include "sensors/sgrs.hpp"
-#include "spectra/lpsd.hpp"
+#include "lpsd_check.hpp"
 
 namespace graceloop::sensors {
 namespace {
@@ -77,22 +77,11 @@ TEST(NoiseGenerator, WhiteTargetGivesScaledWhiteNoise) {
 TEST(NoiseGenerator, GeneratedSeriesMatchesTargetAsd) {
   const SgrsBudget b = load_sgrs(sgrs_yaml);
   const OrbitConditions o = b.orbit;
-  auto asd = [&](double f) { return total_asd(b, o, f); };
+  auto asd = [&](double f) { return total_asd(b, o, f, 0); };
   const double dt = 2.0;
   auto filter = std::make_shared<const ShapingFilter>(design_filter(asd, dt, 1e-5));
   const std::vector<double> y = generate(filter, key, 1L << 20);
-  spectra::LpsdOptions opt;
-  opt.f_min_hz = 1e-4;
-  opt.f_max_hz = 0.1;
-  opt.frequencies = 60;
-  opt.averages = 30;
-  const spectra::Spectrum s = spectra::lpsd(y, dt, opt);
-  for (std::size_t i = 0; i + 4 <= s.psd.size(); i += 4) {
-    double ratio = 0;
-    for (std::size_t k = i; k < i + 4; ++k) ratio += s.psd[k] / std::pow(asd(s.frequency_hz[k]), 2);
-    const double asd_ratio = std::sqrt(ratio / 4);
-    EXPECT_NEAR(asd_ratio, 1.0, 0.10) << "at " << s.frequency_hz[i] << " Hz";
-  }
+  lpsd_check::expect_lpsd_follows(y, dt, asd);
 }
 
 // Bad input: the settings reader needs a seed, and says so with the file and the key.

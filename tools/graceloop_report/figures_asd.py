@@ -1,5 +1,6 @@
 """Figures asd_sgrs.png and asd_lri.png: the noise targets and the Welch ASD of the generated series."""
 import matplotlib.pyplot as plt
+import numpy as np
 
 import plot_noise_asd
 
@@ -19,6 +20,11 @@ def asd_figures(w, scenarios, col):
         ax.loglog(f, a, color=col[sc["name"]], lw=0.6, alpha=0.45)
         ax.loglog(n["frequency_hz"], n["sat"]["A"]["target"], color=col[sc["name"]], lw=1.8, zorder=3,
                   label="SGRS target, " + label_of(sc))
+        axes = n["sat"]["A"]["target_axes"]
+        for k, (name, style) in enumerate((("y", "--"), ("z", "-."))):
+            if axes is not None and not np.array_equal(axes[:, k + 1], axes[:, 0]):  # a budget of its own on y or z
+                ax.loglog(n["frequency_hz"], axes[:, k + 1], color=col[sc["name"]], lw=1.2, ls=style, zorder=3,
+                          label=f"SGRS target {name} axis, " + label_of(sc))
     n0 = runs[0]["data"]["noise"]
     nyquist = max(float(sc["data"]["noise"]["sat"]["A"]["welch_x"][0][-1]) for sc in runs)  # the series' last Welch bin
     ax.loglog(n0["frequency_hz"], n0["lri_target"], color="grey", ls=":", lw=2, label="LRI target (range acceleration)")
@@ -26,8 +32,9 @@ def asd_figures(w, scenarios, col):
                                   f_max_hz=nyquist)
     fig.tight_layout()
     w.figure(fig, "asd_sgrs.png", "Target ASD of the SGRS noise of satellite A per scenario (thick) and the Welch "
-             "ASD of the generated x-axis series (thin, same colour), with the LRI target for comparison; the axis ends "
-             "at the series' Nyquist frequency.")
+             "ASD of the generated x-axis series (thin, same colour), with the LRI target for comparison; the y and z "
+             "axes' targets dashed where the instrument gives them a budget of their own; the axis ends at the series' "
+             "Nyquist frequency.")
     fig, ax = plt.subplots(figsize=(8.5, 5.2))
     for sc in runs:
         n = sc["data"]["noise"]

@@ -122,7 +122,10 @@ def load_noise(path):
                "lri_target": f[layout.path("noise", "target_lri")][:], "lri_welch": welch_asd(lri[:], dt)}
         for s in ("A", "B"):
             series = layout.path("noise", "accelerometer", s)
+            axes = layout.path("noise", "target_accelerometer_axes", s)
+            # FALLBACK: a noise file from before per-axis budgets has x's target only (every axis alike).
             out["sat"][s] = {"target": f[layout.path("noise", "target_accelerometer", s)][:],
+                             "target_axes": f[axes][:] if axes in f else None,
                              "welch_x": welch_asd(f[series][:, 0], dt)}
     return out
 

@@ -15,8 +15,11 @@ def fmt(v, spec):
 def html_columns(rows):
     """The page's table: what a reader compares at a glance, one line per scenario; every column
     (both satellites, sigma0 of each iteration, formal errors, wall times per stage) is in
-    summary.csv. Degrees of TABLE_DEGREES that no scenario estimated are left out."""
+    summary.csv. Degrees of TABLE_DEGREES that no scenario estimated are left out, and 40 where
+    60 or 90 are there (summary.csv keeps it)."""
     degrees = [n for n in TABLE_DEGREES if any(r.get(f"degree_rms_{n}_m") is not None for r in rows)]
+    if 60 in degrees or 90 in degrees:
+        degrees = [n for n in degrees if n != 40]
     return ([("scenario", "scenario", "s"), ("shape", "shape", "s"), ("c_d", "c<sub>D</sub>", "cd"),
              ("epoch_utc", "epoch", "date"), ("area_A_m2", "area A [m<sup>2</sup>]", ".3f"),
              ("decay_A_m", "decay A [m]", ".1f"), ("extra_decay_A_m", "extra decay A [m]", ".1f"),

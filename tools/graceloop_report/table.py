@@ -8,7 +8,7 @@ import numpy as np
 from .decay import DECAY_METHOD, decay_m, extra_decay_m
 from .load import STAGES
 
-TABLE_DEGREES = (10, 30, 60, 90)
+TABLE_DEGREES = (10, 30, 40, 60, 90)  # 40: the last degree of the reduced campaigns (paper-d40, tradeoff)
 
 
 def degree_rms_at(gfr, n, key="rms_m"):
