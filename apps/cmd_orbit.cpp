@@ -47,7 +47,7 @@ void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) 
   const auto& d = sum.diagnostics;
   for (int k = 0; k < 2; ++k)
     spdlog::info("orbit {} {}: mean cross-section {:.4f} m^2; max height per revolution {:.1f} m (first) -> {:.1f} m "
-                 "(last of {}); max pointing error {:.3g} rad; max wheel momentum {:.3g} N m s, {} unloadings",
+                 "(last of {} complete revolutions); max pointing error {:.3g} rad; max wheel momentum {:.3g} N m s, {} unloadings",
                  sc.name, k == 0 ? "A" : "B", d.mean_area_m2[k], d.first_max_height_m[k], d.last_max_height_m[k],
                  d.revolutions[k], d.max_pointing_error_rad[k], d.max_wheel_momentum_N_m_s[k], d.wheel_unloadings[k]);
   for (int k = 0; k < 2; ++k)
@@ -55,7 +55,10 @@ void log_summary(const dynamics::Scenario& sc, const dynamics::RunSummary& sum) 
       spdlog::info("orbit {} {}: drag compensated ({}): mean thrust {:.4g} N, propellant {:.4g} kg, along-track reading {:.3g} m/s^2 RMS",
                    sc.name, sc.satellites[k].name, sc.satellites[k].platform.thruster.name, d.mean_thrust_N[k], d.propellant_used_kg[k],
                    d.along_track_rms_m_s2[k]);
-  spdlog::info("orbit {}: inter-satellite distance {:.1f} m to {:.1f} m", sc.name, d.min_distance_m, d.max_distance_m);
+  if (d.revolutions[0] > 0)
+    spdlog::info("orbit {}: inter-satellite distance {:.1f} m to {:.1f} m", sc.name, d.min_distance_m, d.max_distance_m);
+  else  // the range is taken per complete revolution of A
+    spdlog::info("orbit {}: no complete revolution of A, so no inter-satellite distance range", sc.name);
 }
 
 /// The orbit stage: RUN/<scenario>/orbit.h5, resumed from its checkpoint after a crash.

@@ -26,7 +26,10 @@ variants:
     satellites:
       A: {platform: {mode: drag_compensated, thruster: ../../thrusters/mini_ion.yaml, propellant_kg: 30}}
       B: {platform: {mode: drag_compensated, thruster: ../../thrusters/mini_ion.yaml, propellant_kg: 30}}
-    lifetime: {max_years: 12}   # through solar cycle 24 (2008-12 to 2019-12): the tank (30 kg) outlasts any cap
+    # Through solar cycle 24 (2008-12 to 2019-12): the tank (30 kg) outlasts any cap. No c_D runs:
+    # at a held height the thrust is the drag, so the propellant scales as c_D (x0.8, x1.2 exactly,
+    # while the thruster does not saturate; docs/tradeoff/README.md).
+    lifetime: {max_years: 12, c_d_factors: []}
 overrides:
   gfr: {max_degree: 40}        # d/o 40, not 90: docs/tradeoff/README.md says why
   lifetime: {satellites: [A]}  # A and B of one shape and height agree to 0.2 % (docs/lifetime.md)

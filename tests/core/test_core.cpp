@@ -9,6 +9,7 @@
 #include "core/lagrange.hpp"
 
 #include <cmath>
+#include <vector>
 
 using namespace graceloop;
 
@@ -86,4 +87,25 @@ TEST(Lagrange, ReproducesPolynomialsOfItsDegreeExactly) {
   }
   EXPECT_NEAR(g, p7(3.71), 1e-12);
   EXPECT_NEAR(sum, 1.0, 1e-14);
+}
+
+// Guards the derivative of a sampled series (the Level-1B export's range and angular
+// accelerations): exact for a polynomial of degree 8 at every sample, the ends (one-sided)
+// included; for a sinusoid of period 90 s at 5 s, the 8th-order central difference's error
+// (omega h)^8 / 630 of the amplitude (analytic: 2.9e-7 of 2 pi / 90) inside.
+TEST(Lagrange, DerivativeOfASampledSeries) {
+  const double dt = 5.0;
+  auto p8 = [](double t) { return std::pow(t / 100 - 0.7, 8) - 3 * t / 100; };
+  auto dp8 = [](double t) { return 8 * std::pow(t / 100 - 0.7, 7) / 100 - 0.03; };
+  std::vector<double> y;
+  for (int i = 0; i < 40; ++i) y.push_back(p8(i * dt));
+  const std::vector<double> d = lagrange_derivative<9>(y, dt);
+  for (int i = 0; i < 40; ++i) EXPECT_NEAR(d[static_cast<std::size_t>(i)], dp8(i * dt), 1e-12) << i;
+  const double w = 2 * M_PI / 90;
+  std::vector<double> s;
+  for (int i = 0; i < 100; ++i) s.push_back(std::sin(w * i * dt));
+  const std::vector<double> ds = lagrange_derivative<9>(s, dt);
+  const double bound = std::pow(w * dt, 8) / 630 * w;
+  for (int i = 4; i < 96; ++i) EXPECT_LT(std::abs(ds[static_cast<std::size_t>(i)] - w * std::cos(w * i * dt)), 1.2 * bound) << i;
+  EXPECT_GT(bound, 1e-9);  // the check is not vacuous: a 4th-order difference would miss it by far
 }
