@@ -97,16 +97,18 @@ std::vector<SlurmScript> slurm_scripts(const Campaign& c, const SlurmScriptOptio
   const std::string log_folder = shell_quote(sbatch_folder(logs, "--run-dir"), "--run-dir");
   const std::string array = "#SBATCH --array=0-" + std::to_string(c.scenarios.size() - 1) + "\n";
   const std::string mpi = o.launcher == "mpirun" ? "mpirun -np \"$SLURM_NTASKS\" " : "srun ";
+  // Only the stages the campaign names: a task of a stage it leaves out would run it anyway.
   std::string preparing;
   for (const std::string& stage : preparing_stages)
-    if (stage != "lifetime" || c.runs(stage)) preparing += (preparing.empty() ? "" : ",") + stage;
+    if (c.runs(stage)) preparing += (preparing.empty() ? "" : ",") + stage;
+  const std::string none = ": # the campaign names none of these stages: nothing to do (the job keeps the chain)\n";
   return {
       {"prepare.sbatch", header(c, "prepare", c.slurm.prepare, array) +
-                             "# " + preparing + " of scenario $SLURM_ARRAY_TASK_ID\n" + run +
-                             " --scenario-index \"$SLURM_ARRAY_TASK_ID\" --stages " + preparing + "\n"},
+                             "# " + (preparing.empty() ? std::string("lut, orbit, noise, lifetime") : preparing) + " of scenario $SLURM_ARRAY_TASK_ID\n" +
+                             (preparing.empty() ? none : run + " --scenario-index \"$SLURM_ARRAY_TASK_ID\" --stages " + preparing + "\n")},
       {"gfr.sbatch", header(c, "gfr", c.slurm.gfr, array) +
-                         "# gravity recovery of scenario $SLURM_ARRAY_TASK_ID on all ranks of the job\n" + mpi + run +
-                         " --scenario-index \"$SLURM_ARRAY_TASK_ID\" --stages gfr\n"},
+                         "# gravity recovery of scenario $SLURM_ARRAY_TASK_ID on all ranks of the job\n" +
+                         (c.runs("gfr") ? mpi + run + " --scenario-index \"$SLURM_ARRAY_TASK_ID\" --stages gfr\n" : none)},
       {"report.sbatch", header(c, "report", c.slurm.report) + run + " --stages report\n"},
       {"submit.sh",
        "#!/bin/bash\n# Submits campaign '" + c.name + "': prepare array -> gfr array (" +

@@ -75,6 +75,14 @@ for p in "${payloads[@]}"; do
   done
 done
 
+# A campaign without some stages: each task runs only those it names (lut left out: the
+# prepare task runs orbit and noise; no gfr: its task does nothing).
+printf 'name: partial\nscenarios: [%s]\nstages: [orbit, noise, report]\n' "$src/configs/scenarios/standard.yaml" > "$work/partial.yaml"
+"$exe" slurm "$work/partial.yaml" -o "$work/partial" --run-dir "$work/partial-run" > "$work/partial.log" 2>&1 || { cat "$work/partial.log"; bad "graceloop slurm refused the partial campaign"; }
+grep -q -- '--stages orbit,noise$' "$work/partial/prepare.sbatch" && ! grep -q -- '--stages gfr' "$work/partial/gfr.sbatch" &&
+  grep -q '^: # the campaign names none of these stages' "$work/partial/gfr.sbatch" && echo "ok: the tasks run only the campaign's stages" ||
+  { bad "partial campaign's scripts:"; cat "$work/partial/prepare.sbatch" "$work/partial/gfr.sbatch"; }
+
 left=$(ls -A "$m")
 [ -z "$left" ] && echo "ok: no payload executed" || bad "payloads executed: $left"
 [ $fail -eq 0 ] && echo "generated-script test passed"
