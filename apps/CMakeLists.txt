@@ -18,7 +18,7 @@ install(TARGETS graceloop)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/report.py ${PROJECT_SOURCE_DIR}/tools/plot_lut.py
                  ${PROJECT_SOURCE_DIR}/tools/plot_gfr_degree_rms.py ${PROJECT_SOURCE_DIR}/tools/plot_noise_asd.py
                  ${PROJECT_SOURCE_DIR}/tools/graceloop_layout.py
-                 ${PROJECT_SOURCE_DIR}/tools/compare-runs ${PROJECT_SOURCE_DIR}/tools/slim-gfr
+                 ${PROJECT_SOURCE_DIR}/tools/compare-runs ${PROJECT_SOURCE_DIR}/tools/slim-gfr ${PROJECT_SOURCE_DIR}/tools/gfr-maps
                  ${PROJECT_SOURCE_DIR}/tools/fetch-data
         DESTINATION ${CMAKE_INSTALL_DATADIR}/graceloop/tools)
 # The report's package, which tools/report.py runs (its modules; no byte-code caches).

@@ -3,3 +3,9 @@
 add_test(NAME report.synthetic_campaign
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py ${PROJECT_SOURCE_DIR}/tools/report.py)
 set_tests_properties(report.synthetic_campaign PROPERTIES LABELS "unit" TIMEOUT 120)
+
+# Maps of the recovered field's errors (tools/gfr-maps, tools/graceloop_report/maps.py):
+# Gaussian weights, Legendre functions, synthesis, formal-error propagation, the netCDF file.
+add_test(NAME report.maps
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_maps.py ${PROJECT_SOURCE_DIR}/tools)
+set_tests_properties(report.maps PROPERTIES LABELS "unit" TIMEOUT 120)
