@@ -3,10 +3,11 @@
 # double-top shapes (c_D 3.0, the double panels also at 4.5) at the paper's height (Leipner et
 # al.'s states, mean 477 km) and at 400 km (polar), the standard and double-top shapes also on a
 # MAGIC-like 70 deg orbit at 420 km; each flying free and drag compensated (the variants: a
-# proportional mini ion thruster, 30 kg of propellant, the loop at 1 s and 10 mHz). A month at
-# d/o 90 per scenario, and the lifetime of each from the same start (the lifetime stage).
-# About 20 orbit-months, 20 recoveries at d/o 90 and 20 lifetimes: run it in parts (the run
-# resumes: each finished stage is kept), e.g. `--scenario-index i` or one Slurm array task each.
+# proportional mini ion thruster, 30 kg of propellant, the loop at 1 s and 10 mHz). A month's
+# recovery at d/o 40 per scenario (remove the gfr override for d/o 90: 5-9 hours more on 2
+# cores), and the lifetime of A from the same start (the lifetime stage). Its results and the
+# answer: docs/tradeoff/ (about 2 hours on 2 cores; the run resumes: each finished stage is
+# kept, so it may run in parts, e.g. `--stages`, `--scenario-index i` or Slurm array tasks).
 # Run: mpirun -np P graceloop run jobs/tradeoff.yaml -o runs/tradeoff
 name: tradeoff
 scenarios:

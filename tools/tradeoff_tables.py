@@ -5,6 +5,9 @@ the README and the table cannot disagree. Scenario names are SHAPE_ORBIT-VARIANT
 (configs/scenarios/tradeoff/: ORBIT paper | 400 | inclined, VARIANT free | compensated).
 
 Usage: tools/tradeoff_tables.py docs/tradeoff/summary.csv > tables.md
+       tools/tradeoff_tables.py --figure docs/tradeoff/degree_curves.csv docs/tradeoff/penalty.png
+(the second: each shape's formal degree RMS over the standard shape's, per degree, free and
+compensated, one panel per orbit; degree_curves.csv is the report's)
 """
 import csv
 import sys
@@ -42,7 +45,11 @@ def lifetime_table(rows):
                 continue
             life = number(free["lifetime_years"])
             low, high = number(free["lifetime_years_low"]), number(free["lifetime_years_high"])
-            decay, extra = number(free["decay_A_m"]), number(free["extra_decay_A_m"])
+            # the extra decay against the standard shape of the same orbit (the report's column is
+            # against the campaign's first scenario)
+            std = rows.get(("standard", orbit, "free"))
+            decay = number(free["decay_A_m"])
+            extra = decay - number(std["decay_A_m"]) if std and shape != "standard" else None
             kg = number(comp["lifetime_propellant_kg"])
             years = number(comp["lifetime_years"])
             out.append(f"| {label} | {shape} | {fmt(number(free['c_d']), '.2f')} | {fmt(number(free['height_km']), '.1f')} "
@@ -53,35 +60,73 @@ def lifetime_table(rows):
     return "\n".join(out)
 
 
-def recovery_table(rows, degrees=(10, 30, 40)):
-    head = " | ".join(f"n={n} [nm]" for n in degrees)
-    out = [f"| orbit | shape | platform | degree RMS of the true errors, geoid: {head} | vs standard, same orbit and platform, n={degrees[-1]} "
-           f"| compensated / free, n={degrees[-1]} | sigma0 [m/s^2] |",
-           "|---|---|---|" + "---|" * len(degrees) + "---|---|---|"]
+def recovery_table(rows):
+    """True and formal degree RMS (geoid, nm) at n = 10, 30, 40, and the formal errors' ratios:
+    to the standard shape of the same orbit and platform, and compensated over free."""
+    out = ["| orbit | shape | platform | true n=10 | true n=30 | true n=40 | formal n=10 | formal n=30 | formal n=40 "
+           "| formal vs standard n=30 | formal vs standard n=40 | formal compensated / free n=40 |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for orbit, label in ORBITS:
         for shape in SHAPES:
             for variant in ("free", "compensated"):
                 r = rows.get((shape, orbit, variant))
-                std = rows.get(("standard", orbit, variant))
-                other = rows.get((shape, orbit, "compensated" if variant == "free" else "free"))
                 if not r:
                     continue
-                top = f"degree_rms_{degrees[-1]}_m"
-                vs = number(r[top]) / number(std[top]) if std and number(std[top]) else None
-                cf = number(r[top]) / number(other[top]) if variant == "compensated" and other and number(other[top]) else None
-                cells = " | ".join(fmt(number(r[f"degree_rms_{n}_m"]), ".3f", 1e9) for n in degrees)
-                out.append(f"| {label} | {shape} | {r['platform']} | {cells} | {fmt(vs, '.3f')} | {fmt(cf, '.3f')} "
-                           f"| {fmt(number(r['sigma0_last_m_s2']), '.3e')} |")
+                std = rows.get(("standard", orbit, variant))
+                free = rows.get((shape, orbit, "free"))
+                val = lambda row, kind, n: number(row[f"{kind}_rms_{n}_m"]) if row else None  # noqa: E731
+                ratio = lambda x, y: x / y if x is not None and y else None  # noqa: E731
+                cells = [fmt(val(r, "degree", n), ".3f", 1e9) for n in (10, 30, 40)] + \
+                        [fmt(val(r, "formal", n), ".3f", 1e9) for n in (10, 30, 40)]
+                cells += [fmt(ratio(val(r, "formal", 30), val(std, "formal", 30)), ".3f"),
+                          fmt(ratio(val(r, "formal", 40), val(std, "formal", 40)), ".3f"),
+                          fmt(ratio(val(r, "formal", 40), val(free, "formal", 40)) if variant == "compensated" else None, ".3f")]
+                out.append(f"| {label} | {shape} | {r['platform']} | " + " | ".join(cells) + " |")
     return "\n".join(out)
+
+
+def penalty_figure(curves_csv, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+    formal = {}
+    with open(curves_csv, newline="") as f:
+        for r in csv.DictReader(f):
+            if r["curve"] == "formal_error":
+                formal.setdefault(r["scenario"], {})[int(r["degree"])] = float(r["geoid_rms_per_coefficient_m"])
+    fig, axes = plt.subplots(1, len(ORBITS), figsize=(15, 4.6), sharey=True)
+    colours = {"single_top": "tab:orange", "double_top": "tab:red", "double_top_cd4.5": "tab:purple"}
+    for ax, (orbit, label) in zip(axes, ORBITS):
+        for variant, style in (("free", "-"), ("compensated", "--")):
+            std = formal.get(f"standard_{orbit}-{variant}")
+            for shape, colour in colours.items():
+                mine = formal.get(f"{shape}_{orbit}-{variant}")
+                if not std or not mine:
+                    continue
+                n = np.array(sorted(k for k in mine if k >= 2 and std.get(k)))
+                ax.plot(n, [mine[k] / std[k] for k in n], color=colour, ls=style, lw=1.4, label=f"{shape}, {variant}")
+        ax.axhline(1.0, color="black", lw=0.8)
+        ax.set_title(label, fontsize=10)
+        ax.set_xlabel("degree")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel("formal degree RMS / standard shape's")
+    axes[1].legend(fontsize=8, loc="upper left")  # the panel with every shape
+    fig.suptitle("What the panels cost the recovery (one month, d/o 40): free (solid) and drag compensated (dashed)", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(png, dpi=100)
 
 
 def main(path):
     rows = load(path)
     print("## Lifetime, decay and propellant\n")
     print(lifetime_table(rows))
-    print("\n## Recovery (d/o 40, one month)\n")
+    print("\n## Recovery (d/o 40, one month; degree RMS of the geoid errors per coefficient, nm)\n")
     print(recovery_table(rows))
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if sys.argv[1] == "--figure":
+        penalty_figure(sys.argv[2], sys.argv[3])
+    else:
+        main(sys.argv[1])
