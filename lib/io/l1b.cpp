@@ -7,17 +7,21 @@
 #include <sstream>
 
 #include "io/text.hpp"
+#include "time/time.hpp"
 
 namespace graceloop::io::l1b {
 
 namespace {
 
-/// MJD (TT) of 2000-01-01 12:00:00 GPS: GPS = TAI - 19 s, TT = TAI + 32.184 s, so the GPS
-/// time origin is 51.184 s after J2000.0 TT (MJD 51544.5).
+/// 2000-01-01 12:00:00 GPS, the records' time origin, is TT - GPS = 51.184 s after J2000.0
+/// TT (MJD 51544.5).
 constexpr double j2000_mjd = 51544.5;
-constexpr double tt_minus_gps_s = 51.184;
+constexpr double tt_minus_gps_s = time::tt_minus_tai_s + time::tai_minus_gps_s;
 /// Days from 1970-01-01 to 2000-01-01.
 constexpr long days_1970_to_2000 = 10957;
+
+/// The GPS day of GPS second s, counted from 2000-01-01: second 0 is 12:00 of that day.
+long gps_day(long gps_s) { return static_cast<long>(std::floor((static_cast<double>(gps_s) + 43200.0) / 86400.0)); }
 
 std::string two(int v) {
   char b[8];
@@ -85,15 +89,13 @@ long gps_seconds(double epoch_mjd_tt, double t_tt_s, const InputLocation& where)
 }
 
 std::string gps_date(long gps_s) {
-  // GPS second 0 is 12:00 of 2000-01-01: the day of second s is floor((s + 43200) / 86400).
-  const long day = static_cast<long>(std::floor((static_cast<double>(gps_s) + 43200.0) / 86400.0));
-  const std::chrono::year_month_day ymd{std::chrono::sys_days{std::chrono::days{days_1970_to_2000 + day}}};
+  const std::chrono::year_month_day ymd{std::chrono::sys_days{std::chrono::days{days_1970_to_2000 + gps_day(gps_s)}}};
   return std::to_string(static_cast<int>(ymd.year())) + "-" + two(static_cast<int>(static_cast<unsigned>(ymd.month()))) + "-" +
          two(static_cast<int>(static_cast<unsigned>(ymd.day())));
 }
 
 std::string gps_iso(long gps_s) {
-  const long in_day = ((gps_s + 43200) % 86400 + 86400) % 86400;
+  const long in_day = gps_s + 43200 - 86400 * gps_day(gps_s);
   return gps_date(gps_s) + "T" + two(static_cast<int>(in_day / 3600)) + ":" + two(static_cast<int>(in_day / 60 % 60)) + ":" +
          two(static_cast<int>(in_day % 60)) + ".00";
 }
@@ -110,10 +112,10 @@ std::vector<std::filesystem::path> write_days(const std::filesystem::path& dir, 
                                               const std::function<std::string(std::size_t)>& record, const std::string& source) {
   std::vector<std::filesystem::path> files;
   for (std::size_t first = 0; first < gps_s.size();) {
-    const std::string day = gps_date(gps_s[first]);
+    const long day = gps_day(gps_s[first]);
     std::size_t last = first;
-    while (last < gps_s.size() && gps_date(gps_s[last]) == day) ++last;
-    const auto path = dir / (p.name + "_" + day + "_" + p.satellite + "_04.txt");
+    while (last < gps_s.size() && gps_day(gps_s[last]) == day) ++last;
+    const auto path = dir / (p.name + "_" + gps_date(gps_s[first]) + "_" + p.satellite + "_04.txt");
     write_text_file(path, file_text(p, gps_s, first, last, record, source));
     files.push_back(path);
     first = last;

@@ -3,12 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/constants.hpp"
 
 namespace graceloop::sensors {
 
 namespace {
+
+/// The names of the model's own terms, in the order of terms() (the user's follow).
+const std::vector<std::string> model_terms{"laser_frequency", "readout", "clock", "tilt_to_length"};
 
 /// The four parametric terms, then the user's, at f [m/sqrt(Hz)].
 std::vector<double> terms(const LriModel& m, double separation_m, double f) {
@@ -52,9 +56,8 @@ LriModel read_lri(const config::Node& n) {
     m.terms_location = n.location("terms");
     for (const config::Node& t : n.sequence("terms", "range noise terms of the user's own (optional): name, source, points | file | expression")) {
       UserTerm u = read_user_term(t, "m/sqrt(Hz)", "range noise");
-      const std::vector<std::string> taken{"laser_frequency", "readout", "clock", "tilt_to_length"};
       const bool repeated = std::any_of(m.terms.begin(), m.terms.end(), [&](const UserTerm& o) { return o.name == u.name; });
-      if (!t.documenting() && (repeated || std::find(taken.begin(), taken.end(), u.name) != taken.end()))
+      if (!t.documenting() && (repeated || std::find(model_terms.begin(), model_terms.end(), u.name) != model_terms.end()))
         t.fail("name", "value '" + u.name + "' is taken: every LRI term needs its own name (the model's are laser_frequency, readout, clock, tilt_to_length)");
       m.sources.push_back(u.source);
       m.terms.push_back(std::move(u));
@@ -96,7 +99,7 @@ LriCurves evaluate_lri(const LriModel& m, double separation_m, const std::vector
   GRACELOOP_REQUIRE(!f.empty(), "the frequency axis is empty");
   LriCurves c;
   c.frequency_hz = f;
-  c.names = {"laser_frequency", "readout", "clock", "tilt_to_length"};
+  c.names = model_terms;
   for (const UserTerm& u : m.terms) c.names.push_back(u.name);
   c.range_m_rthz.assign(c.names.size(), std::vector<double>(f.size()));
   for (std::size_t i = 0; i < f.size(); ++i) {

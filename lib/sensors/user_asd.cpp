@@ -49,12 +49,20 @@ void check_table(const Table& t, const std::function<void(std::size_t, const std
   }
 }
 
-/// A table file: two numbers per line; '#' starts a comment; one header line of words may
-/// come before the first number.
-Table read_table_file(const std::filesystem::path& path) {
+/// A table file's text, read once (it is parsed, and hashed for the identity).
+std::string table_file_text(const std::filesystem::path& path) {
   require_regular_input(path, "an ASD table (two columns: frequency [Hz], ASD)", input_limit::text_table);
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path.string()}, "cannot open the ASD table");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+/// A table file: two numbers per line; '#' starts a comment; one header line of words may
+/// come before the first number. `path` names it in messages.
+Table parse_table_file(const std::string& text, const std::filesystem::path& path) {
+  std::istringstream in(text);
   Table t;
   std::vector<int> lines;
   std::string line;
@@ -109,11 +117,9 @@ UserAsd UserAsd::read(const config::Node& n, const std::string& unit, const std:
     const auto name = n.get<std::string>("file", "", "", "the table in a text file, relative to this file: f [Hz] and ASD per line (" + what + ")");
     if (!doc) {
       const std::filesystem::path path = std::filesystem::path(n.file()).parent_path() / name;
-      t = read_table_file(path);
-      std::ifstream in(path, std::ios::binary);
-      std::ostringstream bytes;
-      bytes << in.rdbuf();
-      u.identity_ = "asd table " + name + " sha256 " + sha256_hex(bytes.str());
+      const std::string text = table_file_text(path);
+      t = parse_table_file(text, path);
+      u.identity_ = "asd table " + name + " sha256 " + sha256_hex(text);
       u.source_ = fmt::format("table {} of {} points", name, t.f.size());
     }
   }

@@ -1,4 +1,5 @@
-// Test helpers: tests that need a data file skip (with the reason) when it is absent.
+// Test helpers: tests that need a data file skip (with the reason) when it is absent; temporary
+// directories; the message of an expected InputError.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "core/datadir.hpp"
+#include "core/error.hpp"
 
 namespace graceloop::test {
 
@@ -16,6 +18,17 @@ const DataDir& data();
 std::filesystem::path temp_dir(const std::string& name);
 /// Source tree root (for configs/ in tests).
 std::filesystem::path source_dir();
+
+/// The message of the InputError that `f()` throws; empty when it throws none.
+template <class F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 }  // namespace graceloop::test
 

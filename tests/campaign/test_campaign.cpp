@@ -25,14 +25,7 @@ std::string read(const std::filesystem::path& p) {
   return ss.str();
 }
 
-std::string error_of(const std::filesystem::path& job) {
-  try {
-    read_campaign(job);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::filesystem::path& job) { return test::input_error_of([&] { read_campaign(job); }); }
 
 std::filesystem::path setup(const std::string& name, const std::string& job) {
   auto dir = test::temp_dir(name);

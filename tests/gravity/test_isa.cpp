@@ -155,12 +155,7 @@ TEST(GravityIsa, TimeVariableFieldAgreesOnEveryPath) {
 }
 
 std::string error_of(const char* request, const std::vector<Isa>& supported) {
-  try {
-    choose_isa(request, supported);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return graceloop::test::input_error_of([&] { choose_isa(request, supported); });
 }
 
 // Guards the choice of a path: the best without a request, a lower one on request, and a

@@ -1,5 +1,5 @@
 graceloop_test(test_sensors SOURCES test_budget.cpp test_lri.cpp test_noise.cpp test_user_asd.cpp
-  DEPS graceloop::sensors graceloop::spectra graceloop::io GTest::gtest_main)
+  DEPS graceloop::sensors graceloop::spectra graceloop::io graceloop::testing GTest::gtest_main)
 target_compile_definitions(test_sensors PRIVATE GRACELOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Debian's python3 with numpy/scipy/h5py (a pyenv python3 earlier in PATH may lack them).

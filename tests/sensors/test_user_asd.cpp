@@ -13,6 +13,7 @@
 #include "sensors/noise.hpp"
 #include "sensors/sgrs.hpp"
 #include "sensors/user_asd.hpp"
+#include "testing/testing.hpp"
 #include "lpsd_check.hpp"
 
 namespace graceloop::sensors {
@@ -26,17 +27,6 @@ UserAsd read(const std::string& yaml, const std::string& name = "instrument.yaml
   UserAsd u = UserAsd::read(n, "m/s^2/sqrt(Hz)", "test term");
   n.finish();
   return u;
-}
-
-/// The message of the InputError `f` throws (empty when it throws none).
-template <class F>
-std::string error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 /// "[f, asd]" with every digit.
@@ -83,8 +73,7 @@ TEST(UserAsd, ExpressionEqualsThePowerLawItSpells) {
 // Guards the table file: comments, a header line, commas or blanks; its identity is its
 // contents' hash (another table, another identity), and a bad line is named with its number.
 TEST(UserAsd, TableFileWithHeaderAndComments) {
-  const auto dir = std::filesystem::temp_directory_path() / "graceloop-user-asd-test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::temp_dir("user-asd-table-file");
   const auto write = [&](const std::string& name, const std::string& text) {
     std::ofstream(dir / name) << text;
     return (dir / "instrument.yaml").string();
@@ -96,18 +85,17 @@ TEST(UserAsd, TableFileWithHeaderAndComments) {
   write("asd.csv", "frequency_hz, asd\n1e-4, 1e-10\n1e-2, 2e-12\n");
   EXPECT_NE(read("file: asd.csv\n", yaml).identity(), u.identity());
   write("bad.csv", "1e-4, 1e-10\n1e-2, 1e-12, 7\n");
-  const std::string m = error_of([&] { read("file: bad.csv\n", yaml); });
+  const std::string m = test::input_error_of([&] { read("file: bad.csv\n", yaml); });
   EXPECT_NE(m.find("bad.csv:2"), std::string::npos) << m;
   EXPECT_NE(m.find("3 columns"), std::string::npos) << m;
   write("down.csv", "1e-2, 1e-12\n1e-4, 1e-10\n");
-  EXPECT_NE(error_of([&] { read("file: down.csv\n", yaml); }).find("down.csv:2"), std::string::npos);
-  std::filesystem::remove_all(dir);
+  EXPECT_NE(test::input_error_of([&] { read("file: down.csv\n", yaml); }).find("down.csv:2"), std::string::npos);
 }
 
 // Bad input: each names the key and the bad value, and what was expected.
 TEST(UserAsd, BadInputIsNamed) {
   auto has = [](const std::string& yaml, const std::string& want) {
-    const std::string m = error_of([&] { read(yaml); });
+    const std::string m = test::input_error_of([&] { read(yaml); });
     EXPECT_NE(m.find(want), std::string::npos) << "for " << yaml << " got: " << m;
   };
   has("points: [[1e-3, 1e-12]]\n", "at least two");
@@ -138,7 +126,7 @@ TEST(SgrsBudget, ComponentsActOnTheirAxes) {
   const BudgetCurves c = evaluate(b, b.orbit, {1e-3});
   EXPECT_NEAR(c.total[1][0], 5e-12, 1e-24);
   auto refused = [&](const std::string& yaml, const std::string& want) {
-    const std::string m = error_of([&] { read_sgrs(config::Node::from_string(yaml, "acc.yaml")); });
+    const std::string m = test::input_error_of([&] { read_sgrs(config::Node::from_string(yaml, "acc.yaml")); });
     EXPECT_NE(m.find(want), std::string::npos) << m;
     EXPECT_NE(m.find("acc.yaml"), std::string::npos) << m;
   };
@@ -161,7 +149,7 @@ TEST(LriModel, UserTermsAddToTheRangeNoise) {
   ASSERT_EQ(c.names.size(), 5u);
   EXPECT_EQ(c.names[4], "extra");
   EXPECT_NEAR(c.range_m_rthz[4][0], 2e-11, 1e-25);
-  const std::string err = error_of([&] {
+  const std::string err = test::input_error_of([&] {
     read_lri(config::Node::from_string(text + "terms:\n  - {name: clock, source: s, expression: \"2e-11\"}\n", "lri.yaml"));
   });
   EXPECT_NE(err.find("'clock' is taken"), std::string::npos) << err;

@@ -70,11 +70,7 @@ def grid(step_deg):
 def degree_factors(kind, lmax, gm, radius):
     """Per degree, what turns a fully normalised coefficient into the map's unit: R (geoid height)
     or the EWH factor [m]."""
-    n = np.arange(lmax + 1)
-    if kind == "geoid":
-        return np.full(lmax + 1, radius)
-    rho_e = 3 * gm / (4 * math.pi * spectra.G_NEWTON * radius ** 3)
-    return np.array([radius * rho_e / (3 * spectra.RHO_WATER) * (2 * k + 1) / (1 + spectra.load_love(k)) for k in n])
+    return np.full(lmax + 1, radius) if kind == "geoid" else spectra.ewh_factors(lmax, gm, radius)
 
 
 def synthesis(c, s, factors, lat_deg, lon_deg, p=None):

@@ -41,6 +41,13 @@ def load_love(n):
     return float(np.interp(n, ns, ks))
 
 
+def ewh_factors(lmax, gm, radius):
+    """Per degree n = 0..lmax, the factor R rho_e / (3 rho_w) (2n + 1) / (1 + k'_n) that turns a
+    fully normalised coefficient into equivalent water height [m] (Wahr et al. 1998, eq. 14)."""
+    rho_e = 3 * gm / (4 * math.pi * G_NEWTON * radius ** 3)
+    return np.array([radius * rho_e / (3 * RHO_WATER) * (2 * k + 1) / (1 + load_love(k)) for k in range(lmax + 1)])
+
+
 def degree_sums(c, s, lmax):
     """s_n = sum_m (C_nm^2 + S_nm^2) of (L+1) x (L+1) [n][m] arrays, n = 0..lmax."""
     c, s = np.asarray(c, float), np.asarray(s, float)
@@ -52,8 +59,7 @@ def curves(sums, gm, radius):
     COLUMNS' names (n = 0..L)."""
     n = np.arange(len(sums))
     root = np.sqrt(sums)
-    rho_e = 3 * gm / (4 * math.pi * G_NEWTON * radius ** 3)
-    ewh_factor = np.array([radius * rho_e / (3 * RHO_WATER) * (2 * k + 1) / (1 + load_love(k)) for k in n])
+    ewh_factor = ewh_factors(len(sums) - 1, gm, radius)
     amplitude = radius * root
     anomaly = gm / radius ** 2 * np.abs(n - 1) * root
     ewh = ewh_factor * root

@@ -39,11 +39,6 @@ def signal_crossing(gfr):
     return last, "max_degree"
 
 
-def row_compensated(orbit):
-    """Whether a satellite of the orbit file has a drag-compensated platform (its propellant is then a number)."""
-    return bool(orbit) and any(orbit["sat"][s].get("mean_thrust_N") is not None for s in ("A", "B"))
-
-
 def summary_row(sc, std):
     orbit, gfr = sc["data"].get("orbit"), sc["data"].get("gfr")
     row = {"scenario": sc["name"], "label": sc["label"], "shape": sc["shape"], "c_d": sc["c_d"],
@@ -53,17 +48,17 @@ def summary_row(sc, std):
         row[f"decay_{s}_m"] = decay_m(orbit["sat"][s], sc["span_s"]) if orbit else None
     row["height_km"] = orbit["mean_height_m"] / 1e3 if orbit and "mean_height_m" in orbit else None
     row["inclination_deg"] = orbit["inclination_deg"] if orbit and "inclination_deg" in orbit else None
+    modes = sorted({orbit["sat"][s]["platform"] for s in ("A", "B")}) if orbit else []
+    row["platform"] = "/".join(modes) if modes else None
     life = sc["data"].get("lifetime")
     if life:  # the shorter-lived satellite, and the range over both satellites' sensitivity runs
         first = min(life["sat"].values(), key=lambda x: x["years"])
         row.update(lifetime_years=first["years"], lifetime_reason=first["reason"], lifetime_years_low=min(life["years_all"]),
                    lifetime_years_high=max(life["years_all"]),
-                   lifetime_propellant_kg=first["propellant_used_kg"] if row_compensated(orbit) else None)
+                   lifetime_propellant_kg=first["propellant_used_kg"] if any(m != "free" for m in modes) else None)
     else:
         row.update(lifetime_years=None, lifetime_reason=None, lifetime_years_low=None, lifetime_years_high=None,
                    lifetime_propellant_kg=None)
-    modes = sorted({orbit["sat"][s]["platform"] for s in ("A", "B")}) if orbit else []
-    row["platform"] = "/".join(modes) if modes else None
     for s in ("A", "B"):
         sat = orbit["sat"][s] if orbit else {}
         row[f"mean_thrust_{s}_N"] = sat.get("mean_thrust_N")
