@@ -201,10 +201,10 @@ std::string run_gfr(const GfrJob& job, const std::vector<PairFiles>& files, cons
     // The unknowns of this solution: degrees min..its own max (model_degree before the last).
     const auto& it = result.iterations[i];
     const double unknowns = std::pow(it.max_degree + 1.0, 2) - std::pow(static_cast<double>(params.min_degree()), 2);
-    spdlog::info("gfr: solution {} (degree {}): assembly {:.1f} GFLOP/s over the job (design {:.1f} s, whitening {:.1f} s, "
-                 "update {:.1f} s)",
+    spdlog::info("gfr: solution {} (degree {}): assembly {:.1f} GFLOP/s over the job (design {:.1f} s, exchange {:.1f} s, "
+                 "whitening {:.1f} s, update {:.1f} s)",
                  i, it.max_degree, parallel::gram_flops(unknowns, static_cast<double>(epochs)) / it.assembly.total_s * 1e-9,
-                 it.assembly.design_s, it.assembly.whiten_s, it.assembly.update_s);
+                 it.assembly.design_s, it.assembly.exchange_s, it.assembly.whiten_s, it.assembly.update_s);
   }
   namespace G = layout::gfr;
   io::Writer out(output, io::make_provenance("gfr", job.resolved), world);

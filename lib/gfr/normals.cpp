@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "parallel/gram.hpp"
+#include "parallel/row_share.hpp"
 
 namespace graceloop::gfr {
 
@@ -69,55 +70,96 @@ std::vector<std::size_t> arc_starts(std::size_t epochs, std::size_t arc_epochs) 
   return starts;
 }
 
-AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& basis, const Parameters& params,
-                        const PairOrbit& orbit, std::span<const double> l, const std::vector<std::size_t>& arcs,
-                        const ArcWeighting& weighting, int block_size, int batch_size) {
+namespace {
+
+/// The columns of [A l] this process needs: the global rows and columns of its blocks of N
+/// and the observation column np, ascending.
+std::vector<int> needed_columns(const parallel::Layout& layout, int np) {
+  std::vector<int> u = layout.global_rows();
+  const std::vector<int> c = layout.global_cols();
+  u.insert(u.end(), c.begin(), c.end());
+  u.push_back(np);
+  std::sort(u.begin(), u.end());
+  u.erase(std::unique(u.begin(), u.end()), u.end());
+  return u;
+}
+
+/// Where each of `global` sits in the ascending list `u` (which holds all of them).
+std::vector<int> positions_in(const std::vector<int>& global, const std::vector<int>& u) {
+  std::vector<int> at;
+  at.reserve(global.size());
+  for (int g : global) at.push_back(static_cast<int>(std::lower_bound(u.begin(), u.end(), g) - u.begin()));
+  return at;
+}
+
+}  // namespace
+
+AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const GradientBasis& basis,
+                        const Parameters& params, const PairOrbit& orbit, std::span<const double> l,
+                        const std::vector<std::size_t>& arcs, const ArcWeighting& weighting, int block_size, int batch_size) {
   using clock = std::chrono::steady_clock;
   GRACELOOP_REQUIRE(l.size() == orbit.size(), "one observation per orbit epoch expected");
   GRACELOOP_REQUIRE(batch_size > 0, "batch size must be positive");
+  GRACELOOP_REQUIRE(comm.size() == grid.nprow() * grid.npcol(), "assemble: the grid must span the communicator");
   auto t_start = clock::now();
   const int np = params.size();
   AssemblyResult out{{parallel::BlockCyclicMatrix<parallel::Structure::symmetric_upper>(grid, np, np, block_size),
                       parallel::BlockCyclicMatrix<parallel::Structure::general>(grid, np, 1, block_size), 0.0, 0},
                      {}};
   NormalEquations& ne = out.normals;
-  const auto rows = ne.n.layout().global_rows();
-  const auto cols = ne.n.layout().global_cols();
+  // Each rank computes a share of every batch's rows and receives the columns its blocks need
+  // (docs/gfr.md "Rows computed once"); u: those columns, the observation column last.
+  parallel::RowShare share(comm, needed_columns(ne.n.layout(), np), np + 1);
+  const std::vector<int>& u = share.needed();
+  const Eigen::Index width = static_cast<Eigen::Index>(u.size()), lcol = width - 1;
+  const auto rows = positions_in(ne.n.layout().global_rows(), u);
+  const auto cols = positions_in(ne.n.layout().global_cols(), u);
   const bool rows_direct = is_prefix(rows), same = rows == cols;
   const PredictionErrorFilter& filter = weighting.filter();
   const bool identity = filter.order() == 0 && filter.error_variance(0) == 1.0;
   DesignRows design(basis, params, orbit);
   Eigen::MatrixXd picked_rows, picked_cols;
+  out.timing.setup_s = seconds_since(t_start);
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : orbit.size();
-    ArcWhitener whitener(filter, np + 1);
-    ArcElimination elimination(weighting, np + 1);
+    ArcWhitener whitener(filter, width);
+    ArcElimination elimination(weighting, width);
     for (std::size_t first = lo; first < hi; first += static_cast<std::size_t>(batch_size)) {
-      std::size_t count = std::min(hi - first, static_cast<std::size_t>(batch_size));
+      const int count = static_cast<int>(std::min(hi - first, static_cast<std::size_t>(batch_size)));
+      const auto [s0, s1] = share.share(count);
       auto t0 = clock::now();
-      const Eigen::MatrixXd& raw = design.compute(first, count, l.subspan(first, count));
+      const auto mine_first = first + static_cast<std::size_t>(s0), mine_count = static_cast<std::size_t>(s1 - s0);
+      const Eigen::MatrixXd& mine = design.compute(mine_first, mine_count, l.subspan(mine_first, mine_count));
       auto t1 = clock::now();
       out.timing.design_s += std::chrono::duration<double>(t1 - t0).count();
-      const Eigen::MatrixXd& z = identity ? raw : whitener.next(raw);
-      auto t2 = clock::now();
-      out.timing.whiten_s += std::chrono::duration<double>(t2 - t1).count();
-      const int k = static_cast<int>(count);
-      const double* a_rows = z.data();
-      if (!rows_direct) {
-        pick_columns(z, rows, picked_rows);
-        a_rows = picked_rows.data();
+      const auto& chunks = share.exchange(mine, count);
+      out.timing.exchange_s += seconds_since(t1);
+      // The chunks in row order: the whitening runs on through them as through one batch.
+      for (int q = 0; q < comm.size(); ++q) {
+        const Eigen::MatrixXd& raw = *chunks[static_cast<std::size_t>(q)];
+        const int k = static_cast<int>(raw.rows());
+        if (k == 0) continue;
+        auto t2 = clock::now();
+        const Eigen::MatrixXd& z = identity ? raw : whitener.next(raw);
+        auto t3 = clock::now();
+        out.timing.whiten_s += std::chrono::duration<double>(t3 - t2).count();
+        const double* a_rows = z.data();
+        if (!rows_direct) {
+          pick_columns(z, rows, picked_rows);
+          a_rows = picked_rows.data();
+        }
+        const double* a_cols = a_rows;
+        if (!same) {
+          pick_columns(z, cols, picked_cols);
+          a_cols = picked_cols.data();
+        }
+        parallel::add_gram(ne.n, a_rows, a_cols, k);
+        parallel::add_cross(ne.w, a_rows, z.col(lcol).data(), k);
+        for (int i = 0; i < k; ++i) ne.lpl += z(i, lcol) * z(i, lcol);
+        ne.observations += k;
+        elimination.add(z, lo, hi, first + static_cast<std::size_t>(share.share(count, q).first), identity);
+        out.timing.update_s += seconds_since(t3);
       }
-      const double* a_cols = a_rows;
-      if (!same) {
-        pick_columns(z, cols, picked_cols);
-        a_cols = picked_cols.data();
-      }
-      parallel::add_gram(ne.n, a_rows, a_cols, k);
-      parallel::add_cross(ne.w, a_rows, z.col(np).data(), k);
-      for (int i = 0; i < k; ++i) ne.lpl += z(i, np) * z(i, np);
-      ne.observations += k;
-      elimination.add(z, lo, hi, first, identity);
-      out.timing.update_s += seconds_since(t2);
     }
     if (weighting.arc_parameters() > 0) {
       auto t0 = clock::now();
@@ -134,11 +176,12 @@ AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& ba
         g_cols = picked_cols.data();
       }
       parallel::add_gram(ne.n, g_rows, g_cols, kp, 1024, -1.0);
-      parallel::add_cross(ne.w, g_rows, g.col(np).data(), kp, -1.0);
-      ne.lpl -= g.col(np).squaredNorm();
+      parallel::add_cross(ne.w, g_rows, g.col(lcol).data(), kp, -1.0);
+      ne.lpl -= g.col(lcol).squaredNorm();
       out.timing.update_s += seconds_since(t0);
     }
   }
+  out.timing.received_values = share.received_values();
   out.timing.total_s = seconds_since(t_start);
   return out;
 }

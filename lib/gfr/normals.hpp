@@ -3,10 +3,10 @@
 //
 // Observations are processed arc by arc (arcs are independent: the decorrelation restarts at
 // each arc) in batches of `batch_size` epochs. For each batch every rank computes the design
-// matrix rows (the Legendre recursion per epoch is cheap next to the rank-k update; no design
-// matrix is communicated), whitens them along time with the arc's prediction-error filter
-// (P = L^-T L^-1), keeps the columns its blocks of N need and adds A_w^T A_w to its upper-
-// triangle blocks with DGEMM/DSYRK (parallel::add_gram), and A_w^T l_w to its part of w.
+// matrix rows of its share of the epochs (1/P of them) and receives from the others the
+// columns its blocks of N need (parallel::RowShare), whitens those columns along time with
+// the arc's prediction-error filter (P = L^-T L^-1) and adds A_w^T A_w to its upper-triangle
+// blocks with DGEMM/DSYRK (parallel::add_gram), and A_w^T l_w to its part of w.
 #pragma once
 
 #include <optional>
@@ -28,10 +28,13 @@ struct NormalEquations {
 
 /// Wall-clock split of one assembly on this rank [s].
 struct AssemblyTiming {
+  double setup_s = 0;    ///< allocating (first touch of) this rank's share of N and w, and the row exchange's set-up
   double design_s = 0;   ///< design matrix rows (Legendre recursions)
+  double exchange_s = 0; ///< receiving the other ranks' shares of the rows (parallel::RowShare)
   double whiten_s = 0;   ///< decorrelation along time
   double update_s = 0;   ///< DSYRK/DGEMM updates of N and w
   double total_s = 0;
+  double received_values = 0;  ///< design-row values received from other ranks [1] (x 8 B: bytes moved)
 };
 
 struct AssemblyResult {
@@ -47,8 +50,8 @@ std::vector<std::size_t> arc_starts(std::size_t epochs, std::size_t arc_epochs);
 /// (identity: P = I) and its per-arc polynomial eliminated at the end of each arc:
 /// with C = [A l]_w^T B_w and D = B_w^T B_w = L L^T accumulated over the arc's batches,
 /// G = L^-1 C^T, N -= G_A^T G_A, w -= G_A^T g_l, l^T P l -= g_l^T g_l (the Schur complement).
-/// Collective over the grid's processes.
-AssemblyResult assemble(const parallel::BlacsGrid& grid, const GradientBasis& basis, const Parameters& params,
+/// Collective over comm, which the grid spans.
+AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const GradientBasis& basis, const Parameters& params,
                         const PairOrbit& orbit, std::span<const double> l, const std::vector<std::size_t>& arcs,
                         const ArcWeighting& weighting, int block_size, int batch_size);
 

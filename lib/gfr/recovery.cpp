@@ -6,6 +6,7 @@
 #include <functional>
 #include <cmath>
 
+#include "gfr/cost_model.hpp"
 #include "io/guard.hpp"
 #include "io/layout.hpp"
 #include "parallel/gram.hpp"
@@ -285,13 +286,15 @@ void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degre
 }
 
 MemoryEstimate estimate_memory(const Settings& s, std::size_t epochs, int ranks) {
-  const double unknowns = parameter_count(s.min_degree, s.max_degree);
   const double model_unknowns = parameter_count(s.min_degree, std::min(s.model_degree, s.max_degree));
   const double n = static_cast<double>(epochs);
+  cost::Problem problem{s.min_degree, s.max_degree, n, std::max(ranks, 1), s.block_size, s.batch_size,
+                        s.stochastic->fixed() ? 0 : s.filter_order};
+  const cost::Cost c = cost::predict(problem, cost::Machine{});
   MemoryEstimate m;
-  m.normals = unknowns * unknowns * 8.0 / std::max(ranks, 1);
-  m.design = 3.0 * s.batch_size * unknowns * 8.0;
-  m.series = 40.0 * n * 8.0;
+  m.normals = c.normals_bytes;
+  m.design = c.batch_bytes;
+  m.series = c.series_bytes;
   const bool drawn = s.stochastic->uses_absorbed_draws && s.iterations >= 3;
   m.draws = drawn ? s.absorbed_noise_draws * (2.0 * n + 2.0 * model_unknowns) * 8.0 : 0.0;
   return m;
@@ -348,7 +351,8 @@ void accumulate(NormalEquations& a, const NormalEquations& b, double w) {
 }
 
 void add(AssemblyTiming& a, const AssemblyTiming& b) {
-  a.design_s += b.design_s, a.whiten_s += b.whiten_s, a.update_s += b.update_s, a.total_s += b.total_s;
+  a.setup_s += b.setup_s, a.design_s += b.design_s, a.exchange_s += b.exchange_s, a.whiten_s += b.whiten_s, a.update_s += b.update_s, a.total_s += b.total_s;
+  a.received_values += b.received_values;
 }
 
 }  // namespace
@@ -407,7 +411,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     // N = sum_k w_k A_k^T P_k A_k (the first pair's weight is 1: its normals are taken as they are)
     std::optional<NormalEquations> normals;
     for (PairRun& r : runs) {
-      AssemblyResult a = assemble(grid, b, p, r.orbit, l(r), r.arcs, r.weighting, s.block_size, s.batch_size);
+      AssemblyResult a = assemble(comm, grid, b, p, r.orbit, l(r), r.arcs, r.weighting, s.block_size, s.batch_size);
       add(sum.assembly, a.timing);
       if (!normals) normals = std::move(a.normals);
       else accumulate(*normals, a.normals, r.weight);

@@ -115,12 +115,13 @@ void check_inputs(const Settings& settings, const PairOrbit& orbit, int referenc
 
 /// The memory one rank needs for a recovery, estimated before it starts [bytes].
 struct MemoryEstimate {
-  double normals = 0;  ///< its share of N: unknowns^2 x 8 B / ranks (factored and inverted in place)
-  double design = 0;   ///< design-row batches: 3 x batch_size x unknowns x 8 B
+  double normals = 0;  ///< its share of N (factored and inverted in place) [B]
+  double design = 0;   ///< the assembly's and the refinement's row buffers [B]
   double series = 0;   ///< orbit, observations, residuals, weights: 40 values per epoch x 8 B
   double draws = 0;    ///< absorbed-noise draws (welch, from iteration 2): draws x (2 epochs + 2 unknowns) x 8 B
   double total() const { return normals + design + series + draws; }
 };
+/// From the cost model (gfr/cost_model.hpp) on the busiest rank of the squarest grid.
 MemoryEstimate estimate_memory(const Settings& settings, std::size_t epochs, int ranks);
 
 /// InputError naming the key of the largest part (max_degree, batch_size or

@@ -25,11 +25,16 @@ BlacsGrid::BlacsGrid(const Comm& comm, int nprow, int npcol) {
   GRACELOOP_REQUIRE(myrow_ >= 0 && mycol_ >= 0, "this process is not part of the BLACS grid");
 }
 
-BlacsGrid BlacsGrid::squarest(const Comm& comm) {
-  int p = comm.size();
+std::pair<int, int> squarest_shape(int p) {
+  GRACELOOP_REQUIRE(p > 0, "a grid needs at least one process");
   int r = static_cast<int>(std::sqrt(static_cast<double>(p)));
   while (r > 1 && p % r != 0) --r;
-  return BlacsGrid(comm, r, p / r);
+  return {r, p / r};
+}
+
+BlacsGrid BlacsGrid::squarest(const Comm& comm) {
+  const auto [r, c] = squarest_shape(comm.size());
+  return BlacsGrid(comm, r, c);
 }
 
 BlacsGrid::~BlacsGrid() {

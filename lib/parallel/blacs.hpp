@@ -4,6 +4,8 @@
 // numroc() gives the number of rows or columns of a block-cyclic matrix a process owns.
 #pragma once
 
+#include <utility>
+
 #include "parallel/mpi.hpp"
 
 namespace graceloop::parallel {
@@ -28,6 +30,10 @@ class BlacsGrid {
   int context_ = -1;
   int nprow_ = 1, npcol_ = 1, myrow_ = 0, mycol_ = 0;
 };
+
+/// The grid shape squarest() takes for p processes: the most nearly square nprow x npcol with
+/// nprow <= npcol (nprow the largest divisor of p not above sqrt(p)).
+std::pair<int, int> squarest_shape(int p);
 
 /// ScaLAPACK NUMROC: how many of n rows/columns, in blocks of nb distributed cyclically
 /// over nprocs processes starting at process 0, process iproc owns.

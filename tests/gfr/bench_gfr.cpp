@@ -18,6 +18,7 @@
 #include <string>
 
 #include "closed_loop.hpp"
+#include "gfr/cost_model.hpp"
 #include "gfr/recovery.hpp"
 #include "parallel/gram.hpp"
 #include "parallel/scalapack.hpp"
@@ -152,7 +153,7 @@ int main(int argc, char** argv) {
   PredictionErrorFilter identity;
   world.barrier();
   double t0 = now(), c_as = cpu();
-  AssemblyResult as = assemble(grid, basis, params, orbit, obs.l_m_s2, arcs, ArcWeighting(identity, -1), block, batch);
+  AssemblyResult as = assemble(world, grid, basis, params, orbit, obs.l_m_s2, arcs, ArcWeighting(identity, -1), block, batch);
   c_as = world.max(cpu() - c_as);
   world.barrier();
   double t_as = now() - t0;
@@ -160,11 +161,12 @@ int main(int argc, char** argv) {
   if (world.rank() == 0) {
     std::printf("assembly: %d unknowns, %zu observations, block %d, batch %d, %d ranks (%dx%d grid)\n", np, orbit.size(),
                 block, batch, world.size(), grid.nprow(), grid.npcol());
-    std::printf("assembly: %.2f s wall, %.2f GFLOP/s job, %.2f GFLOP/s per rank; rank 0 split design %.2f s, "
-                "whitening %.2f s, update %.2f s\n",
-                t_as, flops / t_as * 1e-9, flops / t_as * 1e-9 / world.size(), as.timing.design_s, as.timing.whiten_s,
-                as.timing.update_s);
-    std::printf("assembly: month (30 days, 518,400 observations) by linear extrapolation: %.0f s\n", t_as * 30.0 / days);
+    std::printf("assembly: %.2f s wall, %.2f GFLOP/s job, %.2f GFLOP/s per rank; rank 0 split set-up %.2f s, design %.2f s, "
+                "exchange %.2f s (%.0f MB received), whitening %.2f s, update %.2f s\n",
+                t_as, flops / t_as * 1e-9, flops / t_as * 1e-9 / world.size(), as.timing.setup_s, as.timing.design_s,
+                as.timing.exchange_s, as.timing.received_values * 8e-6, as.timing.whiten_s, as.timing.update_s);
+    std::printf("assembly: month (30 days, 518,400 observations) by linear extrapolation of all but the set-up: %.0f s\n",
+                as.timing.setup_s + (t_as - as.timing.setup_s) * 30.0 / days);
   }
   // Whitening with a filter of order 100 on one batch of the full width (design + l).
   {
@@ -181,6 +183,7 @@ int main(int argc, char** argv) {
       std::printf("whitening, order 100: %.3f s per batch of %d x %d -> %.1f s per day per rank\n", tw, batch, np + 1,
                   tw * 17280.0 / batch);
   }
+  const double setup_max = world.max(as.timing.setup_s);
   double mem_n = static_cast<double>(as.normals.n.layout().lld()) * as.normals.n.layout().local_cols * 8 / 1048576.0;
   const double update_s = as.timing.update_s;
   if (solve) {
@@ -230,13 +233,33 @@ int main(int argc, char** argv) {
   const auto dsyrk_after = dsyrk_rate("after");
   const double dsyrk_mean = 0.5 * (dsyrk_before.first + dsyrk_after.first);
   const double dsyrk_cpu = 0.5 * (dsyrk_before.second + dsyrk_after.second);
+  const double steady = t_as - setup_max;
   if (world.rank() == 0) {
     std::printf("assembly: %.1f%% of the mean DSYRK rate per rank (%.2f GFLOP/s); update alone %.2f GFLOP/s = %.1f%%\n",
                 100.0 * flops / t_as * 1e-9 / world.size() / dsyrk_mean, dsyrk_mean,
                 flops / world.size() / update_s * 1e-9,
                 100.0 * flops / world.size() / update_s * 1e-9 / dsyrk_mean);
+    // The set-up (first touch of N) is paid once per assembly: a month's assembly runs at the
+    // steady-state rate to within set-up / (30 days of work).
+    std::printf("assembly without the one-time set-up (%.2f s): %.2f s, %.1f%% of DSYRK\n", t_as - steady, steady,
+                100.0 * flops / steady * 1e-9 / world.size() / dsyrk_mean);
     std::printf("assembly by CPU time: %.2f s (slowest rank), %.2f GFLOP/s per rank = %.1f%% of DSYRK by CPU time (%.2f)\n",
                 c_as, flops / world.size() / c_as * 1e-9, 100.0 * flops / world.size() / c_as * 1e-9 / dsyrk_cpu, dsyrk_cpu);
+    // The cost model (gfr/cost_model.hpp) with this run's DSYRK rate (measured with all ranks
+    // running at once, so an oversubscribed run needs no core count) and the other rates at
+    // their defaults, against what was measured.
+    cost::Machine machine;
+    machine.update_flop_s = dsyrk_mean * 1e9;
+    machine.cores = 0;
+    const double slow = world.size() > 2 ? world.size() / 2.0 : 1.0;  // the other rates are per core of this 2-core machine
+    machine.design_s_per_coefficient *= slow;
+    machine.receive_bytes_s /= slow;
+    machine.first_touch_bytes_s /= slow;
+    const cost::Cost c = cost::predict({2, degree, static_cast<double>(orbit.size()), world.size(), block, batch, 0}, machine);
+    std::printf("model (DSYRK %.1f GFLOP/s): assembly %.2f s predicted, %.2f s measured (ratio %.3f); set-up %.2f, design %.2f, "
+                "exchange %.2f, update %.2f s (busiest rank); received %.0f MB by the busiest rank\n",
+                dsyrk_mean, c.assembly_s(), t_as, t_as / c.assembly_s(), c.setup_s, c.design_s, c.exchange_s, c.update_s,
+                8e-6 * c.received_values);
   }
 
   return 0;

@@ -9,6 +9,7 @@
 
 #include "closed_loop.hpp"
 #include "core/random.hpp"
+#include "gfr/cost_model.hpp"
 #include "gfr/recovery.hpp"
 #include "io/layout.hpp"
 #include "parallel/gram.hpp"
@@ -490,7 +491,7 @@ TEST(ClosedLoop, FilteredAssemblyEqualsExplicitWhitening) {
   std::vector<double> l(lp.orbit.size());
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::sin(0.01 * static_cast<double>(i));
   auto arcs = arc_starts(lp.orbit.size(), 1728);
-  AssemblyResult as = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(*f, -1), 3, 100);
+  AssemblyResult as = assemble(world, grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(*f, -1), 3, 100);
   Eigen::MatrixXd a = design_rows(lp.basis, lp.params, lp.orbit, 0, lp.orbit.size(), l);
   Eigen::MatrixXd z(a.rows(), a.cols());
   for (std::size_t k = 0; k < arcs.size(); ++k) {
@@ -538,7 +539,7 @@ TEST(ClosedLoop, ArcPolynomialEliminationEqualsExplicitProjection) {
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::sin(0.01 * static_cast<double>(i)) + 1e-3 * static_cast<double>(i % 7);
   auto arcs = arc_starts(lp.orbit.size(), 1728);
   ArcWeighting weighting(*f, 1);
-  AssemblyResult as = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, weighting, 3, 100);
+  AssemblyResult as = assemble(world, grid, lp.basis, lp.params, lp.orbit, l, arcs, weighting, 3, 100);
   Eigen::MatrixXd a = design_rows(lp.basis, lp.params, lp.orbit, 0, lp.orbit.size(), l);
   Eigen::MatrixXd zp(a.rows(), a.cols());
   auto whiten = [&](const Eigen::VectorXd& col) {
@@ -565,7 +566,7 @@ TEST(ClosedLoop, ArcPolynomialEliminationEqualsExplicitProjection) {
   EXPECT_LT((as.normals.w.gather(world).col(0) - wref).cwiseAbs().maxCoeff(), 1e-10 * wref.cwiseAbs().maxCoeff());
   EXPECT_NEAR(as.normals.lpl, zp.col(np).squaredNorm(), 1e-10 * zp.col(np).squaredNorm());
   // The elimination changes N by much more than the tolerance (so this test can fail).
-  AssemblyResult plain = assemble(grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(*f, -1), 3, 100);
+  AssemblyResult plain = assemble(world, grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(*f, -1), 3, 100);
   EXPECT_GT((plain.normals.w.gather(world).col(0) - wref).cwiseAbs().maxCoeff(), 1e-3 * wref.cwiseAbs().maxCoeff());
 
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(np, -1.0, 2.0) * 1e-3;
@@ -591,6 +592,35 @@ TEST(ClosedLoop, SingularNormalsAreAStatus) {
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.failing_minor, 2);
   EXPECT_NE(r.problem.find("C_2_1"), std::string::npos) << r.problem;
+}
+
+// Guards: the cost model's counts are the assembly's own, on this run's grid (1x1, 1x2, 2x2):
+// this rank's share of N and w in bytes (the layout's storage), its upper-triangle entries
+// counted independently from the layout's global indices (pairs i <= j; over all ranks
+// n (n + 1) / 2), and the design values it received from the other ranks (RowShare's count;
+// equal because every batch of 100 epochs and the last of 28 split evenly over 1, 2 and 4 ranks).
+TEST(CostModel, CountsAreTheAssemblysOwn) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(6, 0.3);
+  std::vector<double> l(lp.orbit.size(), 1.0);
+  auto arcs = arc_starts(lp.orbit.size(), 1728);
+  AssemblyResult as = assemble(world, grid, lp.basis, lp.params, lp.orbit, l, arcs, ArcWeighting(PredictionErrorFilter(), -1), 3, 100);
+  const cost::Problem problem{2, 6, static_cast<double>(lp.orbit.size()), world.size(), 3, 100, 0};
+  const std::vector<cost::Cost> ranks = cost::predict_ranks(problem, cost::Machine{});
+  ASSERT_EQ(ranks.size(), static_cast<std::size_t>(world.size()));
+  const cost::Cost& mine = ranks[static_cast<std::size_t>(world.rank())];
+  EXPECT_EQ(mine.nprow, grid.nprow());
+  EXPECT_EQ(mine.normals_bytes, 8.0 * static_cast<double>(as.normals.n.local().size() + as.normals.w.local().size()));
+  const auto rows = as.normals.n.layout().global_rows(), cols = as.normals.n.layout().global_cols();
+  double entries = 0;
+  for (int i : rows)
+    for (int j : cols) entries += i <= j;
+  EXPECT_EQ(mine.update_flops, 2.0 * entries * static_cast<double>(lp.orbit.size()));
+  const double n = lp.params.size();
+  EXPECT_EQ(world.sum(entries), n * (n + 1) / 2);
+  EXPECT_EQ(mine.received_values, as.timing.received_values);
+  if (world.size() > 1) EXPECT_GT(as.timing.received_values, 0.0);
 }
 
 // Guards: the output layout of the issue, written collectively to one parallel HDF5 file:

@@ -1,4 +1,4 @@
-add_executable(test_parallel_mpi test_collective.cpp)
+add_executable(test_parallel_mpi test_collective.cpp test_row_share.cpp)
 target_link_libraries(test_parallel_mpi PRIVATE graceloop::parallel graceloop::testing graceloop::gtest_mpi_main)
 graceloop_mpi_test(parallel.collective_2ranks RANKS 2 COMMAND $<TARGET_FILE:test_parallel_mpi>)
 
