@@ -27,6 +27,7 @@ struct Share {
   double local_rows = 0, local_cols = 0, needed = 0;
   bool rows_prefix = true;   ///< its rows are the first of its needed columns (no column pick)
   bool same = true;          ///< its rows and columns coincide
+  bool holds_w = false;      ///< in process column 0, which holds w (n x 1)
 };
 
 Share share_of(const Blocks& b, int nprow, int npcol, int r, int c) {
@@ -46,6 +47,7 @@ Share share_of(const Blocks& b, int nprow, int npcol, int r, int c) {
     if (row != col) s.same = false;
     if (row) before += bj;
   }
+  s.holds_w = c == 0;
   s.needed = s.local_rows + s.local_cols - overlap + 1;  // + the observation column
   s.rows_prefix = s.local_rows == s.needed - 1 || nprow * npcol == 1;
   return s;
@@ -80,7 +82,7 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
     c.received_values = p.epochs * (ranks - 1) / ranks * s.needed;
     c.whiten_flops = p.filter_order > 0 ? 2.0 * p.filter_order * p.epochs * s.needed : 0.0;
     c.factor_flops = static_cast<double>(n) * n * n / 3.0 / ranks;
-    c.normals_bytes = 8.0 * s.local_rows * (s.local_cols + 1);
+    c.normals_bytes = 8.0 * s.local_rows * (s.local_cols + (s.holds_w ? 1 : 0));
     double values = share_rows * (n + 1)                                 // its own share of the rows
                     + (p.batch - share_rows) * s.needed * (ranks > 1)    // the other ranks' chunks
                     + (ranks > 1 ? packed : 0.0)                         // packed sends
@@ -120,9 +122,9 @@ J = c mod npcol, I <= J, and needs u = |its rows U its columns| + 1 columns of [
   design   = ceil(E / P) * (L+1)^2 * t_coef                                     s
   exchange = 8 E u [(p_node - 1) / P / B_recv + (P - p_node) / P * p_node / B_node]   s  (p_node ranks per node)
   whiten   = 2 * order * E * u                                                  flop / R_band
-  set-up   = 8 * local_rows * (local_cols + 1)                                  B / B_touch
+  set-up   = 8 * local_rows * (local_cols + [c = 0])                            B / B_touch
   factor   = n^3 / 3 / P                                                        flop / R_potrf
-  memory   = 8 [local_rows (local_cols + 1) + s (n+1) + (k - s) u + packed + picks + 2 (s + order) u + k (n+1)
+  memory   = 8 [local_rows (local_cols + [c = 0]) + s (n+1) + (k - s) u + packed + picks + 2 (s + order) u + k (n+1)
               + 40 E] + process
 with every rate divided by max(1, P / cores) when P ranks share fewer cores.)";
 }

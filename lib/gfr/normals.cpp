@@ -111,38 +111,46 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
   // (docs/gfr.md "Rows computed once"); u: those columns, the observation column last.
   parallel::RowShare share(comm, needed_columns(ne.n.layout(), np), np + 1);
   const std::vector<int>& u = share.needed();
-  const Eigen::Index width = static_cast<Eigen::Index>(u.size()), lcol = width - 1;
+  const Eigen::Index lcol = static_cast<Eigen::Index>(u.size()) - 1;
   const auto rows = positions_in(ne.n.layout().global_rows(), u);
   const auto cols = positions_in(ne.n.layout().global_cols(), u);
   const bool rows_direct = is_prefix(rows), same = rows == cols;
   const PredictionErrorFilter& filter = weighting.filter();
   const bool identity = filter.order() == 0 && filter.error_variance(0) == 1.0;
-  DesignRows design(basis, params, orbit);
+  DesignRows design(basis, params, orbit), history(basis, params, orbit);
   Eigen::MatrixXd picked_rows, picked_cols;
   out.timing.setup_s = seconds_since(t_start);
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : orbit.size();
-    ArcWhitener whitener(filter, width);
-    ArcElimination elimination(weighting, width);
+    ArcWhitener whitener(filter, np + 1);
+    ArcElimination elimination(weighting, static_cast<Eigen::Index>(u.size()));
     for (std::size_t first = lo; first < hi; first += static_cast<std::size_t>(batch_size)) {
       const int count = static_cast<int>(std::min(hi - first, static_cast<std::size_t>(batch_size)));
       const auto [s0, s1] = share.share(count);
       auto t0 = clock::now();
       const auto mine_first = first + static_cast<std::size_t>(s0), mine_count = static_cast<std::size_t>(s1 - s0);
-      const Eigen::MatrixXd& mine = design.compute(mine_first, mine_count, l.subspan(mine_first, mine_count));
+      const Eigen::MatrixXd& raw = design.compute(mine_first, mine_count, l.subspan(mine_first, mine_count));
+      // Each rank whitens its own share (all columns) before the exchange, taking up the arc
+      // where the share begins with the raw rows just before it (recomputed: at most `order`).
+      const std::size_t h0 = mine_first - std::min<std::size_t>(mine_first - lo, static_cast<std::size_t>(filter.order()));
+      const Eigen::MatrixXd* before = nullptr;
+      if (!identity && mine_count > 0) before = &history.compute(h0, mine_first - h0, l.subspan(h0, mine_first - h0));
       auto t1 = clock::now();
       out.timing.design_s += std::chrono::duration<double>(t1 - t0).count();
-      const auto& chunks = share.exchange(mine, count);
-      out.timing.exchange_s += seconds_since(t1);
-      // The chunks in row order: the whitening runs on through them as through one batch.
-      for (int q = 0; q < comm.size(); ++q) {
-        const Eigen::MatrixXd& raw = *chunks[static_cast<std::size_t>(q)];
-        const int k = static_cast<int>(raw.rows());
+      const Eigen::MatrixXd* mine = &raw;
+      if (before) {
+        whitener.restart_at(*before, static_cast<long>(mine_first - lo));
+        mine = &whitener.next(raw);
+      }
+      auto t2 = clock::now();
+      out.timing.whiten_s += std::chrono::duration<double>(t2 - t1).count();
+      const auto& chunks = share.exchange(*mine, count);
+      out.timing.exchange_s += seconds_since(t2);
+      for (int q = 0; q < comm.size(); ++q) {  // the chunks in row order
+        const Eigen::MatrixXd& z = *chunks[static_cast<std::size_t>(q)];
+        const int k = static_cast<int>(z.rows());
         if (k == 0) continue;
-        auto t2 = clock::now();
-        const Eigen::MatrixXd& z = identity ? raw : whitener.next(raw);
         auto t3 = clock::now();
-        out.timing.whiten_s += std::chrono::duration<double>(t3 - t2).count();
         const double* a_rows = z.data();
         if (!rows_direct) {
           pick_columns(z, rows, picked_rows);

@@ -121,6 +121,14 @@ void band_product(const Eigen::MatrixXd& t, Eigen::Index rows, const Eigen::Matr
 ArcWhitener::ArcWhitener(const PredictionErrorFilter& filter, Eigen::Index cols)
     : filter_(filter), history_(0, cols) {}
 
+void ArcWhitener::restart_at(const Eigen::MatrixXd& history, long seen) {
+  GRACELOOP_REQUIRE(history.rows() == std::min<long>(seen, filter_.order()) && (history.rows() == 0 || history.cols() == history_.cols()),
+                    "ArcWhitener::restart_at: the history must be the min(seen, order) rows before the restart");
+  if (history.rows() > 0) history_ = history;
+  else history_.resize(0, history_.cols());
+  seen_ = seen;
+}
+
 const Eigen::MatrixXd& ArcWhitener::next(const Eigen::MatrixXd& raw) {
   GRACELOOP_REQUIRE(raw.cols() == history_.cols(), "batch has a different number of columns");
   const int p = filter_.order();

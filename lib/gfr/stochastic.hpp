@@ -68,6 +68,10 @@ class ArcWhitener {
   /// The whitened rows for the next raw rows of the arc (k x cols, column-major); the
   /// reference stays valid until the next call (buffers are reused between batches).
   const Eigen::MatrixXd& next(const Eigen::MatrixXd& raw);
+  /// Continues the arc at arc sample `seen` with `history`, the raw rows just before it
+  /// (min(seen, order) of them): a process that whitens only its share of a batch
+  /// (gfr::assemble) takes up the arc where its share begins.
+  void restart_at(const Eigen::MatrixXd& history, long seen);
 
  private:
   const PredictionErrorFilter& filter_;

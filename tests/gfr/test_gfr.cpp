@@ -97,13 +97,15 @@ TEST(ReferenceBasis, AgreesWithGravityBasisGradient) {
 }
 
 // Guards finding 2 of issue 22: the memory of a recovery is estimated before it starts
-// (N's share, design batches, series, absorbed-noise draws) and a request that cannot fit a
+// (N's share, row buffers, series, absorbed-noise draws) and a request that cannot fit a
 // node is refused naming the key of the largest part. d/o 2000 has 4.0e6 unknowns: N alone
 // is 1.3e14 B; 1000 draws over 6.3e8 epochs (ten years at 0.5 s) are 1e13 B.
 TEST(Settings, MemoryEstimateRefusesWhatNoNodeHolds) {
   const Settings paper = Settings::read(config::Node::from_string("max_degree: 90\n", "s.yaml"));
   const MemoryEstimate m = estimate_memory(paper, 518401, 2);  // a month at 5 s, 2 ranks
-  EXPECT_DOUBLE_EQ(m.normals, 8277.0 * 8277.0 * 8.0 / 2);
+  // The busiest rank of the 1x2 grid: process column 0 holds 33 of N's 65 column blocks of 128
+  // (the ragged last one of 85 included) and w, all 8,277 rows (gfr/cost_model.hpp).
+  EXPECT_DOUBLE_EQ(m.normals, 8277.0 * (32 * 128 + 85 + 1) * 8.0);
   EXPECT_DOUBLE_EQ(m.draws, 8 * (2.0 * 518401 + 2.0 * parameter_count(2, 40)) * 8.0);
   EXPECT_NO_THROW(check_memory(paper, 518401, 2, 24e9));
   auto key_of = [](const std::string& yaml, std::size_t epochs) {

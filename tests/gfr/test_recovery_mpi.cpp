@@ -597,8 +597,9 @@ TEST(ClosedLoop, SingularNormalsAreAStatus) {
 // Guards: the cost model's counts are the assembly's own, on this run's grid (1x1, 1x2, 2x2):
 // this rank's share of N and w in bytes (the layout's storage), its upper-triangle entries
 // counted independently from the layout's global indices (pairs i <= j; over all ranks
-// n (n + 1) / 2), and the design values it received from the other ranks (RowShare's count;
-// equal because every batch of 100 epochs and the last of 28 split evenly over 1, 2 and 4 ranks).
+// n (n + 1) / 2), and the design values it received from the other ranks (RowShare's count:
+// the model's E (P-1)/P rows of u columns, which a ragged batch's share misses by less than a
+// row, so within u per batch; over all ranks of a 1xP grid, where u is the same, exactly).
 TEST(CostModel, CountsAreTheAssemblysOwn) {
   auto world = parallel::Comm::world();
   auto grid = parallel::BlacsGrid::squarest(world);
@@ -619,7 +620,11 @@ TEST(CostModel, CountsAreTheAssemblysOwn) {
   EXPECT_EQ(mine.update_flops, 2.0 * entries * static_cast<double>(lp.orbit.size()));
   const double n = lp.params.size();
   EXPECT_EQ(world.sum(entries), n * (n + 1) / 2);
-  EXPECT_EQ(mine.received_values, as.timing.received_values);
+  double batches = 0;
+  for (std::size_t a = 0; a < arcs.size(); ++a)
+    batches += std::ceil(static_cast<double>((a + 1 < arcs.size() ? arcs[a + 1] : lp.orbit.size()) - arcs[a]) / 100.0);
+  EXPECT_LE(std::abs(mine.received_values - as.timing.received_values), mine.needed_columns * batches);
+  if (grid.nprow() == 1) EXPECT_NEAR(world.sum(mine.received_values), world.sum(as.timing.received_values), 1e-9 * mine.received_values);
   if (world.size() > 1) EXPECT_GT(as.timing.received_values, 0.0);
 }
 
