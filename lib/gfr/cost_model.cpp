@@ -77,10 +77,13 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
     c.nprow = nprow;
     c.npcol = npcol;
     c.update_flops = p.epochs * 2.0 * s.entries;
-    c.design_epochs = std::ceil(p.epochs / ranks);
+    // With a filter each share but the first of an arc's on one rank recomputes the `order`
+    // raw rows before it, to whiten its own rows (normals.cpp).
+    const double batches = std::ceil(p.epochs / p.batch);
+    c.design_epochs = std::ceil(p.epochs / ranks) + (p.filter_order > 0 && p.ranks > 1 ? batches * p.filter_order : 0.0);
     c.needed_columns = s.needed;
     c.received_values = p.epochs * (ranks - 1) / ranks * s.needed;
-    c.whiten_flops = p.filter_order > 0 ? 2.0 * p.filter_order * p.epochs * s.needed : 0.0;
+    c.whiten_flops = p.filter_order > 0 ? 2.0 * p.filter_order * std::ceil(p.epochs / ranks) * (n + 1) : 0.0;
     c.factor_flops = static_cast<double>(n) * n * n / 3.0 / ranks;
     c.normals_bytes = 8.0 * s.local_rows * (s.local_cols + (s.holds_w ? 1 : 0));
     double values = share_rows * (n + 1)                                 // its own share of the rows
@@ -88,7 +91,7 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
                     + (ranks > 1 ? packed : 0.0)                         // packed sends
                     + (s.rows_prefix ? 0.0 : share_rows * s.local_rows)  // picked columns of its rows
                     + (s.same ? 0.0 : share_rows * s.local_cols)
-                    + (p.filter_order > 0 ? 2.0 * (share_rows + p.filter_order) * s.needed : 0.0)
+                    + (p.filter_order > 0 ? (2.0 * share_rows + 3.0 * p.filter_order) * (n + 1) : 0.0)  // whitener, history rows
                     + static_cast<double>(p.batch) * (n + 1);            // the refinement's rows (kept by the pair)
     c.batch_bytes = 8.0 * values;
     c.series_bytes = 40.0 * 8.0 * p.epochs;
@@ -119,12 +122,12 @@ std::string formulas() {
 E epochs, k = batch, s = ceil(k / P) rows per share; process (r, c) owns N's blocks (I, J) with I = r mod nprow,
 J = c mod npcol, I <= J, and needs u = |its rows U its columns| + 1 columns of [A l]. For the busiest rank:
   update   = E * 2 * sum over its blocks of b_I b_J (diagonal: b (b + 1) / 2)   flop / (R_syrk * e_grid)
-  design   = ceil(E / P) * (L+1)^2 * t_coef                                     s
+  design   = [ceil(E / P) + (P > 1 and order > 0) * ceil(E / k) * order] * (L+1)^2 * t_coef   s
   exchange = 8 E u [(p_node - 1) / P / B_recv + (P - p_node) / P * p_node / B_node]   s  (p_node ranks per node)
-  whiten   = 2 * order * E * u                                                  flop / R_band
+  whiten   = 2 * order * ceil(E / P) * (n + 1)                                  flop / R_band
   set-up   = 8 * local_rows * (local_cols + [c = 0])                            B / B_touch
   factor   = n^3 / 3 / P                                                        flop / R_potrf
-  memory   = 8 [local_rows (local_cols + [c = 0]) + s (n+1) + (k - s) u + packed + picks + 2 (s + order) u + k (n+1)
+  memory   = 8 [local_rows (local_cols + [c = 0]) + s (n+1) + (k - s) u + packed + picks + (2 s + 3 order) (n+1) + k (n+1)
               + 40 E] + process
 with every rate divided by max(1, P / cores) when P ranks share fewer cores.)";
 }

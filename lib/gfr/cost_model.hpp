@@ -21,7 +21,7 @@ struct Machine {
   double receive_bytes_s = 3.2e9;          ///< what one rank receives from others per second [B/s]
   double first_touch_bytes_s = 0.78e9;     ///< allocating and zeroing new memory (N) [B/s]
   double factor_flop_s = 57e9;             ///< PDPOTRF [flop/s]
-  double whiten_flop_s = 19e9;             ///< the whitening's band GEMM [flop/s]
+  double whiten_flop_s = 12e9;             ///< the whitening (band products, 2 x order flops per value, memory-bound) [flop/s]
   double process_bytes = 120e6;            ///< a rank's memory besides the recovery's arrays (program, MPI, BLAS) [B]
   int cores = 0;                           ///< cores the ranks share on one node (0: a core per rank) [1]
   int ranks_per_node = 0;                  ///< ranks on one node (0: all on one) [1]

@@ -123,6 +123,7 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : orbit.size();
     ArcWhitener whitener(filter, np + 1);
+    std::size_t whitened_to = lo;  // the end of the last share this rank whitened in the arc
     ArcElimination elimination(weighting, static_cast<Eigen::Index>(u.size()));
     for (std::size_t first = lo; first < hi; first += static_cast<std::size_t>(batch_size)) {
       const int count = static_cast<int>(std::min(hi - first, static_cast<std::size_t>(batch_size)));
@@ -132,15 +133,18 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
       const Eigen::MatrixXd& raw = design.compute(mine_first, mine_count, l.subspan(mine_first, mine_count));
       // Each rank whitens its own share (all columns) before the exchange, taking up the arc
       // where the share begins with the raw rows just before it (recomputed: at most `order`).
+      // On one rank the shares follow each other and the whitener simply goes on.
       const std::size_t h0 = mine_first - std::min<std::size_t>(mine_first - lo, static_cast<std::size_t>(filter.order()));
       const Eigen::MatrixXd* before = nullptr;
-      if (!identity && mine_count > 0) before = &history.compute(h0, mine_first - h0, l.subspan(h0, mine_first - h0));
+      const bool restart = !identity && mine_count > 0 && mine_first != whitened_to;
+      if (restart) before = &history.compute(h0, mine_first - h0, l.subspan(h0, mine_first - h0));
       auto t1 = clock::now();
       out.timing.design_s += std::chrono::duration<double>(t1 - t0).count();
       const Eigen::MatrixXd* mine = &raw;
-      if (before) {
-        whitener.restart_at(*before, static_cast<long>(mine_first - lo));
+      if (!identity && mine_count > 0) {
+        if (restart) whitener.restart_at(*before, static_cast<long>(mine_first - lo));
         mine = &whitener.next(raw);
+        whitened_to = mine_first + mine_count;
       }
       auto t2 = clock::now();
       out.timing.whiten_s += std::chrono::duration<double>(t2 - t1).count();

@@ -1,10 +1,10 @@
 // Benchmark of the recovery's heavy parts (not a test; CTest label `bench`):
-//   bench_gfr [--degree 90] [--days 1] [--block 128] [--batch 1024] [--no-solve]
+//   bench_gfr [--degree 90] [--days 1] [--block 128] [--batch 1024] [--filter-order 0] [--no-solve]
 //             [--write-orbit orbit.h5 --write-noise noise.h5 --sigma 1e-9]
 //             [--panels]
 // Prints the DSYRK rate of this machine (n = unknowns, k = batch, measured in the same run on
 // every rank at once), the N assembly time and GFLOP/s for the given span (identity
-// filter), its split, the whitening cost with a filter of order 100, PDPOTRF time and memory
+// filter, or one of --filter-order), its split, the cost model's prediction of it, the whitening cost with a filter of order 100, PDPOTRF time and memory
 // per rank. With --write-orbit it only writes the test pair orbit (and white noise) for the
 // `graceloop gfr` command.
 #include <sys/resource.h>
@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -48,7 +49,7 @@ double peak_rss_mb() {
 int main(int argc, char** argv) {
   parallel::Environment env(argc, argv);
   auto world = parallel::Comm::world();
-  int degree = 90, block = 128, batch = 1024;
+  int degree = 90, block = 128, batch = 1024, order = 0;
   double days = 1, sigma = 1e-9;
   bool solve = true, panels = false;
   std::string orbit_out, noise_out;
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
     else if (a == "--batch") batch = std::stoi(next());
     else if (a == "--sigma") sigma = std::stod(next());
     else if (a == "--no-solve") solve = false;
+    else if (a == "--filter-order") order = std::stoi(next());
     else if (a == "--panels") panels = true;
     else if (a == "--write-orbit") orbit_out = next();
     else if (a == "--write-noise") noise_out = next();
@@ -151,9 +153,18 @@ int main(int argc, char** argv) {
                   batch, np, t / batch * 17280);
   }
   PredictionErrorFilter identity;
+  // --filter-order p: the assembly whitens with a filter of order p (an exponential
+  // autocovariance), as the iterations after the first do.
+  std::optional<PredictionErrorFilter> assembly_filter;
+  if (order > 0) {
+    std::vector<double> r(static_cast<std::size_t>(order) + 1);
+    for (int i = 0; i <= order; ++i) r[static_cast<std::size_t>(i)] = std::exp(-0.05 * i);
+    assembly_filter = PredictionErrorFilter::from_autocovariance(r, order);
+  }
   world.barrier();
   double t0 = now(), c_as = cpu();
-  AssemblyResult as = assemble(world, grid, basis, params, orbit, obs.l_m_s2, arcs, ArcWeighting(identity, -1), block, batch);
+  AssemblyResult as = assemble(world, grid, basis, params, orbit, obs.l_m_s2, arcs,
+                               ArcWeighting(assembly_filter ? *assembly_filter : identity, -1), block, batch);
   c_as = world.max(cpu() - c_as);
   world.barrier();
   double t_as = now() - t0;
@@ -255,10 +266,10 @@ int main(int argc, char** argv) {
     machine.design_s_per_coefficient *= slow;
     machine.receive_bytes_s /= slow;
     machine.first_touch_bytes_s /= slow;
-    const cost::Cost c = cost::predict({2, degree, static_cast<double>(orbit.size()), world.size(), block, batch, 0}, machine);
+    const cost::Cost c = cost::predict({2, degree, static_cast<double>(orbit.size()), world.size(), block, batch, order}, machine);
     std::printf("model (DSYRK %.1f GFLOP/s): assembly %.2f s predicted, %.2f s measured (ratio %.3f); set-up %.2f, design %.2f, "
-                "exchange %.2f, update %.2f s (busiest rank); received %.0f MB by the busiest rank\n",
-                dsyrk_mean, c.assembly_s(), t_as, t_as / c.assembly_s(), c.setup_s, c.design_s, c.exchange_s, c.update_s,
+                "exchange %.2f, whitening %.2f, update %.2f s (busiest rank); received %.0f MB by the busiest rank\n",
+                dsyrk_mean, c.assembly_s(), t_as, t_as / c.assembly_s(), c.setup_s, c.design_s, c.exchange_s, c.whiten_s, c.update_s,
                 8e-6 * c.received_values);
   }
 
