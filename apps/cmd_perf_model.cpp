@@ -53,8 +53,7 @@ app::Registration reg("perf-model", "The recovery's cost model: flops, bytes mov
   cmd.add_option("--grid-efficiency", m.grid_update_efficiency, "Update on grids other than 1x1, of DSYRK [1]")->capture_default_str();
   cmd.add_option("--design-s-per-coefficient", m.design_s_per_coefficient, "Design row time per (L+1)^2 [s]")->capture_default_str();
   cmd.add_option("--receive-bytes-s", m.receive_bytes_s, "On-node receive rate per rank [B/s]")->capture_default_str();
-  cmd.add_option("--network-bytes-s", m.network_bytes_s, "Receive rate per node from other nodes [B/s]")->capture_default_str();
-  cmd.add_option("--ranks-per-node", m.ranks_per_node, "Ranks per node (0: one node)")->capture_default_str();
+  cmd.add_option("--ranks-per-node", m.ranks_per_node, "Ranks per node, which share the design rows (0: one node)")->capture_default_str();
   cmd.add_option("--cores", m.cores, "Cores the ranks share (0: one per rank)")->capture_default_str();
   cmd.add_option("--potrf-gflops", m.factor_flop_s, "PDPOTRF rate per rank [flop/s]")->capture_default_str();
   cmd.add_option("--touch-bytes-s", m.first_touch_bytes_s, "First-touch rate of new memory [B/s]")->capture_default_str();

@@ -62,15 +62,16 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
   const auto [nprow, npcol] = parallel::squarest_shape(p.ranks);
   const double ranks = p.ranks, coefficients = (p.max_degree + 1.0) * (p.max_degree + 1.0);
   const double slowdown = m.cores > 0 ? std::max(1.0, ranks / m.cores) : 1.0;
-  const double share_rows = std::ceil(static_cast<double>(p.batch) / ranks);
+  const double share_rows = std::ceil(static_cast<double>(p.batch) / (m.ranks_per_node > 0 ? std::min(m.ranks_per_node, p.ranks) : p.ranks));
   // Ranks that need every column receive unpacked chunks; the others make senders pack.
   std::vector<Share> shares;
   for (int r = 0; r < nprow; ++r)
     for (int c = 0; c < npcol; ++c) shares.push_back(share_of(blocks, nprow, npcol, r, c));
   double packed = 0;  // values a sender packs per batch for the receivers of a column subset
   for (const Share& s : shares)
-    if (s.needed < n + 1) packed += share_rows * s.needed;
+    if (s.needed < n + 1) packed += share_rows * s.needed;  // (all ranks: an upper bound for a node's)
   std::vector<Cost> out;
+  const double per_node = m.ranks_per_node > 0 ? std::min<double>(m.ranks_per_node, ranks) : ranks;  // ranks sharing rows
   for (const Share& s : shares) {
     Cost c;
     c.unknowns = n;
@@ -79,16 +80,17 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
     c.update_flops = p.epochs * 2.0 * s.entries;
     // With a filter each share but the first of an arc's on one rank recomputes the `order`
     // raw rows before it, to whiten its own rows (normals.cpp).
+    // The rows are shared by the ranks of a node (normals.hpp): each node computes every row.
     const double batches = std::ceil(p.epochs / p.batch);
-    c.design_epochs = std::ceil(p.epochs / ranks) + (p.filter_order > 0 && p.ranks > 1 ? batches * p.filter_order : 0.0);
+    c.design_epochs = std::ceil(p.epochs / per_node) + (p.filter_order > 0 && per_node > 1 ? batches * p.filter_order : 0.0);
     c.needed_columns = s.needed;
-    c.received_values = p.epochs * (ranks - 1) / ranks * s.needed;
-    c.whiten_flops = p.filter_order > 0 ? 2.0 * p.filter_order * std::ceil(p.epochs / ranks) * (n + 1) : 0.0;
+    c.received_values = p.epochs * (per_node - 1) / per_node * s.needed;
+    c.whiten_flops = p.filter_order > 0 ? 2.0 * p.filter_order * std::ceil(p.epochs / per_node) * (n + 1) : 0.0;
     c.factor_flops = static_cast<double>(n) * n * n / 3.0 / ranks;
     c.normals_bytes = 8.0 * s.local_rows * (s.local_cols + (s.holds_w ? 1 : 0));
     double values = share_rows * (n + 1)                                 // its own share of the rows
-                    + (p.batch - share_rows) * s.needed * (ranks > 1)    // the other ranks' chunks
-                    + (ranks > 1 ? packed : 0.0)                         // packed sends
+                    + (p.batch - share_rows) * s.needed * (per_node > 1) // the other ranks' chunks
+                    + (per_node > 1 ? packed : 0.0)                      // packed sends
                     + (s.rows_prefix ? 0.0 : share_rows * s.local_rows)  // picked columns of its rows
                     + (s.same ? 0.0 : share_rows * s.local_cols)
                     + (p.filter_order > 0 ? (2.0 * share_rows + 3.0 * p.filter_order) * (n + 1) : 0.0)  // whitener, history rows
@@ -99,11 +101,7 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
     const double efficiency = p.ranks > 1 ? m.grid_update_efficiency : 1.0;
     c.setup_s = c.normals_bytes / m.first_touch_bytes_s;
     c.design_s = c.design_epochs * coefficients * m.design_s_per_coefficient * slowdown;
-    // Values from ranks on the same node at the shared-memory rate, from other nodes through
-    // the node's link, which its ranks share.
-    const double per_node = m.ranks_per_node > 0 ? std::min<double>(m.ranks_per_node, ranks) : ranks;
-    const double local = (per_node - 1) / ranks, remote = (ranks - per_node) / ranks;
-    c.exchange_s = 8.0 * p.epochs * s.needed * (local / m.receive_bytes_s + remote * per_node / m.network_bytes_s) * slowdown;
+    c.exchange_s = 8.0 * c.received_values / m.receive_bytes_s * slowdown;
     c.whiten_s = c.whiten_flops / m.whiten_flop_s * slowdown;
     c.update_s = c.update_flops / (m.update_flop_s * efficiency) * slowdown;
     c.factor_s = c.factor_flops / m.factor_flop_s * slowdown;
@@ -119,12 +117,13 @@ Cost predict(const Problem& p, const Machine& m) {
 
 std::string formulas() {
   return R"(n = (L+1)^2 - L_min^2 unknowns in blocks of nb; grid nprow x npcol, the most nearly square for P ranks;
-E epochs, k = batch, s = ceil(k / P) rows per share; process (r, c) owns N's blocks (I, J) with I = r mod nprow,
+E epochs, k = batch, s = ceil(k / p_node) rows per share; process (r, c) owns N's blocks (I, J) with I = r mod nprow,
 J = c mod npcol, I <= J, and needs u = |its rows U its columns| + 1 columns of [A l]. For the busiest rank:
   update   = E * 2 * sum over its blocks of b_I b_J (diagonal: b (b + 1) / 2)   flop / (R_syrk * e_grid)
-  design   = [ceil(E / P) + (P > 1 and order > 0) * ceil(E / k) * order] * (L+1)^2 * t_coef   s
-  exchange = 8 E u [(p_node - 1) / P / B_recv + (P - p_node) / P * p_node / B_node]   s  (p_node ranks per node)
-  whiten   = 2 * order * ceil(E / P) * (n + 1)                                  flop / R_band
+  (the rows are shared by the p_node ranks of a node; every node computes every row)
+  design   = [ceil(E / p_node) + (p_node > 1 and order > 0) * ceil(E / k) * order] * (L+1)^2 * t_coef   s
+  exchange = 8 E u (p_node - 1) / p_node                                      B / B_recv
+  whiten   = 2 * order * ceil(E / p_node) * (n + 1)                             flop / R_band
   set-up   = 8 * local_rows * (local_cols + [c = 0])                            B / B_touch
   factor   = n^3 / 3 / P                                                        flop / R_potrf
   memory   = 8 [local_rows (local_cols + [c = 0]) + s (n+1) + (k - s) u + packed + picks + (2 s + 3 order) (n+1) + k (n+1)

@@ -24,8 +24,7 @@ struct Machine {
   double whiten_flop_s = 12e9;             ///< the whitening (band products, 2 x order flops per value, memory-bound) [flop/s]
   double process_bytes = 120e6;            ///< a rank's memory besides the recovery's arrays (program, MPI, BLAS) [B]
   int cores = 0;                           ///< cores the ranks share on one node (0: a core per rank) [1]
-  int ranks_per_node = 0;                  ///< ranks on one node (0: all on one) [1]
-  double network_bytes_s = 12.5e9;         ///< what one node receives from other nodes per second (100 Gbit/s) [B/s]
+  int ranks_per_node = 0;                  ///< ranks on one node, which share the design rows (0: all on one) [1]
 };
 
 /// One assembly's size.

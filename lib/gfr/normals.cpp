@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 #include "parallel/gram.hpp"
 #include "parallel/row_share.hpp"
@@ -96,7 +97,8 @@ std::vector<int> positions_in(const std::vector<int>& global, const std::vector<
 
 AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const GradientBasis& basis,
                         const Parameters& params, const PairOrbit& orbit, std::span<const double> l,
-                        const std::vector<std::size_t>& arcs, const ArcWeighting& weighting, int block_size, int batch_size) {
+                        const std::vector<std::size_t>& arcs, const ArcWeighting& weighting, int block_size, int batch_size,
+                        const parallel::Comm* row_ranks) {
   using clock = std::chrono::steady_clock;
   GRACELOOP_REQUIRE(l.size() == orbit.size(), "one observation per orbit epoch expected");
   GRACELOOP_REQUIRE(batch_size > 0, "batch size must be positive");
@@ -107,9 +109,12 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
                       parallel::BlockCyclicMatrix<parallel::Structure::general>(grid, np, 1, block_size), 0.0, 0},
                      {}};
   NormalEquations& ne = out.normals;
-  // Each rank computes a share of every batch's rows and receives the columns its blocks need
-  // (docs/gfr.md "Rows computed once"); u: those columns, the observation column last.
-  parallel::RowShare share(comm, needed_columns(ne.n.layout(), np), np + 1);
+  // Each rank computes a share of every batch's rows and receives from the other ranks of its
+  // node the columns its blocks need (docs/gfr.md "Rows computed once"); u: those columns,
+  // the observation column last.
+  std::optional<parallel::Comm> node;
+  const parallel::Comm& sharing = row_ranks ? *row_ranks : node.emplace(comm.split_shared());
+  parallel::RowShare share(sharing, needed_columns(ne.n.layout(), np), np + 1);
   const std::vector<int>& u = share.needed();
   const Eigen::Index lcol = static_cast<Eigen::Index>(u.size()) - 1;
   const auto rows = positions_in(ne.n.layout().global_rows(), u);
@@ -150,7 +155,7 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
       out.timing.whiten_s += std::chrono::duration<double>(t2 - t1).count();
       const auto& chunks = share.exchange(*mine, count);
       out.timing.exchange_s += seconds_since(t2);
-      for (int q = 0; q < comm.size(); ++q) {  // the chunks in row order
+      for (int q = 0; q < sharing.size(); ++q) {  // the chunks in row order
         const Eigen::MatrixXd& z = *chunks[static_cast<std::size_t>(q)];
         const int k = static_cast<int>(z.rows());
         if (k == 0) continue;

@@ -3,10 +3,11 @@
 //
 // Observations are processed arc by arc (arcs are independent: the decorrelation restarts at
 // each arc) in batches of `batch_size` epochs. For each batch every rank computes the design
-// matrix rows of its share of the epochs (1/P of them) and receives from the others the
-// columns its blocks of N need (parallel::RowShare), whitens those columns along time with
-// the arc's prediction-error filter (P = L^-T L^-1) and adds A_w^T A_w to its upper-triangle
-// blocks with DGEMM/DSYRK (parallel::add_gram), and A_w^T l_w to its part of w.
+// matrix rows of its share of the epochs (1/P of them for P ranks on its node), whitens them
+// along time with the arc's prediction-error filter (P = L^-T L^-1), and receives from the
+// node's other ranks the columns its blocks of N need (parallel::RowShare); it adds
+// A_w^T A_w to its upper-triangle blocks with DGEMM/DSYRK (parallel::add_gram) and A_w^T l_w
+// to its part of w.
 #pragma once
 
 #include <optional>
@@ -50,9 +51,12 @@ std::vector<std::size_t> arc_starts(std::size_t epochs, std::size_t arc_epochs);
 /// (identity: P = I) and its per-arc polynomial eliminated at the end of each arc:
 /// with C = [A l]_w^T B_w and D = B_w^T B_w = L L^T accumulated over the arc's batches,
 /// G = L^-1 C^T, N -= G_A^T G_A, w -= G_A^T g_l, l^T P l -= g_l^T g_l (the Schur complement).
-/// Collective over comm, which the grid spans.
+/// Collective over comm, which the grid spans. The rows are shared among the ranks of one node
+/// (`Comm::split_shared`): each node computes every row once and nothing crosses the network;
+/// `row_ranks` replaces that group (the tests: each rank alone computes every row).
 AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const GradientBasis& basis, const Parameters& params,
                         const PairOrbit& orbit, std::span<const double> l, const std::vector<std::size_t>& arcs,
-                        const ArcWeighting& weighting, int block_size, int batch_size);
+                        const ArcWeighting& weighting, int block_size, int batch_size,
+                        const parallel::Comm* row_ranks = nullptr);
 
 }  // namespace graceloop::gfr

@@ -77,6 +77,13 @@ Comm Comm::split(int color, int key) const {
   return Comm(out, true);
 }
 
+Comm Comm::split_shared() const {
+  MPI_Comm out;
+  GRACELOOP_MPI(MPI_Comm_split_type(comm_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &out));
+  MPI_Comm_set_errhandler(out, MPI_ERRORS_RETURN);
+  return Comm(out, true);
+}
+
 namespace {
 
 /// Limit of an idle wait [s] from $GRACELOOP_WAIT_TIMEOUT_S; 0 (unset): no limit.

@@ -67,6 +67,8 @@ class Comm {
 
   /// MPI_Comm_split: ranks with the same colour form a new communicator, ordered by key.
   Comm split(int color, int key) const;
+  /// MPI_Comm_split_type(SHARED): the ranks of this communicator on this node, in rank order.
+  Comm split_shared() const;
   void barrier() const;
   double sum(double v) const;
   double max(double v) const;

@@ -628,6 +628,32 @@ TEST(CostModel, CountsAreTheAssemblysOwn) {
   if (world.size() > 1) EXPECT_GT(as.timing.received_values, 0.0);
 }
 
+// Guards: rows shared (the default: the ranks of the node split every batch and exchange
+// columns) and rows computed by every rank alone (as on nodes of one rank each) give the same
+// normal equations to round-off, with a filter (each share takes up the arc with recomputed
+// history rows) and the arc polynomial; alone, nothing is received.
+TEST(ClosedLoop, SharedRowsEqualRowsComputedAlone) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(6, 0.3);
+  std::vector<double> r{1.0, 0.8, 0.5, 0.3, 0.1, 0.05};
+  auto f = PredictionErrorFilter::from_autocovariance(r, 5);
+  ASSERT_TRUE(f);
+  std::vector<double> l(lp.orbit.size());
+  for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::cos(0.013 * static_cast<double>(i));
+  auto arcs = arc_starts(lp.orbit.size(), 1728);
+  ArcWeighting weighting(*f, 1);
+  AssemblyResult shared = assemble(world, grid, lp.basis, lp.params, lp.orbit, l, arcs, weighting, 3, 97);
+  const parallel::Comm alone = world.split(world.rank(), 0);
+  AssemblyResult own = assemble(world, grid, lp.basis, lp.params, lp.orbit, l, arcs, weighting, 3, 97, &alone);
+  EXPECT_EQ(own.timing.received_values, 0.0);
+  const Eigen::MatrixXd a = shared.normals.n.gather(world), b = own.normals.n.gather(world);
+  EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-13 * a.cwiseAbs().maxCoeff());
+  const Eigen::MatrixXd wa = shared.normals.w.gather(world), wb = own.normals.w.gather(world);
+  EXPECT_LT((wa - wb).cwiseAbs().maxCoeff(), 1e-13 * wa.cwiseAbs().maxCoeff());
+  EXPECT_NEAR(shared.normals.lpl, own.normals.lpl, 1e-13 * own.normals.lpl);
+}
+
 // Guards: the output layout of the issue, written collectively to one parallel HDF5 file:
 // /solution/C and /S as [n][m], degree RMS indexed by degree, sigma0 per iteration, the
 // parameter order, and N (upper triangle, assembled block by block from every rank's slabs)
