@@ -93,6 +93,39 @@ std::vector<int> positions_in(const std::vector<int>& global, const std::vector<
   return at;
 }
 
+/// This rank's part of an update of the normal equations by rows z of [A l] (columns in the
+/// order of u, the observation column last): N += alpha Z_A^T Z_A on its blocks, w += alpha
+/// Z_A^T z_l, l^T P l += alpha z_l^T z_l, taking the columns of its local rows and columns.
+class LocalUpdate {
+ public:
+  LocalUpdate(const parallel::Layout& layout, const std::vector<int>& u)
+      : rows_(positions_in(layout.global_rows(), u)), cols_(positions_in(layout.global_cols(), u)),
+        rows_direct_(is_prefix(rows_)), same_(rows_ == cols_), lcol_(static_cast<Eigen::Index>(u.size()) - 1) {}
+
+  void add(NormalEquations& ne, const Eigen::MatrixXd& z, double alpha = 1.0) {
+    const int k = static_cast<int>(z.rows());
+    const double* a_rows = z.data();
+    if (!rows_direct_) {
+      pick_columns(z, rows_, picked_rows_);
+      a_rows = picked_rows_.data();
+    }
+    const double* a_cols = a_rows;
+    if (!same_) {
+      pick_columns(z, cols_, picked_cols_);
+      a_cols = picked_cols_.data();
+    }
+    parallel::add_gram(ne.n, a_rows, a_cols, k, 1024, alpha);
+    parallel::add_cross(ne.w, a_rows, z.col(lcol_).data(), k, alpha);
+    for (int i = 0; i < k; ++i) ne.lpl += alpha * z(i, lcol_) * z(i, lcol_);
+  }
+
+ private:
+  std::vector<int> rows_, cols_;
+  bool rows_direct_, same_;
+  Eigen::Index lcol_;
+  Eigen::MatrixXd picked_rows_, picked_cols_;
+};
+
 }  // namespace
 
 AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& grid, const GradientBasis& basis,
@@ -116,14 +149,10 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
   const parallel::Comm& sharing = row_ranks ? *row_ranks : node.emplace(comm.split_shared());
   parallel::RowShare share(sharing, needed_columns(ne.n.layout(), np), np + 1);
   const std::vector<int>& u = share.needed();
-  const Eigen::Index lcol = static_cast<Eigen::Index>(u.size()) - 1;
-  const auto rows = positions_in(ne.n.layout().global_rows(), u);
-  const auto cols = positions_in(ne.n.layout().global_cols(), u);
-  const bool rows_direct = is_prefix(rows), same = rows == cols;
+  LocalUpdate update(ne.n.layout(), u);
   const PredictionErrorFilter& filter = weighting.filter();
   const bool identity = filter.order() == 0 && filter.error_variance(0) == 1.0;
   DesignRows design(basis, params, orbit), history(basis, params, orbit);
-  Eigen::MatrixXd picked_rows, picked_cols;
   out.timing.setup_s = seconds_since(t_start);
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : orbit.size();
@@ -160,19 +189,7 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
         const int k = static_cast<int>(z.rows());
         if (k == 0) continue;
         auto t3 = clock::now();
-        const double* a_rows = z.data();
-        if (!rows_direct) {
-          pick_columns(z, rows, picked_rows);
-          a_rows = picked_rows.data();
-        }
-        const double* a_cols = a_rows;
-        if (!same) {
-          pick_columns(z, cols, picked_cols);
-          a_cols = picked_cols.data();
-        }
-        parallel::add_gram(ne.n, a_rows, a_cols, k);
-        parallel::add_cross(ne.w, a_rows, z.col(lcol).data(), k);
-        for (int i = 0; i < k; ++i) ne.lpl += z(i, lcol) * z(i, lcol);
+        update.add(ne, z);
         ne.observations += k;
         elimination.add(z, lo, hi, first + static_cast<std::size_t>(share.share(count, q).first), identity);
         out.timing.update_s += seconds_since(t3);
@@ -180,21 +197,7 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
     }
     if (weighting.arc_parameters() > 0) {
       auto t0 = clock::now();
-      const Eigen::MatrixXd g = elimination.reduction();
-      const int kp = static_cast<int>(g.rows());
-      const double* g_rows = g.data();
-      if (!rows_direct) {
-        pick_columns(g, rows, picked_rows);
-        g_rows = picked_rows.data();
-      }
-      const double* g_cols = g_rows;
-      if (!same) {
-        pick_columns(g, cols, picked_cols);
-        g_cols = picked_cols.data();
-      }
-      parallel::add_gram(ne.n, g_rows, g_cols, kp, 1024, -1.0);
-      parallel::add_cross(ne.w, g_rows, g.col(lcol).data(), kp, -1.0);
-      ne.lpl -= g.col(lcol).squaredNorm();
+      update.add(ne, elimination.reduction(), -1.0);
       out.timing.update_s += seconds_since(t0);
     }
   }
