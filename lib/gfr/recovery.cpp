@@ -307,7 +307,7 @@ void check_memory(const Settings& s, std::size_t epochs, int ranks, double limit
                              : m.design > m.normals                   ? s.batch_size_at
                                                                       : s.max_degree_at;
   throw InputError(key, "the recovery needs about " + io::bytes_text(m.total()) + " of memory per rank (normal matrix " +
-                            io::bytes_text(m.normals) + " on each of " + std::to_string(ranks) + " ranks, design batches " +
+                            io::bytes_text(m.normals) + " on each of " + std::to_string(ranks) + " ranks, row buffers " +
                             io::bytes_text(m.design) + ", series of " + std::to_string(epochs) + " epochs " +
                             io::bytes_text(m.series) + ", absorbed-noise draws " + io::bytes_text(m.draws) +
                             "), more than the node's " + io::bytes_text(limit_bytes) + " (docs/faults.md)");
