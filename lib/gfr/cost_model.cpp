@@ -62,7 +62,9 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
   const auto [nprow, npcol] = parallel::squarest_shape(p.ranks);
   const double ranks = p.ranks, coefficients = (p.max_degree + 1.0) * (p.max_degree + 1.0);
   const double slowdown = m.cores > 0 ? std::max(1.0, ranks / m.cores) : 1.0;
-  const double share_rows = std::ceil(static_cast<double>(p.batch) / (m.ranks_per_node > 0 ? std::min(m.ranks_per_node, p.ranks) : p.ranks));
+  // The rows are shared by the ranks of a node (normals.hpp): each node computes every row.
+  const double per_node = m.ranks_per_node > 0 ? std::min<double>(m.ranks_per_node, ranks) : ranks;
+  const double share_rows = std::ceil(p.batch / per_node), batches = std::ceil(p.epochs / p.batch);
   // Ranks that need every column receive unpacked chunks; the others make senders pack.
   std::vector<Share> shares;
   for (int r = 0; r < nprow; ++r)
@@ -71,17 +73,14 @@ std::vector<Cost> predict_ranks(const Problem& p, const Machine& m) {
   for (const Share& s : shares)
     if (s.needed < n + 1) packed += share_rows * s.needed;  // (all ranks: an upper bound for a node's)
   std::vector<Cost> out;
-  const double per_node = m.ranks_per_node > 0 ? std::min<double>(m.ranks_per_node, ranks) : ranks;  // ranks sharing rows
   for (const Share& s : shares) {
     Cost c;
     c.unknowns = n;
     c.nprow = nprow;
     c.npcol = npcol;
     c.update_flops = p.epochs * 2.0 * s.entries;
-    // With a filter each share but the first of an arc's on one rank recomputes the `order`
-    // raw rows before it, to whiten its own rows (normals.cpp).
-    // The rows are shared by the ranks of a node (normals.hpp): each node computes every row.
-    const double batches = std::ceil(p.epochs / p.batch);
+    // With a filter and more than one rank per node, each share recomputes the `order` raw
+    // rows before it, to whiten its own rows (normals.cpp).
     c.design_epochs = std::ceil(p.epochs / per_node) + (p.filter_order > 0 && per_node > 1 ? batches * p.filter_order : 0.0);
     c.needed_columns = s.needed;
     c.received_values = p.epochs * (per_node - 1) / per_node * s.needed;

@@ -16,19 +16,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Copies the columns `which` of z into `into` (a buffer reused between batches).
-void pick_columns(const Eigen::MatrixXd& z, const std::vector<int>& which, Eigen::MatrixXd& into) {
-  parallel::resize_advised(into, z.rows(), static_cast<Eigen::Index>(which.size()));
-  for (std::size_t j = 0; j < which.size(); ++j) into.col(static_cast<Eigen::Index>(j)) = z.col(which[j]);
-}
-
-/// True when which == 0, 1, ..., n-1 (then the columns are z's own leading columns).
-bool is_prefix(const std::vector<int>& which) {
-  for (std::size_t j = 0; j < which.size(); ++j)
-    if (which[j] != static_cast<int>(j)) return false;
-  return true;
-}
-
 /// The per-arc polynomial's share of the normal equations, accumulated batch by batch.
 class ArcElimination {
  public:
@@ -100,18 +87,18 @@ class LocalUpdate {
  public:
   LocalUpdate(const parallel::Layout& layout, const std::vector<int>& u)
       : rows_(positions_in(layout.global_rows(), u)), cols_(positions_in(layout.global_cols(), u)),
-        rows_direct_(is_prefix(rows_)), same_(rows_ == cols_), lcol_(static_cast<Eigen::Index>(u.size()) - 1) {}
+        rows_direct_(parallel::is_prefix(rows_)), same_(rows_ == cols_), lcol_(static_cast<Eigen::Index>(u.size()) - 1) {}
 
   void add(NormalEquations& ne, const Eigen::MatrixXd& z, double alpha = 1.0) {
     const int k = static_cast<int>(z.rows());
     const double* a_rows = z.data();
     if (!rows_direct_) {
-      pick_columns(z, rows_, picked_rows_);
+      parallel::pick_columns(z, rows_, picked_rows_);
       a_rows = picked_rows_.data();
     }
     const double* a_cols = a_rows;
     if (!same_) {
-      pick_columns(z, cols_, picked_cols_);
+      parallel::pick_columns(z, cols_, picked_cols_);
       a_cols = picked_cols_.data();
     }
     parallel::add_gram(ne.n, a_rows, a_cols, k, 1024, alpha);

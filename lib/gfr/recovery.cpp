@@ -288,8 +288,9 @@ void check_inputs(const Settings& s, const PairOrbit& orbit, int reference_degre
 MemoryEstimate estimate_memory(const Settings& s, std::size_t epochs, int ranks) {
   const double model_unknowns = parameter_count(s.min_degree, std::min(s.model_degree, s.max_degree));
   const double n = static_cast<double>(epochs);
-  cost::Problem problem{s.min_degree, s.max_degree, n, std::max(ranks, 1), s.block_size, s.batch_size,
-                        s.stochastic->fixed() ? 0 : s.filter_order};
+  // The filter's buffers count for every model: the iterative ones whiten after the first
+  // solution, the fixed ones with their prior filter from the start.
+  cost::Problem problem{s.min_degree, s.max_degree, n, std::max(ranks, 1), s.block_size, s.batch_size, s.filter_order};
   const cost::Cost c = cost::predict(problem, cost::Machine{});
   MemoryEstimate m;
   m.normals = c.normals_bytes;

@@ -23,6 +23,17 @@ std::vector<double> zeroed_storage(std::size_t n) {
   return v;
 }
 
+void pick_columns(const Eigen::MatrixXd& m, const std::vector<int>& which, Eigen::MatrixXd& into) {
+  resize_advised(into, m.rows(), static_cast<Eigen::Index>(which.size()));
+  for (std::size_t j = 0; j < which.size(); ++j) into.col(static_cast<Eigen::Index>(j)) = m.col(which[j]);
+}
+
+bool is_prefix(const std::vector<int>& which) {
+  for (std::size_t j = 0; j < which.size(); ++j)
+    if (which[j] != static_cast<int>(j)) return false;
+  return true;
+}
+
 Layout Layout::make(const BlacsGrid& grid, int rows, int cols, int nb) {
   GRACELOOP_REQUIRE(rows >= 0 && cols >= 0, "matrix size must not be negative");
   GRACELOOP_REQUIRE(nb > 0, "block size must be positive, got " + std::to_string(nb));

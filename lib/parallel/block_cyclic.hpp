@@ -73,6 +73,13 @@ inline void resize_advised(Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index c
   if (m.data() != before && m.size() > 0) advise_huge_pages(m.data(), static_cast<std::size_t>(m.size()) * sizeof(double));
 }
 
+/// The columns `which` of m into `into` (a work matrix reused between batches, advised for
+/// huge pages when it grows).
+void pick_columns(const Eigen::MatrixXd& m, const std::vector<int>& which, Eigen::MatrixXd& into);
+
+/// True when which == 0, 1, ..., which.size() - 1 (the picked columns are m's own leading ones).
+bool is_prefix(const std::vector<int>& which);
+
 template <Structure S>
 class BlockCyclicMatrix {
  public:

@@ -9,16 +9,7 @@ namespace graceloop::parallel {
 namespace {
 
 bool all_columns(const std::vector<int>& needed, int width) {
-  if (static_cast<int>(needed.size()) != width) return false;
-  for (int j = 0; j < width; ++j)
-    if (needed[static_cast<std::size_t>(j)] != j) return false;
-  return true;
-}
-
-/// The columns `which` of m into `into` (storage kept between batches).
-void pick(const Eigen::MatrixXd& m, const std::vector<int>& which, Eigen::MatrixXd& into) {
-  resize_advised(into, m.rows(), static_cast<Eigen::Index>(which.size()));
-  for (std::size_t j = 0; j < which.size(); ++j) into.col(static_cast<Eigen::Index>(j)) = m.col(which[j]);
+  return static_cast<int>(needed.size()) == width && is_prefix(needed);
 }
 
 }  // namespace
@@ -75,7 +66,7 @@ const std::vector<const Eigen::MatrixXd*>& RowShare::exchange(const Eigen::Matri
     if (q == me || hi == lo || needed_by_[uq].empty()) continue;
     const Eigen::MatrixXd* send = &mine;
     if (!all_by_[uq]) {
-      pick(mine, needed_by_[uq], out_[uq]);
+      pick_columns(mine, needed_by_[uq], out_[uq]);
       send = &out_[uq];
     }
     requests.emplace_back();
@@ -87,7 +78,7 @@ const std::vector<const Eigen::MatrixXd*>& RowShare::exchange(const Eigen::Matri
   } else if (all_by_[ume]) {
     chunks_[ume] = &mine;
   } else {
-    pick(mine, cols, out_[ume]);
+    pick_columns(mine, cols, out_[ume]);
     chunks_[ume] = &out_[ume];
   }
   GRACELOOP_MPI(MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE));

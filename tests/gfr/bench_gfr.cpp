@@ -17,6 +17,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
 
 #include "closed_loop.hpp"
 #include "gfr/cost_model.hpp"
@@ -262,7 +263,9 @@ int main(int argc, char** argv) {
     cost::Machine machine;
     machine.update_flop_s = dsyrk_mean * 1e9;
     machine.cores = 0;
-    const double slow = world.size() > 2 ? world.size() / 2.0 : 1.0;  // the other rates are per core of this 2-core machine
+    // The other rates are per core: ranks beyond the cores share them.
+    const double cores = std::max(1u, std::thread::hardware_concurrency());
+    const double slow = std::max(1.0, world.size() / cores);
     machine.design_s_per_coefficient *= slow;
     machine.receive_bytes_s /= slow;
     machine.first_touch_bytes_s /= slow;

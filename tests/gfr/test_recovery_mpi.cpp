@@ -5,6 +5,7 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <optional>
 #include <random>
 
 #include "closed_loop.hpp"
@@ -145,6 +146,12 @@ Loop make_loop(int degree, double days) {
   lp.params = Parameters(2, degree);
   lp.basis = gravity_basis(fixture::gm, fixture::radius, degree);
   return lp;
+}
+
+/// The order-5 prediction-error filter of the autocovariance 1, 0.8, 0.5, 0.3, 0.1, 0.05 that
+/// the filtered-assembly tests share.
+std::optional<PredictionErrorFilter> order5_filter() {
+  return PredictionErrorFilter::from_autocovariance(std::vector<double>{1.0, 0.8, 0.5, 0.3, 0.1, 0.05}, 5);
 }
 
 }  // namespace
@@ -485,8 +492,7 @@ TEST(ClosedLoop, FilteredAssemblyEqualsExplicitWhitening) {
   auto world = parallel::Comm::world();
   auto grid = parallel::BlacsGrid::squarest(world);
   Loop lp = make_loop(4, 0.3);
-  std::vector<double> r{1.0, 0.8, 0.5, 0.3, 0.1, 0.05};
-  auto f = PredictionErrorFilter::from_autocovariance(r, 5);
+  auto f = order5_filter();
   ASSERT_TRUE(f);
   std::vector<double> l(lp.orbit.size());
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::sin(0.01 * static_cast<double>(i));
@@ -532,8 +538,7 @@ TEST(ClosedLoop, ArcPolynomialEliminationEqualsExplicitProjection) {
   auto world = parallel::Comm::world();
   auto grid = parallel::BlacsGrid::squarest(world);
   Loop lp = make_loop(4, 0.3);
-  std::vector<double> r{1.0, 0.8, 0.5, 0.3, 0.1, 0.05};
-  auto f = PredictionErrorFilter::from_autocovariance(r, 5);
+  auto f = order5_filter();
   ASSERT_TRUE(f);
   std::vector<double> l(lp.orbit.size());
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::sin(0.01 * static_cast<double>(i)) + 1e-3 * static_cast<double>(i % 7);
@@ -624,8 +629,12 @@ TEST(CostModel, CountsAreTheAssemblysOwn) {
   for (std::size_t a = 0; a < arcs.size(); ++a)
     batches += std::ceil(static_cast<double>((a + 1 < arcs.size() ? arcs[a + 1] : lp.orbit.size()) - arcs[a]) / 100.0);
   EXPECT_LE(std::abs(mine.received_values - as.timing.received_values), mine.needed_columns * batches);
-  if (grid.nprow() == 1) EXPECT_NEAR(world.sum(mine.received_values), world.sum(as.timing.received_values), 1e-9 * mine.received_values);
-  if (world.size() > 1) EXPECT_GT(as.timing.received_values, 0.0);
+  if (grid.nprow() == 1) {
+    EXPECT_NEAR(world.sum(mine.received_values), world.sum(as.timing.received_values), 1e-9 * mine.received_values);
+  }
+  if (world.size() > 1) {
+    EXPECT_GT(as.timing.received_values, 0.0);
+  }
 }
 
 // Guards: rows shared (the default: the ranks of the node split every batch and exchange
@@ -636,8 +645,7 @@ TEST(ClosedLoop, SharedRowsEqualRowsComputedAlone) {
   auto world = parallel::Comm::world();
   auto grid = parallel::BlacsGrid::squarest(world);
   Loop lp = make_loop(6, 0.3);
-  std::vector<double> r{1.0, 0.8, 0.5, 0.3, 0.1, 0.05};
-  auto f = PredictionErrorFilter::from_autocovariance(r, 5);
+  auto f = order5_filter();
   ASSERT_TRUE(f);
   std::vector<double> l(lp.orbit.size());
   for (std::size_t i = 0; i < l.size(); ++i) l[i] = std::cos(0.013 * static_cast<double>(i));
