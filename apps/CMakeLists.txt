@@ -1,7 +1,7 @@
 # The graceloop executable: main.cpp plus one file per subcommand (cmd_*.cpp), each of
 # which registers itself (see command.hpp).
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(graceloop main.cpp command.cpp stages.cpp export_l1b.cpp ${command_sources})
+add_executable(graceloop main.cpp command.cpp ${command_sources})
 target_include_directories(graceloop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 file(GLOB domain_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*)
 set(domain_libs "")

@@ -15,36 +15,15 @@
 #include "io/layout.hpp"
 #include "lifetime/lifetime.hpp"
 #include "lifetime/runs.hpp"
-#include "stages.hpp"
+#include "stages/lifetime.hpp"
 
 namespace {
 
 using namespace graceloop;
 
-/// The scenario's section lifetime.
-lifetime::Settings settings_of(const config::Node& root) {
-  return lifetime::Settings::read(root.child_or_empty("lifetime", "mission lifetime settings (graceloop lifetime)"));
-}
-
-/// The lifetime stage of a campaign (named in its stages): RUN/<scenario>/lifetime.h5, the
-/// lut stage's tables used, resumed from its part files.
-campaign::StageOutcome lifetime_stage(const campaign::StageContext& c) {
-  const dynamics::Scenario sc = dynamics::read_scenario(app::with_stage_luts(c));
-  const lifetime::Settings settings = settings_of(c.config);
-  const std::filesystem::path out = c.directory / layout::run::lifetime.path;
-  const double span_s = lifetime::span_limit_s(sc, settings);
-  if (io::is_complete_output(out, sha256_hex(lifetime::configuration(sc, settings, span_s)), c.comm)) return {out, true};
-  const auto lines = lifetime::run_all(c.comm, sc, settings, span_s, out);
-  if (lines)
-    for (const std::string& l : *lines) spdlog::info("lifetime {}: {}", sc.name, l);
-  return {out, false};
-}
-
 const int schema = (config::register_schema({"scenario.lifetime", "The lifetime section of a scenario (graceloop lifetime; lifetime/lifetime.hpp)",
                                              [](const config::Node& n) { lifetime::Settings::read(n); }}),
                     0);
-
-app::StageRegistration stage("lifetime", lifetime_stage, [](const campaign::StageContext& c) { settings_of(c.config); });
 
 app::Registration reg("lifetime", "Mission lifetime of each satellite of a scenario, with its sensitivity to c_D (runs shared over the ranks)",
                       [](CLI::App& cmd) -> app::Action {
@@ -61,7 +40,7 @@ app::Registration reg("lifetime", "Mission lifetime of each satellite of a scena
     double span_s = 0;
     parallel::collective(world, [&] {
       sc = dynamics::read_scenario(*file);
-      settings = settings_of(config::Node::load_file(*file));
+      settings = stages::lifetime_settings(config::Node::load_file(*file));
       output = out->empty() ? std::filesystem::path(sc.name + ".lifetime.h5") : std::filesystem::path(*out);
       if (output.extension() != ".h5") throw InputError({*out, 0, "-o"}, "expected a .h5 file name");
       io::check_outputs({{output}}, {*file}, "-o");

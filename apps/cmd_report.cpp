@@ -9,30 +9,19 @@
 #include "io/guard.hpp"
 #include "io/layout.hpp"
 #include "core/error.hpp"
-#include "stages.hpp"
+#include "stages/report.hpp"
 
 namespace {
 
 using namespace graceloop;
 namespace fs = std::filesystem;
 
-int draw_report(const fs::path& run, const fs::path& out, const std::string& script) {
-  return app::run_python(app::tool_script("report.py", script), {run.string(), "-o", out.string()});
-}
-
 /// `graceloop report` alone: the report folder claimed (checked, locked) like every output.
 int report_command(const fs::path& run, const fs::path& out, const std::string& script) {
   if (!fs::is_directory(run)) throw InputError({run.string()}, "run directory not found (give the -o DIR of `graceloop run`)");
   const io::OutputClaim claim({{out, true}}, {}, "-o", "graceloop report -o " + out.string());
-  return draw_report(run, out, script);
+  return stages::draw_report(run, out, script);
 }
-
-app::StageRegistration stage("report", [](const campaign::StageContext& c) -> campaign::StageOutcome {
-  const fs::path out = c.directory / layout::run::report.path;
-  if (int status = draw_report(c.directory, out, ""); status != 0)
-    throw Error("report: tools/report.py ended with status " + std::to_string(status));
-  return {out / "index.html", false};
-});
 
 struct Options {
   std::string run, output, script;

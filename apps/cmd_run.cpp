@@ -5,7 +5,7 @@
 #include "campaign/campaign.hpp"
 #include "command.hpp"
 #include "core/config.hpp"
-#include "stages.hpp"
+#include "stages/stage.hpp"
 
 namespace {
 
@@ -45,7 +45,7 @@ app::Registration reg("run", "Run a campaign (jobs/*.yaml): lut, orbit, noise, g
     for (const auto& st : ro.stages)
       if (!c.runs(st))
         throw InputError({"command line", 0, "--stages"}, "stage '" + st + "' is not one of the campaign's stages");
-    campaign::run(c, app::stage_table(), ro, world);
+    campaign::run(c, stages::table(), ro, world);
     return 0;
   };
 });

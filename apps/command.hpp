@@ -35,12 +35,4 @@ const std::vector<Command>& commands();
 /// Parses "x,y,z" into three numbers (option helper).
 std::array<double, 3> parse_triple(const std::string& text, const std::string& option);
 
-/// A plot script of graceloop's tools/ (share_dir(): the source tree's, or an installed
-/// <prefix>/share/graceloop/tools), or `explicit_path` when given; InputError when absent.
-std::string tool_script(const std::string& name, const std::string& explicit_path);
-/// Runs the Python interpreter (python_interpreter() of core/install.hpp: GRACELOOP_PYTHON,
-/// else the first python3 with h5py and matplotlib found at configure time, Debian's
-/// /usr/bin/python3 first) with `script` and `args`; returns its exit code.
-int run_python(const std::string& script, const std::vector<std::string>& args);
-
 }  // namespace graceloop::app

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/log.hpp"
 #include "core/datadir.hpp"
 #include "core/error.hpp"
 #include "dynamics/gravitation.hpp"
@@ -147,7 +148,7 @@ std::vector<double> mismatch(const Settings& s, const gfr::PairOrbit& orbit, con
   comm.sum_in_place(b);
   if (comm.rank() == 0)
     spdlog::info("gfr: background ({}) against the truth of {}: degree {}, {} epochs in {:.1f} s", s.summary(), orbit.source, degree, n,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+                 seconds_since(t0));
   return b;
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <map>
 
+#include "core/log.hpp"
 #include "core/error.hpp"
 #include "io/guard.hpp"
 #include "io/layout.hpp"
@@ -65,7 +66,7 @@ class Book {
       if (t.finished < n && t.timed == 0) known = false;
       if (t.timed > 0) remaining += (n - t.finished) * t.seconds / t.timed;
     }
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = seconds_since(start_);
     return fmt::format("[{}/{}] elapsed {:.0f} s, {}", finished, total, elapsed,
                        known ? fmt::format("about {:.0f} s to go", remaining)
                              : fmt::format("at least {:.0f} s to go (more once every stage has run)", remaining));
@@ -88,7 +89,7 @@ void run_one(const StageFunction& f, const std::string& stage, const Campaign& c
   if (comm.rank() == 0) spdlog::info("{} {}: started", stage, s.name);
   config::Node node = s.config();
   StageOutcome out = f(StageContext{comm, s, node, o.output / s.name, c.stages});
-  double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  double dt = seconds_since(t0);
   book.done(stage, dt, out.skipped);
   if (comm.rank() == 0)
     spdlog::info("{} {}: {} in {:.1f} s -> {}  {}", stage, s.name,

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace graceloop {
 
@@ -27,5 +28,13 @@ std::filesystem::path share_dir();
 
 /// The Python interpreter for the report scripts.
 std::string python_interpreter();
+
+/// A script of graceloop's tools/ (share_dir()/tools/NAME), or `explicit_path` when given;
+/// InputError naming the path when it is absent.
+std::string tool_script(const std::string& name, const std::string& explicit_path);
+
+/// Runs python_interpreter() with `script` and `args` and waits for it; returns its exit code
+/// (1 when it did not exit normally). Error when the interpreter cannot be started.
+int run_python(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace graceloop

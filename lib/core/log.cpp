@@ -24,7 +24,7 @@ Progress::Progress(std::string what, double total, double log_interval_s)
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
 double Progress::elapsed_s() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return seconds_since(start_);
 }
 
 void Progress::update(double done) {

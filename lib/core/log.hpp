@@ -13,6 +13,12 @@
 
 namespace graceloop {
 
+/// Seconds of the steady clock since `start` (the one elapsed-time helper of every stage and
+/// timing record).
+inline double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 /// Sets up the default logger: level ("info", "debug", ...), rank prefix when size > 1.
 void setup_logging(const std::string& level, int rank, int size);
 

@@ -111,7 +111,7 @@ ForceTable ForceTable::build(const RayTracedForces& model, const LutOptions& opt
     t.triangle_facet_.push_back(static_cast<long>(tri.facet));
   }
   for (const auto& f : s.facets()) t.facet_names_.push_back(f.name);
-  t.build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.build_s_ = seconds_since(t0);
   return t;
 }
 

@@ -87,20 +87,14 @@ double log_pi(int n, int m) {
   return 0.5 * (std::log((m == 0 ? 1.0 : 2.0) * (2.0 * n + 1)) + std::lgamma(n - m + 1.0) - std::lgamma(n + m + 1.0));
 }
 
-}  // namespace
-
-IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
-  require_regular_input(file, "an ICGEM .gfc gravity field", input_limit::gravity_field);
-  Parser p(file);
-  std::ifstream in(file);
-  if (!in) throw InputError({file.string()}, "cannot open the gravity field file");
-  IcgemModel model;
-  IcgemHeader& h = model.header_;
+/// The header of an open .gfc file (`in` at its start), read up to and including end_of_head
+/// (`ln`: the lines read), checked as IcgemModel::read documents.
+IcgemHeader read_header(const Parser& p, std::ifstream& in, int& ln, const std::filesystem::path& file) {
+  IcgemHeader h;
   std::map<std::string, std::pair<std::string, int>> keys;  // header key -> (value, line)
   const std::set<std::string> known = {"product_type", "modelname", "earth_gravity_constant", "radius", "max_degree",
                                        "errors", "norm", "tide_system", "format", "generating_institute"};
   std::string line;
-  int ln = 0;
   bool saw_begin = false, saw_end = false;
   std::vector<std::pair<std::string, int>> pending;  // candidate header lines before begin_of_head
   auto take_key = [&](const std::vector<std::string>& tok, int at) {
@@ -162,6 +156,22 @@ IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
   if (keys.count("product_type") && keys["product_type"].first != "gravity_field")
     p.fail(keys["product_type"].second, "product_type", "'" + keys["product_type"].first + "': expected gravity_field");
 
+  return h;
+}
+
+}  // namespace
+
+IcgemModel IcgemModel::read(const std::filesystem::path& file, int max_degree) {
+  require_regular_input(file, "an ICGEM .gfc gravity field", input_limit::gravity_field);
+  Parser p(file);
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string()}, "cannot open the gravity field file");
+  IcgemModel model;
+  int ln = 0;
+  model.header_ = read_header(p, in, ln, file);
+  const IcgemHeader& h = model.header_;
+  const int head_end = ln;
+  std::string line;
   const int nmax = max_degree < 0 ? h.max_degree : max_degree;
   if (nmax > h.max_degree)
     throw InputError({file.string(), 0, "max_degree"}, "requested degree " + std::to_string(nmax) +
@@ -417,5 +427,15 @@ std::string format_icgem(const IcgemHeader& h, const Coefficients& cf, const std
   return out;
 }
 
+IcgemHeader read_icgem_header(const std::filesystem::path& file) {
+  require_regular_input(file, "an ICGEM .gfc gravity field", input_limit::gravity_field);
+  Parser p(file);
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string()}, "cannot open the gravity field file");
+  int ln = 0;
+  return read_header(p, in, ln, file);
+}
+
 }  // namespace graceloop::gravity
+
 

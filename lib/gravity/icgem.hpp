@@ -50,6 +50,10 @@ struct IcgemHeader {
   std::string format;          ///< e.g. "icgem1.0"; empty when absent
 };
 
+/// The header of a .gfc file alone (what IcgemModel::read checks of it, the same InputErrors),
+/// without reading its coefficients: e.g. a stage's up-front check of the degree.
+IcgemHeader read_icgem_header(const std::filesystem::path& file);
+
 /// Fully normalized coefficients of one epoch (triangular order, see tri_index).
 struct Coefficients {
   double gm_m3_s2 = 0;  ///< [m^3/s^2]

@@ -267,7 +267,7 @@ Run propagate(const Scenario& sc, const Settings& s, const Span& span, int k, do
   run.mean_height_m = revs.mean_h();
   run.propellant_used_kg = state.propellant_used_kg;
   run.mean_thrust_N = run.end_t_s > 0 ? impulse_Ns / run.end_t_s : 0.0;
-  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  run.wall_s = seconds_since(wall0);
   return run;
 }
 

@@ -1,4 +1,5 @@
 #include "parallel/mpi.hpp"
+#include "core/log.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -106,7 +107,7 @@ void idle_wait(MPI_Request& request, const char* what) {
     int done = 0;
     GRACELOOP_MPI(MPI_Test(&request, &done, MPI_STATUS_IGNORE));
     if (done) return;
-    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double waited = seconds_since(start);
     if (limit_s > 0 && waited > limit_s)
       throw Error(std::string("waited ") + std::to_string(waited) + " s in " + what +
                   " for the other ranks (GRACELOOP_WAIT_TIMEOUT_S): a rank has stopped or hangs");

@@ -8,6 +8,7 @@
 #include <memory>
 #include <variant>
 
+#include "core/log.hpp"
 #include "io/guard.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
@@ -162,7 +163,7 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
     const layout::Attribute& epoch = layout::orbit::epoch_utc;
     if (orbit.has_attribute(epoch.object, epoch.name)) w.attribute(N::orbit_epoch_utc.object, N::orbit_epoch_utc.name, orbit.attribute(epoch.object, epoch.name));
   }
-  w.attribute(N::wall_time_s.object, N::wall_time_s.name, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  w.attribute(N::wall_time_s.object, N::wall_time_s.name, seconds_since(t0));
   w.commit();
   if (world.rank() == 0)
     spdlog::info("noise: wrote {}: {} samples at {} s for {} satellites + LRI ({} ranks)", output.string(), n,

@@ -6,7 +6,9 @@
 #  2. kill -9 of the whole job while the orbit stage is between checkpoints, then the same
 #     command: the orbit resumes from its checkpoint and every number equals the unbroken run's;
 #  3. the same with the kill during the gravity recovery (which restarts the stage);
-#  4. the report stage draws its figures and table from the run.
+#  4. the report stage draws its figures and table from the run;
+#  5. the noise and gfr stages' subcommands, given the sections the stages read, write the same
+#     numbers as the campaign's stages (both call the stage units of lib/stages).
 # "Equal" is bit-identical (tools/compare-runs --rtol 0): the resumed arithmetic is the same.
 set -uo pipefail
 exe=$1 mpiexec=$2 src=$3 work=$4
@@ -78,5 +80,33 @@ run "$work/a" report > "$work/report.log" 2>&1 || { cat "$work/report.log"; bad 
 for f in index.html summary.json degree_rms_single.png altitude_standard.png; do
   [ -s "$work/a/report/$f" ] || bad "report/$f missing"
 done
+# 5. The stages run alone: `graceloop noise series` and `graceloop gfr` on the settings the
+# campaign's stages derived from the scenario (its sections, the orbit's sampling and span).
+mkdir -p "$work/alone/standard"
+cp "$work/a/standard/scenario.yaml" "$work/alone/standard/"
+$py - "$work/a/standard/scenario.yaml" "$work/a/standard/orbit.h5" "$work/alone" "$src/configs/scenarios" <<'PY' || bad "cannot write the stages' settings"
+import os, sys, yaml, h5py
+scenario, orbit, out, folder = sys.argv[1:]
+s = yaml.safe_load(open(scenario))
+with h5py.File(orbit, "r") as f:
+    epochs = f["time/t_tt_s"].shape[0]
+step = float(s["output_step_s"])
+noise = dict(s["noise"], sampling_s=step, duration_s=epochs * step, orbit=orbit)
+# The instrument files as the stage resolves them: from the scenario's folder (the keys'
+# defaults, docs/config.md scenario.noise, are relative to it).
+for key, default in (("accelerometer", "../instruments/sgrs.yaml"), ("lri", "../instruments/lri_2033.yaml")):
+    noise[key] = os.path.normpath(os.path.join(folder, noise.get(key, default)))
+gfr = dict(s["gfr"], sampling_s=step)
+yaml.safe_dump(noise, open(out + "/noise.yaml", "w"))
+yaml.safe_dump(gfr, open(out + "/gfr.yaml", "w"))
+PY
+"$mpiexec" -n 2 --oversubscribe --allow-run-as-root "$exe" noise series "$work/alone/noise.yaml" -o "$work/alone/standard/noise.h5" \
+  > "$work/alone.log" 2>&1 || { cat "$work/alone.log"; bad "graceloop noise series failed"; }
+"$mpiexec" -n 2 --oversubscribe --allow-run-as-root "$exe" gfr "$work/alone/gfr.yaml" --orbit "$work/a/standard/orbit.h5" \
+  --noise "$work/alone/standard/noise.h5" -o "$work/alone/standard/gfr.h5" >> "$work/alone.log" 2>&1 \
+  || { cat "$work/alone.log"; bad "graceloop gfr failed"; }
+$py "$compare" "$work/alone" "$work/a" --rtol 0 --files noise.h5,gfr.h5 \
+  && note "ok: the subcommands and the campaign's stages write the same numbers" || bad "the stages run alone differ from the campaign's"
+
 [ $fail -eq 0 ] && echo "campaign run/kill/rerun test passed"
 exit $fail

@@ -14,7 +14,7 @@
 //          integrals from the first epoch in the range rate and range). Light-time,
 //          antenna-offset and ionosphere corrections are 0: there is no light time and no
 //          antenna offset in the simulation.
-#include "export_l1b.hpp"
+#include "io/l1b_export.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -27,7 +27,7 @@
 #include "io/l1b.hpp"
 #include "io/layout.hpp"
 
-namespace graceloop::app {
+namespace graceloop::io {
 
 namespace {
 
@@ -228,4 +228,4 @@ std::vector<std::filesystem::path> export_l1b(const std::filesystem::path& orbit
   return files;
 }
 
-}  // namespace graceloop::app
+}  // namespace graceloop::io

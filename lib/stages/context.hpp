@@ -1,14 +1,15 @@
-// The stage functions of `graceloop run`: a stage's command file registers its function here
-// with a static StageRegistration, next to the subcommand that runs it alone. A stage reads
-// its section of the scenario (with the campaign's overrides merged in), writes its output
-// into the scenario's run directory and returns at once when a complete output of the same
-// identity (config hash, which includes the hashes of its input files) is already there.
+// What every stage of the closed loop shares: its section of the scenario, the identity of its
+// inputs, the epochs the orbit stage will write, serial work on one rank, and the lut stage's
+// tables in place of start-up tables.
 //
-// Run directory of a campaign (docs/campaign.md):
+// A stage reads its section of the scenario (with the campaign's overrides merged in), writes
+// its output into the scenario's run directory and returns at once when a complete output of
+// the same identity (config hash, which includes the hashes of its input files) is already
+// there. Run directory of a campaign (docs/campaign.md):
 //   RUN/campaign.yaml, RUN/<scenario>/scenario.yaml       what was run
 //   RUN/<scenario>/lut/<shape>-<hash>.h5, tables.yaml     lut stage (campaign/lut_tables.hpp)
 //   RUN/<scenario>/orbit.h5 (+ .ckpt while running)       orbit stage
-//   RUN/<scenario>/noise.h5, gfr.h5                       noise, gfr stages
+//   RUN/<scenario>/noise.h5, lifetime.h5, gfr.h5          noise, lifetime, gfr stages
 //   RUN/report/                                           report stage
 #pragma once
 
@@ -19,18 +20,10 @@
 #include <string>
 #include <vector>
 
-#include <chrono>
-
 #include "campaign/plan.hpp"
+#include "core/config.hpp"
 
-namespace graceloop::app {
-
-struct StageRegistration {
-  /// `check`, if given, reads and checks the stage's part of a scenario before anything runs.
-  StageRegistration(std::string name, campaign::StageFunction function, campaign::StageCheck check = {});
-};
-
-const campaign::StageTable& stage_table();
+namespace graceloop::stages {
 
 /// Section `key` of the stage's scenario config with the `derived` keys added where the
 /// section does not set them; named after the scenario file, so that relative paths in it
@@ -61,7 +54,4 @@ campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
 /// instead of building one at start-up (campaign/lut_tables.hpp).
 config::Node with_stage_luts(const campaign::StageContext& context);
 
-/// Seconds since `start` (steady clock).
-double seconds_since(std::chrono::steady_clock::time_point start);
-
-}  // namespace graceloop::app
+}  // namespace graceloop::stages

@@ -1,30 +1,14 @@
-#include "stages.hpp"
+#include "stages/context.hpp"
 
-#include <chrono>
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
-
 #include "campaign/lut_tables.hpp"
+#include "core/error.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
 
-namespace graceloop::app {
-
-namespace {
-campaign::StageTable& table() {
-  static campaign::StageTable t;
-  return t;
-}
-}  // namespace
-
-StageRegistration::StageRegistration(std::string name, campaign::StageFunction function, campaign::StageCheck check) {
-  if (check) table().checks.emplace_back(name, std::move(check));
-  table().stages.emplace_back(std::move(name), std::move(function));
-}
-
-const campaign::StageTable& stage_table() { return table(); }
+namespace graceloop::stages {
 
 config::Node section_with(const campaign::StageContext& context, const std::string& key, const YAML::Node& derived) {
   YAML::Node section = context.config.yaml()[key];
@@ -65,10 +49,6 @@ campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
   return out;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 config::Node with_stage_luts(const campaign::StageContext& c) {
   const std::vector<campaign::LutTable> stated = campaign::read_lut_statement(c.directory);
   YAML::Node doc = YAML::Clone(c.config.yaml());
@@ -95,4 +75,4 @@ config::Node with_stage_luts(const campaign::StageContext& c) {
   return config::Node::from_yaml(doc, c.config.file());
 }
 
-}  // namespace graceloop::app
+}  // namespace graceloop::stages
