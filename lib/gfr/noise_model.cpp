@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "gfr/arc_fields.hpp"
 #include "spectra/welch.hpp"
 #include "spectra/window.hpp"
 
@@ -214,14 +215,14 @@ std::vector<double> arc_welch_psd(std::span<const double> v, const std::vector<s
   return mean;
 }
 
-ArcWeighting::ArcWeighting(PredictionErrorFilter filter, int polynomial_degree)
-    : filter_(std::move(filter)), degree_(polynomial_degree) {
+ArcWeighting::ArcWeighting(PredictionErrorFilter filter, int polynomial_degree, std::shared_ptr<const ArcFieldDesign> fields)
+    : filter_(std::move(filter)), degree_(polynomial_degree), fields_(std::move(fields)) {
   GRACELOOP_REQUIRE(polynomial_degree >= -1 && polynomial_degree <= 3, "arc polynomial degree must be in -1..3");
 }
 
 Eigen::MatrixXd ArcWeighting::polynomial_rows(std::size_t lo, std::size_t hi, std::size_t first, std::size_t count) const {
   GRACELOOP_REQUIRE(lo <= first && first + count <= hi && hi - lo > 1, "rows must lie within an arc of >= 2 epochs");
-  const Eigen::Index k = arc_parameters();
+  const Eigen::Index k = polynomial_parameters();
   Eigen::MatrixXd b(static_cast<Eigen::Index>(count), k);
   if (k == 0) return b;
   const double scale = 2.0 / static_cast<double>(hi - lo - 1);
@@ -242,23 +243,43 @@ Eigen::MatrixXd ArcWeighting::polynomial_rows(std::size_t lo, std::size_t hi, st
   return b;
 }
 
-ArcWeighting::ArcFit ArcWeighting::fit(std::span<const double> v) const {
+int ArcWeighting::field_parameters() const { return fields_ ? fields_->columns() : 0; }
+
+Eigen::MatrixXd ArcWeighting::arc_rows(std::size_t lo, std::size_t hi, std::size_t first, std::size_t count) const {
+  if (!fields_) return polynomial_rows(lo, hi, first, count);
+  Eigen::MatrixXd b(static_cast<Eigen::Index>(count), arc_parameters());
+  b.leftCols(polynomial_parameters()) = polynomial_rows(lo, hi, first, count);
+  b.rightCols(field_parameters()) = fields_->rows(first, count);
+  return b;
+}
+
+ArcWeighting::ArcFit ArcWeighting::fit(std::span<const double> v, std::size_t lo) const {
   ArcFit out;
   out.whitened = filter_.whiten(v);
   out.fitted = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(v.size()));
-  if (degree_ < 0) return out;
-  const Eigen::MatrixXd b = polynomial_rows(0, v.size(), 0, v.size());
+  if (arc_parameters() == 0) return out;
+  const Eigen::MatrixXd b = arc_rows(lo, lo + v.size(), lo, v.size());
   Eigen::MatrixXd bw(b.rows(), b.cols());
   for (Eigen::Index j = 0; j < b.cols(); ++j)
     bw.col(j) = filter_.whiten(std::span<const double>(b.col(j).data(), static_cast<std::size_t>(b.rows())));
-  out.parameters = bw.colPivHouseholderQr().solve(out.whitened);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr = bw.colPivHouseholderQr();
+  out.parameters = qr.solve(out.whitened);
   out.whitened -= bw * out.parameters;
   out.fitted = b * out.parameters;
+  if (fields_) {
+    // diag (Bw^T Bw)^-1 = diag (P R^-1 R^-T P^T) from the pivoted QR Bw P = Q R.
+    const Eigen::Index k = bw.cols();
+    const Eigen::MatrixXd r = qr.matrixR().topLeftCorner(k, k).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd r_inv = r.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(k, k));
+    const Eigen::VectorXd d = r_inv.rowwise().squaredNorm();
+    out.variance.resize(k);
+    for (Eigen::Index j = 0; j < k; ++j) out.variance(qr.colsPermutation().indices()(j)) = d(j);
+  }
   return out;
 }
 
-Eigen::VectorXd ArcWeighting::weight(std::span<const double> v) const {
-  return filter_.whiten_transposed(fit(v).whitened);
+Eigen::VectorXd ArcWeighting::weight(std::span<const double> v, std::size_t lo) const {
+  return filter_.whiten_transposed(fit(v, lo).whitened);
 }
 
 std::vector<double> spectrum_axis(double dt) {

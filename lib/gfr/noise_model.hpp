@@ -23,11 +23,13 @@
 // arc (bias, bias + drift), co-estimated with the coefficients and eliminated arc by arc from
 // the normal equations (N -= C D^-1 C^T, the Schur complement; e.g. GROOPS's arc-related
 // parameters): they carry the noise at periods near and beyond the arc length that no
-// short-lag model of order p can, and count in the redundancy of sigma0.
+// short-lag model of order p can, and count in the redundancy of sigma0. Low-degree gravity
+// fields per arc (gfr/arc_fields.hpp) join them as further arc parameters.
 #pragma once
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -35,6 +37,8 @@
 #include "gfr/stochastic.hpp"
 
 namespace graceloop::gfr {
+
+class ArcFieldDesign;  // gfr/arc_fields.hpp
 
 /// A one-sided noise PSD known a priori, tabulated on increasing frequencies, log-log
 /// interpolated, held flat below `floor_hz` (as the noise generator holds its target).
@@ -89,35 +93,48 @@ std::vector<double> redundancy_corrected_autocovariance(std::span<const double> 
                                                         double sampling_s, const std::vector<std::size_t>& arcs,
                                                         int max_lag);
 
-/// P of the recovery, arc by arc: the prediction-error filter W (P = W^T W) with a Legendre
-/// polynomial of degree `polynomial_degree` in time per arc eliminated (-1: none), so that the
-/// effective weight of an arc is W^T (I - Q) W with Q the projector on the whitened polynomial
-/// columns W B.
+/// P of the recovery, arc by arc: the prediction-error filter W (P = W^T W) with the arc's own
+/// parameters eliminated, a Legendre polynomial of degree `polynomial_degree` in time (-1:
+/// none) and, when given, a low-degree gravity field (`fields`), so that the effective weight
+/// of an arc is W^T (I - Q) W with Q the projector on the whitened arc columns W B,
+/// B = [polynomial | field columns].
 class ArcWeighting {
  public:
-  ArcWeighting(PredictionErrorFilter filter, int polynomial_degree);
+  ArcWeighting(PredictionErrorFilter filter, int polynomial_degree, std::shared_ptr<const ArcFieldDesign> fields = nullptr);
   const PredictionErrorFilter& filter() const { return filter_; }
   int polynomial_degree() const { return degree_; }
-  /// Parameters per arc: degree + 1 (0 without polynomial).
-  int arc_parameters() const { return degree_ + 1; }
+  /// The per-arc fields' design (null: none).
+  const std::shared_ptr<const ArcFieldDesign>& fields() const { return fields_; }
+  /// Polynomial coefficients per arc: degree + 1 (0 without polynomial).
+  int polynomial_parameters() const { return degree_ + 1; }
+  /// Field coefficients per arc (0 without fields).
+  int field_parameters() const;
+  /// Parameters per arc: the polynomial's, then the field's.
+  int arc_parameters() const { return polynomial_parameters() + field_parameters(); }
 
-  /// Rows [first, first + count) of the arc [lo, hi) of the polynomial design matrix B:
-  /// P_j(tau), tau = 2 (i - lo) / (hi - lo - 1) - 1, j = 0..degree (count x arc_parameters()).
+  /// Rows [first, first + count) of the arc [lo, hi) of the polynomial design matrix:
+  /// P_j(tau), tau = 2 (i - lo) / (hi - lo - 1) - 1, j = 0..degree (count x polynomial_parameters()).
   Eigen::MatrixXd polynomial_rows(std::size_t lo, std::size_t hi, std::size_t first, std::size_t count) const;
+  /// Rows [first, first + count) of the arc [lo, hi) of B = [polynomial | field columns]
+  /// (count x arc_parameters()); epochs are indices of the pair's orbit.
+  Eigen::MatrixXd arc_rows(std::size_t lo, std::size_t hi, std::size_t first, std::size_t count) const;
 
   struct ArcFit {
-    Eigen::VectorXd parameters;  ///< the arc's polynomial coefficients y [unit of v]
-    Eigen::VectorXd whitened;    ///< (I - Q) W v: the whitened residuals after the polynomial [1]
-    Eigen::VectorXd fitted;      ///< B y: the polynomial on the arc's epochs [unit of v]
+    Eigen::VectorXd parameters;  ///< the arc's parameters y: polynomial coefficients [unit of v], then field coefficients [1]
+    Eigen::VectorXd variance;    ///< diag (B^T P B)^-1 of the arc alone, for P of unit variance [unit of y^2]; empty without fields
+    Eigen::VectorXd whitened;    ///< (I - Q) W v: the whitened residuals after the arc's parameters [1]
+    Eigen::VectorXd fitted;      ///< B y: the arc's parameters on its epochs [unit of v]
   };
-  /// The polynomial fitted to one arc's residuals in the metric of W.
-  ArcFit fit(std::span<const double> v_arc) const;
-  /// P v = W^T (I - Q) W v for one arc's v.
-  Eigen::VectorXd weight(std::span<const double> v_arc) const;
+  /// The arc's parameters fitted to its residuals v_arc (the arc starts at epoch `lo` of the
+  /// orbit) in the metric of W.
+  ArcFit fit(std::span<const double> v_arc, std::size_t lo = 0) const;
+  /// P v = W^T (I - Q) W v for one arc's v (the arc starts at epoch `lo`).
+  Eigen::VectorXd weight(std::span<const double> v_arc, std::size_t lo = 0) const;
 
  private:
   PredictionErrorFilter filter_;
   int degree_ = -1;
+  std::shared_ptr<const ArcFieldDesign> fields_;
 };
 
 /// The log frequency axis of the recovery's spectra: 200 points from 1e-5 Hz to Nyquist. [Hz]

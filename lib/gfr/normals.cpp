@@ -5,6 +5,8 @@
 #include <chrono>
 #include <optional>
 
+#include "core/error.hpp"
+#include "core/log.hpp"
 #include "parallel/gram.hpp"
 #include "parallel/row_share.hpp"
 
@@ -12,11 +14,9 @@ namespace graceloop::gfr {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
-/// The per-arc polynomial's share of the normal equations, accumulated batch by batch.
+/// The share of the arc's own parameters (polynomial, per-arc field) in the normal equations,
+/// accumulated batch by batch and eliminated at the arc's end.
 class ArcElimination {
  public:
   ArcElimination(const ArcWeighting& weighting, Eigen::Index columns)
@@ -27,7 +27,7 @@ class ArcElimination {
   /// Adds the batch [first, first + z.rows()) of the arc [lo, hi): z the whitened [A l] rows.
   void add(const Eigen::MatrixXd& z, std::size_t lo, std::size_t hi, std::size_t first, bool identity) {
     if (weighting_.arc_parameters() == 0) return;
-    const Eigen::MatrixXd b = weighting_.polynomial_rows(lo, hi, first, static_cast<std::size_t>(z.rows()));
+    const Eigen::MatrixXd b = weighting_.arc_rows(lo, hi, first, static_cast<std::size_t>(z.rows()));
     const Eigen::MatrixXd& bw = identity ? b : whitener_.next(b);
     c_.noalias() += z.transpose() * bw;
     d_.noalias() += bw.transpose() * bw;
@@ -36,7 +36,11 @@ class ArcElimination {
   /// G = L^-1 C^T (arc_parameters() x columns), D = L L^T: N -= G_A^T G_A and so on.
   Eigen::MatrixXd reduction() const {
     Eigen::LLT<Eigen::MatrixXd> llt(d_);
-    GRACELOOP_REQUIRE(llt.info() == Eigen::Success, "the arc polynomial's normal matrix is not positive definite");
+    if (llt.info() != Eigen::Success)
+      throw Error("the normal matrix of an arc's own parameters (" + std::to_string(weighting_.polynomial_parameters()) +
+                  " polynomial, " + std::to_string(weighting_.field_parameters()) +
+                  " field coefficients) is not positive definite: one arc's observations do not determine them "
+                  "(a lower arc_field_degree, or longer arcs)");
     return llt.matrixL().solve(c_.transpose());
   }
 
@@ -140,6 +144,12 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
   const PredictionErrorFilter& filter = weighting.filter();
   const bool identity = filter.order() == 0 && filter.error_variance(0) == 1.0;
   DesignRows design(basis, params, orbit), history(basis, params, orbit);
+  // Progress lines (rank 0) for assemblies of more than about ten seconds: epochs x unknowns^2
+  // above 1e12 (a month at d/o 40; d/o 180 is 5.6e14, about an hour on two ranks).
+  std::optional<Progress> progress;
+  if (comm.rank() == 0 && static_cast<double>(orbit.size()) * np * np > 1e12)
+    progress.emplace(fmt::format("gfr assembly ({} unknowns, {} epochs)", np, orbit.size()), static_cast<double>(orbit.size()));
+  std::size_t epochs_done = 0;
   out.timing.setup_s = seconds_since(t_start);
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : orbit.size();
@@ -181,6 +191,8 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
         elimination.add(z, lo, hi, first + static_cast<std::size_t>(share.share(count, q).first), identity);
         out.timing.update_s += seconds_since(t3);
       }
+      epochs_done += static_cast<std::size_t>(count);
+      if (progress) progress->update(static_cast<double>(epochs_done));
     }
     if (weighting.arc_parameters() > 0) {
       auto t0 = clock::now();
@@ -188,6 +200,7 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
       out.timing.update_s += seconds_since(t0);
     }
   }
+  if (progress) progress->finish();
   out.timing.received_values = share.received_values();
   out.timing.total_s = seconds_since(t_start);
   return out;

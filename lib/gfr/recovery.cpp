@@ -1,11 +1,14 @@
 #include "gfr/recovery.hpp"
 
+#include "gfr/arc_fields.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <functional>
 #include <cmath>
 
+#include "core/log.hpp"
 #include "gfr/cost_model.hpp"
 #include "io/guard.hpp"
 #include "io/layout.hpp"
@@ -39,7 +42,6 @@ void gemv(const char* op, const Eigen::MatrixXd& a, Eigen::Index cols, const dou
 }
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Calls f(first, A_b) for this rank's share of the observation batches (round-robin over
 /// the ranks), A_b the raw design rows [first, first + count) computed by `design` exactly as
@@ -114,7 +116,7 @@ Eigen::VectorXd weighted(const std::vector<double>& v, const std::vector<std::si
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : v.size();
     u.segment(static_cast<Eigen::Index>(lo), static_cast<Eigen::Index>(hi - lo)) =
-        weighting.weight(std::span<const double>(v).subspan(lo, hi - lo));
+        weighting.weight(std::span<const double>(v).subspan(lo, hi - lo), lo);
   }
   return u;
 }
@@ -173,20 +175,27 @@ Refined refine(const parallel::Comm& comm, const parallel::BlacsGrid& grid,
 
 /// What the post-fit residuals v = l - A x of an iteration say, arc by arc under its weighting.
 struct PostFit {
-  double vpv = 0;                   ///< v^T P v = sum |(I - Q) W v|^2 [(m/s^2)^2 / unit of P]
-  std::vector<double> v;            ///< v - B y: the residuals after the arc polynomials [m/s^2]
-  std::vector<double> arc_params;   ///< y per arc, row-major [m/s^2]
+  double vpv = 0;                    ///< v^T P v = sum |(I - Q) W v|^2 [(m/s^2)^2 / unit of P]
+  std::vector<double> v;             ///< v - B y: the residuals after the arcs' own parameters [m/s^2]
+  std::vector<double> arc_params;    ///< the polynomial coefficients per arc, row-major [m/s^2]
+  std::vector<double> field_params;  ///< the per-arc fields' coefficients, row-major (empty: none) [1]
+  std::vector<double> field_variance;  ///< their diag (B^T P B)^-1, arc by arc alone, row-major [1]
 };
 
 PostFit post_fit(const std::vector<double>& v, const std::vector<std::size_t>& arcs, const ArcWeighting& weighting) {
   PostFit out;
   out.v = v;
+  const Eigen::Index kp = weighting.polynomial_parameters(), kf = weighting.field_parameters();
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     std::size_t lo = arcs[a], hi = a + 1 < arcs.size() ? arcs[a + 1] : v.size();
-    ArcWeighting::ArcFit fit = weighting.fit(std::span<const double>(v).subspan(lo, hi - lo));
+    ArcWeighting::ArcFit fit = weighting.fit(std::span<const double>(v).subspan(lo, hi - lo), lo);
     out.vpv += fit.whitened.squaredNorm();
     for (std::size_t i = lo; i < hi; ++i) out.v[i] -= fit.fitted(static_cast<Eigen::Index>(i - lo));
-    out.arc_params.insert(out.arc_params.end(), fit.parameters.data(), fit.parameters.data() + fit.parameters.size());
+    if (kp + kf == 0) continue;
+    out.arc_params.insert(out.arc_params.end(), fit.parameters.data(), fit.parameters.data() + kp);
+    if (kf == 0) continue;
+    out.field_params.insert(out.field_params.end(), fit.parameters.data() + kp, fit.parameters.data() + kp + kf);
+    out.field_variance.insert(out.field_variance.end(), fit.variance.data() + kp, fit.variance.data() + kp + kf);
   }
   return out;
 }
@@ -322,23 +331,29 @@ struct PairRun {
   const Observations& obs;
   std::vector<std::size_t> arcs;
   int order = 0;                  ///< its filter order (bounded by its shortest arc)
+  std::shared_ptr<const ArcFieldDesign> fields;  ///< the per-arc fields' columns (null: none)
   ArcWeighting weighting;
   DesignRows design, model_design;  ///< buffers reused over the iterations
   double weight = 1;              ///< relative to the first pair's [1]
   PairFit fit;
 
+  /// `params`, `model_params`: the span's unknowns (above arc_field_degree with per-arc fields);
+  /// `field_basis`: a basis of at least arc_field_degree for the per-arc fields' columns.
   PairRun(const Settings& s, const PairData& d, const GradientBasis& basis, const Parameters& params, const GradientBasis& model_basis,
-          const Parameters& model_params)
+          const Parameters& model_params, const GradientBasis& field_basis)
       : orbit(*d.orbit),
         obs(*d.observations),
         arcs(arc_starts(orbit.size(), static_cast<std::size_t>(std::llround(s.arc_length_s / s.sampling_s)))),
-        weighting(PredictionErrorFilter(), s.arc_polynomial_degree),
+        fields(s.arc_field_degree > 0
+                   ? std::make_shared<const ArcFieldDesign>(field_basis, Parameters(s.min_degree, s.arc_field_degree), orbit)
+                   : nullptr),
+        weighting(PredictionErrorFilter(), s.arc_polynomial_degree, fields),
         design(basis, params, orbit),
         model_design(model_basis, model_params, orbit) {
     std::size_t shortest = orbit.size();
     for (std::size_t a = 0; a < arcs.size(); ++a) shortest = std::min(shortest, (a + 1 < arcs.size() ? arcs[a + 1] : orbit.size()) - arcs[a]);
     order = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(s.filter_order), shortest - 1));
-    if (s.stochastic->fixed()) weighting = ArcWeighting(prior_filter(s, d.budget, order), s.arc_polynomial_degree);
+    if (s.stochastic->fixed()) weighting = ArcWeighting(prior_filter(s, d.budget, order), s.arc_polynomial_degree, fields);
   }
   long arc_parameters() const { return static_cast<long>(arcs.size()) * weighting.arc_parameters(); }
 };
@@ -354,6 +369,26 @@ void accumulate(NormalEquations& a, const NormalEquations& b, double w) {
 void add(AssemblyTiming& a, const AssemblyTiming& b) {
   a.setup_s += b.setup_s, a.design_s += b.design_s, a.exchange_s += b.exchange_s, a.whiten_s += b.whiten_s, a.update_s += b.update_s, a.total_s += b.total_s;
   a.received_values += b.received_values;
+}
+
+/// The solution and formal errors of all of `params` from those of the span's unknowns
+/// (`span`, the degrees above arc_field_degree) and the per-arc fields: degrees
+/// min..arc_field_degree are the mean of the arcs' fields, with the formal error of that mean
+/// for arcs taken alone, sigma0 sqrt(sum_a diag D_a^-1) / A (D_a = B_a^T P B_a: conditional on
+/// the span's field, so a lower bound; docs/gfr.md, "Per-arc fields").
+void expand_arc_fields(Recovery& r, const Parameters& params, const Parameters& span) {
+  const std::size_t k = static_cast<std::size_t>(params.size() - span.size());
+  const std::size_t arcs = r.arc_fields.size() / k;
+  GRACELOOP_REQUIRE(arcs > 0 && arcs * k == r.arc_fields.size(), "one field per arc expected");
+  std::vector<double> x(k, 0.0), variance(k, 0.0);
+  for (std::size_t a = 0; a < arcs; ++a)
+    for (std::size_t j = 0; j < k; ++j) x[j] += r.arc_fields[a * k + j] / static_cast<double>(arcs), variance[j] += r.arc_field_variance[a * k + j];
+  r.x.insert(r.x.begin(), x.begin(), x.end());
+  if (r.formal.empty()) return;
+  const double sigma0 = r.iterations.back().sigma0_m_s2;
+  std::vector<double> formal(k);
+  for (std::size_t j = 0; j < k; ++j) formal[j] = sigma0 * std::sqrt(variance[j]) / static_cast<double>(arcs);
+  r.formal.insert(r.formal.begin(), formal.begin(), formal.end());
 }
 
 }  // namespace
@@ -372,8 +407,17 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
   const int iterations = fixed ? 1 : s.iterations;
   if (fixed && s.iterations > 1 && comm.rank() == 0)
     spdlog::info("gfr: stochastic model {} is fixed: one solution ({} iterations requested)", s.stochastic->name, s.iterations);
+  // With per-arc fields the span's unknowns are the degrees above arc_field_degree; the arcs
+  // hold min_degree..arc_field_degree (gfr/arc_fields.hpp), and the solution's low degrees are
+  // the mean of the arcs' fields (expand_arc_fields).
+  const int field_degree = s.arc_field_degree;
+  GRACELOOP_REQUIRE(field_degree == 0 || (field_degree >= params.min_degree() && field_degree < std::min(s.model_degree, params.max_degree())),
+                    "arc_field_degree must lie in min_degree .. min(model_degree, max_degree) - 1");
+  GRACELOOP_REQUIRE(field_degree == 0 || pairs.size() == 1, "per-arc fields are estimated for one pair only");
+  const Parameters span_params = field_degree > 0 ? Parameters(field_degree + 1, params.max_degree()) : params;
+  const GradientBasis field_basis = field_degree > 0 && basis.truncated ? basis.truncated(field_degree) : basis;
   // The solutions before the last only estimate the noise model: they may stop at a lower degree.
-  const Parameters model_params(params.min_degree(), std::min(s.model_degree, params.max_degree()));
+  const Parameters model_params(span_params.min_degree(), std::min(s.model_degree, params.max_degree()));
   const bool lower = model_params.max_degree() < params.max_degree();
   const GradientBasis model_basis = lower && basis.truncated ? basis.truncated(model_params.max_degree()) : basis;
   std::vector<PairRun> runs;
@@ -385,18 +429,19 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
                           (d.observations->model_degree == model_params.max_degree() &&
                            d.observations->l_model_m_s2.size() == d.observations->l_m_s2.size()),
                       "observations synthesised without the reduction to model_degree");
-    runs.emplace_back(s, d, basis, params, model_basis, model_params);
+    runs.emplace_back(s, d, basis, span_params, model_basis, model_params, field_basis);
     epochs += d.orbit->size();
   }
   const bool several = runs.size() > 1;
-  out.arc_parameter_count = runs.front().weighting.arc_parameters();
+  out.arc_parameter_count = runs.front().weighting.polynomial_parameters();
+  out.arc_field_degree = field_degree;
   out.spectrum_hz = spectrum_axis(s.sampling_s);
   if (!pairs.front().budget.empty())
     for (double f : out.spectrum_hz) out.target_psd.push_back(pairs.front().budget.at(f));
   std::optional<parallel::BlockCyclicMatrix<parallel::Structure::upper_triangular>> factor;
   for (int it = 0; it < iterations; ++it) {
     const bool last = it + 1 == iterations;
-    const Parameters& p = last ? params : model_params;
+    const Parameters& p = last ? span_params : model_params;
     const GradientBasis& b = last ? basis : model_basis;
     auto rows = [last](PairRun& r) -> DesignRows& { return last ? r.design : r.model_design; };
     auto l = [&](const PairRun& r) -> const std::vector<double>& {
@@ -428,7 +473,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
       return out;
     }
     auto x_dist = parallel::solve(*chol.factor, std::move(normals->w));
-    sum.solve_s = since(t0);
+    sum.solve_s = seconds_since(t0);
     t0 = Clock::now();
     Refined refined = refine(comm, grid, *chol.factor, s, x_dist.gather(comm).col(0), [&](const Eigen::VectorXd& x) {
       Eigen::VectorXd g = refinement_rhs(comm, rows(runs.front()), l(runs.front()), x, runs.front().arcs, runs.front().weighting, s.batch_size);
@@ -436,7 +481,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
         g += runs[k].weight * refinement_rhs(comm, rows(runs[k]), l(runs[k]), x, runs[k].arcs, runs[k].weighting, s.batch_size);
       return g;
     });
-    sum.refinement_s = since(t0);
+    sum.refinement_s = seconds_since(t0);
     sum.refinement_dx = std::move(refined.dx_norms);
     const Eigen::VectorXd& x = refined.x;
     out.x.assign(x.data(), x.data() + x.size());
@@ -471,6 +516,9 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     if (last) {
       out.residuals_m_s2 = std::move(fits.front().v);
       out.arc_parameters = std::move(fits.front().arc_params);
+      out.arc_fields = std::move(fits.front().field_params);
+      out.arc_field_variance = std::move(fits.front().field_variance);
+      for (std::size_t a : runs.front().arcs) out.arc_starts_t_tt_s.push_back(runs.front().orbit.t_tt_s[a]);
       factor = std::move(chol.factor);
       break;
     }
@@ -486,7 +534,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
         t0 = Clock::now();
         draws = absorbed_draws(comm, grid, *chol.factor, rows(r), r.orbit.size(), r.arcs, r.weighting, sum.sigma0_m_s2,
                                s.absorbed_noise_draws, it, s.batch_size);
-        out.iterations.back().absorbed_s += since(t0);
+        out.iterations.back().absorbed_s += seconds_since(t0);
       }
       const ResidualNoise noise{fits[k].v, r.arcs, r.order, draws, r.weighting, sigma0[k], s.sampling_s};
       auto next = correlation_filter(s.stochastic->reestimate(noise), r.order);
@@ -496,7 +544,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
                       " give no positive definite autocovariance (all residuals zero?): cannot re-weight";
         return out;
       }
-      r.weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree);
+      r.weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree, r.fields);
       r.weight = sigma0.front() * sigma0.front() / (sigma0[k] * sigma0[k]);
     }
   }
@@ -509,8 +557,9 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     double sigma0 = out.iterations.back().sigma0_m_s2;
     out.formal.resize(d.size());
     for (std::size_t i = 0; i < d.size(); ++i) out.formal[i] = sigma0 * std::sqrt(d[i]);
-    out.formal_s = since(t0);
+    out.formal_s = seconds_since(t0);
   }
+  if (field_degree > 0) expand_arc_fields(out, params, span_params);
   return out;
 }
 
@@ -614,6 +663,21 @@ void write_stochastic(io::Writer& out, const Recovery& r) {
   }
 }
 
+/// The per-arc fields (layout::gfr::arc_field_*), when the recovery had them.
+void write_arc_fields(io::Writer& out, const Settings& settings, const Recovery& r) {
+  if (r.arc_field_degree == 0) return;
+  const Parameters fields(settings.min_degree, r.arc_field_degree);
+  const hsize_t k = static_cast<hsize_t>(fields.size()), arcs = r.arc_fields.size() / k;
+  out.write_strings(layout::path(G::arc_field_names), fields.names(), G::arc_field_names.description);
+  put(out, G::arc_field_x, r.arc_fields, {arcs, k});
+  std::vector<double> formal(r.arc_field_variance.size());
+  const double sigma0 = r.iterations.back().sigma0_m_s2;
+  for (std::size_t i = 0; i < formal.size(); ++i) formal[i] = sigma0 * std::sqrt(r.arc_field_variance[i]);
+  put(out, G::arc_field_formal_x, formal, {arcs, k});
+  put(out, G::arc_field_start_t_tt_s, r.arc_starts_t_tt_s);
+  out.attribute(G::arc_field_degree.object, G::arc_field_degree.name, static_cast<double>(r.arc_field_degree));
+}
+
 }  // namespace
 
 void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings& settings, const Parameters& params,
@@ -658,6 +722,7 @@ void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings&
   put(out, G::sigma0, sigma0);
   put(out, G::filter_order, order);
   write_stochastic(out, r);
+  write_arc_fields(out, settings, r);
   if (settings.refinement_steps > 0) {
     std::vector<double> dx;
     for (const auto& it : r.iterations) {

@@ -60,12 +60,16 @@ struct Recovery {
   int failing_minor = 0;        ///< 1-based leading minor of N that is not positive definite; 0: fine
   int failed_iteration = -1;    ///< iteration of that failure
   std::string problem;          ///< what failed, for the message; empty on success
-  std::vector<double> x;        ///< estimated parameters, in Parameters order [1]
+  std::vector<double> x;        ///< estimated parameters, in Parameters order (with per-arc fields, their degrees the arcs' mean) [1]
   std::vector<double> formal;   ///< formal errors [1] (empty when not requested)
   std::vector<IterationSummary> iterations;
   std::vector<double> residuals_m_s2;      ///< post-fit residuals of the last iteration, arc polynomials removed [m/s^2]
   int arc_parameter_count = 0;             ///< empirical parameters per arc (0: none) [1]
   std::vector<double> arc_parameters;      ///< their estimates of the last iteration, arcs x count row-major [m/s^2]
+  int arc_field_degree = 0;                ///< highest degree of the per-arc fields (0: none; Settings::arc_field_degree) [1]
+  std::vector<double> arc_fields;          ///< the per-arc fields of the last iteration, arcs x (degrees min..arc_field_degree) row-major [1]
+  std::vector<double> arc_field_variance;  ///< their diag (B_a^T P B_a)^-1, each arc alone, for unit sigma0 [1]
+  std::vector<double> arc_starts_t_tt_s;   ///< the first epoch of each arc (the orbit's TT seconds) [s]
   std::vector<double> spectrum_hz;         ///< frequency axis of the iterations' PSDs [Hz]
   std::vector<double> target_psd;          ///< the a-priori noise PSD on that axis (empty when unknown) [(m/s^2)^2/Hz]
   std::optional<NormalEquations> normals;  ///< N and w of the last iteration (write_normals)

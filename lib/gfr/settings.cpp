@@ -1,5 +1,7 @@
 #include "gfr/settings.hpp"
 
+#include <algorithm>
+
 namespace graceloop::gfr {
 
 Settings Settings::read(const config::Node& n) {
@@ -77,6 +79,19 @@ Settings Settings::read(const config::Node& n) {
       config::one_of({"auto", "none", "bias", "bias_drift"}));
   s.arc_polynomial_degree = arc == "none" ? -1 : arc == "bias" ? 0 : arc == "bias_drift" ? 1
                             : s.stochastic->auto_arc_polynomial_degree;
+  s.arc_field_degree = n.get<int>(
+      "arc_field_degree", s.arc_field_degree, "1",
+      "highest degree of a low-degree gravity field estimated per arc beside the field of the whole span (Wiese et al. "
+      "2011: daily fields with arc_length_s 86400), against the aliasing of a signal that varies within the span; "
+      "degrees min_degree..arc_field_degree are then the arcs' own and the solution's low degrees their mean. 0: none. "
+      "Below model_degree and max_degree; one pair only; one arc must determine its field (docs/gfr.md, \"Per-arc fields\")",
+      config::non_negative_int);
+  s.arc_field_at = n.location("arc_field_degree");
+  if (!n.documenting() && s.arc_field_degree > 0 &&
+      (s.arc_field_degree < s.min_degree || s.arc_field_degree >= std::min(s.model_degree, s.max_degree)))
+    n.fail("arc_field_degree", "value " + std::to_string(s.arc_field_degree) + " must be 0 or within min_degree " +
+                                   std::to_string(s.min_degree) + " .. " + std::to_string(std::min(s.model_degree, s.max_degree) - 1) +
+                                   " (below model_degree and max_degree: the span's field keeps the degrees above it)");
   s.reference_field = n.get<std::string>("reference_field", s.reference_field, "",
                                          "reference gravity field (ICGEM .gfc), relative to the data directory or absolute");
   s.formal_errors = n.get<bool>("formal_errors", s.formal_errors, "", "compute formal errors (diagonal of N^-1, PDPOTRI)");

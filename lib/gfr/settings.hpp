@@ -34,10 +34,11 @@ struct Settings {
   const StochasticKind* stochastic = &stochastic_kind("welch");  ///< where each iteration's filter comes from (stochastic_model.hpp)
   int absorbed_noise_draws = 8;    ///< Monte-Carlo draws of the noise the solution absorbed (welch; 0: none) [1]
   int arc_polynomial_degree = 1;   ///< per-arc empirical polynomial (-1 none, 0 bias, 1 bias + drift) [1]
+  int arc_field_degree = 0;        ///< highest degree of a gravity field estimated per arc (0: none; gfr/arc_fields.hpp) [1]
   std::string reference_field = "gravity/eigen-6s.gfc";  ///< ICGEM file, relative to the data dir
   bool formal_errors = true;       ///< compute formal errors (PDPOTRI)
   bool write_normals = false;      ///< write N and w of the last iteration
-  InputLocation max_degree_at, sampling_at, arc_length_at, stochastic_at, batch_size_at, absorbed_draws_at;  ///< where the keys were (for errors)
+  InputLocation max_degree_at, sampling_at, arc_length_at, stochastic_at, batch_size_at, absorbed_draws_at, arc_field_at;  ///< where the keys were (for errors)
 
   /// Reads the keys of the `gfr` section; checks every value on its own.
   static Settings read(const config::Node& node);

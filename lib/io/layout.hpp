@@ -351,7 +351,7 @@ inline constexpr const Attribute& integrator_wall_time_s = declared(attributes, 
 inline constexpr const Attribute& wall_time_s = declared(attributes, "wall_time_s");
 }  // namespace orbit
 
-/// The noise series file (`graceloop noise series`, apps/cmd_noise.cpp).
+/// The noise series file (`graceloop noise series`, sensors/noise_file.cpp).
 namespace noise {
 inline constexpr Kind kind{"noise", "graceloop noise series",
                            "instrument noise series at the orbit's epochs (epoch i at i * sampling_s) and their target spectra"};
@@ -389,7 +389,7 @@ inline constexpr const Attribute& f_floor_hz = declared(attributes, "f_floor_hz"
 inline constexpr const Attribute& wall_time_s = declared(attributes, "wall_time_s");
 }  // namespace noise
 
-/// The gravity field recovery file (`graceloop gfr`, gfr/recovery.cpp write_recovery, apps/cmd_gfr.cpp).
+/// The gravity field recovery file (`graceloop gfr`, gfr/recovery.cpp write_recovery, stages/gfr.cpp).
 /// P unknowns, maximum degree L, I iterations, F frequencies, N epochs.
 namespace gfr {
 inline constexpr Kind kind{"gfr", "graceloop gfr",
@@ -428,6 +428,10 @@ inline constexpr auto datasets = std::to_array<Dataset>({
     {"residual_asd", "/stochastic/residual_asd", "m/s^2/sqrt(Hz)", "I x F", "Welch ASD of each iteration's post-fit residuals, one Hann segment per arc, averaged in log bins [iteration][f]"},
     {"target_asd", "/stochastic/target_asd", "m/s^2/sqrt(Hz)", "F", "a-priori line-of-sight noise ASD: LRI plus both accelerometers, from the noise file's targets (with a noise file that has them)"},
     {"arc_parameters", "/arc_parameters/values", "m/s^2", "arcs x (arc_polynomial_degree + 1)", "per-arc Legendre polynomial coefficients in time (P_0 bias, P_1 drift over the arc) of the last iteration [arc][j]; only with arc parameters"},
+    {"arc_field_x", "/arc_fields/x", "1", "arcs x K", "per-arc low-degree gravity fields of the last iteration (Wiese et al. 2011), coefficients in /arc_fields/names order [arc][k]; their mean is in /solution/x; only with arc_field_degree"},
+    {"arc_field_formal_x", "/arc_fields/formal_x", "1", "arcs x K", "formal errors of each arc's field alone, sigma0 sqrt(diag (B^T P B)^-1) (conditional on the span's field) [arc][k]; only with arc_field_degree"},
+    {"arc_field_names", "/arc_fields/names", "", "K (strings)", "the per-arc fields' unknowns, degrees min_degree..arc_field_degree in /parameters order; only with arc_field_degree"},
+    {"arc_field_start_t_tt_s", "/arc_fields/arc_start_t_tt_s", "s", "arcs", "first epoch of each arc (the orbit's TT seconds since the epoch); only with arc_field_degree"},
     // The observations' epochs: the orbit's time axis, under the orbit's name.
     {"t_tt_s", orbit::t_tt_s.path, orbit::t_tt_s.units, "N", "epochs of the observations (the orbit file's TT seconds since the epoch)"},
     {"reduced_m_s2", "/observations/reduced_m_s2", "m/s^2", "N", "reduced range-acceleration observations l"},
@@ -460,6 +464,7 @@ inline constexpr auto attributes = std::to_array<Attribute>({
     {"refinement_steps", "/", "refinement_steps", "1", "refinement steps per iteration"},
     {"stochastic_model", "/", "stochastic_model", "", "stochastic model of the weighting"},
     {"arc_polynomial_degree", "/", "arc_polynomial_degree", "1", "degree of the per-arc polynomials (-1: none)"},
+    {"arc_field_degree", "/", "arc_field_degree", "1", "highest degree of the per-arc gravity fields: degrees min_degree..it of /solution/x are the arcs' mean (only with arc_field_degree)"},
     {"signal_year", "/degree_rms/monthly_signal_geoid_height_m", "year", "1", "calendar year of the time-variable signal proxy"},
     {"reference_field", "/", "reference_field", "", "the reference gravity field file"},
     {"reference_time", "/", "reference_time", "", "how the reference field follows time"},
@@ -504,6 +509,10 @@ inline constexpr const Dataset& model_asd = declared(datasets, "model_asd");
 inline constexpr const Dataset& residual_asd = declared(datasets, "residual_asd");
 inline constexpr const Dataset& target_asd = declared(datasets, "target_asd");
 inline constexpr const Dataset& arc_parameters = declared(datasets, "arc_parameters");
+inline constexpr const Dataset& arc_field_x = declared(datasets, "arc_field_x");
+inline constexpr const Dataset& arc_field_formal_x = declared(datasets, "arc_field_formal_x");
+inline constexpr const Dataset& arc_field_names = declared(datasets, "arc_field_names");
+inline constexpr const Dataset& arc_field_start_t_tt_s = declared(datasets, "arc_field_start_t_tt_s");
 inline constexpr const Dataset& t_tt_s = declared(datasets, "t_tt_s");
 inline constexpr const Dataset& reduced_m_s2 = declared(datasets, "reduced_m_s2");
 inline constexpr const Dataset& noise_m_s2 = declared(datasets, "noise_m_s2");
@@ -527,6 +536,7 @@ inline constexpr const Attribute& ranks = declared(attributes, "ranks");
 inline constexpr const Attribute& refinement_steps = declared(attributes, "refinement_steps");
 inline constexpr const Attribute& stochastic_model = declared(attributes, "stochastic_model");
 inline constexpr const Attribute& arc_polynomial_degree = declared(attributes, "arc_polynomial_degree");
+inline constexpr const Attribute& arc_field_degree = declared(attributes, "arc_field_degree");
 inline constexpr const Attribute& signal_year = declared(attributes, "signal_year");
 inline constexpr const Attribute& reference_field = declared(attributes, "reference_field");
 inline constexpr const Attribute& reference_time = declared(attributes, "reference_time");

@@ -96,6 +96,9 @@ void check_same_span(const gfr::PairOrbit& first, const gfr::PairOrbit& other) {
 GfrInputs read_inputs(const gfr::Settings& settings, const std::vector<PairFiles>& files, const parallel::Comm& world) {
   GfrInputs in;
   parallel::collective(world, [&] {
+    if (settings.arc_field_degree > 0 && files.size() > 1)
+      throw InputError(settings.arc_field_at, "per-arc fields are estimated for one pair only (" + std::to_string(files.size()) +
+                                                  " pairs given): each arc's field would have to be shared by the pairs' observations");
     in.reference_path = data_file(settings.reference_field).string();
     for (const PairFiles& f : files) {
       PairInputs p{f, gfr::read_pair_orbit(f.orbit, settings.model == gfr::FunctionalModel::with_centrifugal), {}, {}};

@@ -151,6 +151,17 @@ TEST(Settings, ReadsKeysAndRejectsBadOnes) {
   EXPECT_THROW(Settings::read(config::Node::from_string("iterations: 21\n", "s.yaml")), InputError);
   EXPECT_THROW(Settings::read(config::Node::from_string("refinement_steps: 11\n", "s.yaml")), InputError);
   EXPECT_THROW(Settings::read(config::Node::from_string("absorbed_noise_draws: 1001\n", "s.yaml")), InputError);
+  // per-arc fields: none by default; K within min_degree .. min(model_degree, max_degree) - 1
+  EXPECT_EQ(s.arc_field_degree, 0);
+  EXPECT_EQ(Settings::read(config::Node::from_string("max_degree: 30\narc_field_degree: 8\n", "s.yaml")).arc_field_degree, 8);
+  for (const char* yaml : {"max_degree: 12\narc_field_degree: 12\n", "max_degree: 60\nmodel_degree: 8\narc_field_degree: 8\n",
+                           "max_degree: 30\narc_field_degree: 1\n"})
+    try {
+      Settings::read(config::Node::from_string(yaml, "s.yaml"));
+      ADD_FAILURE() << "accepted " << yaml;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("arc_field_degree"), std::string::npos) << e.what();
+    }
   EXPECT_DOUBLE_EQ(s.sampling_s, 5.0);
   EXPECT_EQ(s.model, FunctionalModel::gradient_only);
   auto bad = config::Node::from_string("max_degree: 20\nfunctional_model: sideways\n", "s.yaml");

@@ -581,6 +581,96 @@ TEST(ClosedLoop, ArcPolynomialEliminationEqualsExplicitProjection) {
   EXPECT_LT((g - gref).cwiseAbs().maxCoeff(), 1e-10 * gref.cwiseAbs().maxCoeff());
 }
 
+// Guards: per-arc fields (arc_field_degree, Wiese et al. 2011) follow a low-degree field that
+// changes from arc to arc. Noise-free, 3 days, d/o 12, daily arcs with bias and drift; the
+// truth is a static field plus, on each day, its own change of degrees 2..4 (about 1e-8, a
+// tenth of the static coefficients there). Each arc's field must equal that day's truth, the
+// span's degrees 5..12 the static field and the solution's degrees 2..4 the days' mean, all
+// to 1e-8 relative (the exact least-squares answer: the observations hold nothing else).
+// Without per-arc fields the changes alias: the low degrees miss the days' mean by more than
+// 1 % of the changes (so the test can fail).
+TEST(ClosedLoop, ArcFieldsFollowAFieldThatChangesFromArcToArc) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(12, 3.0);
+  auto node = config::Node::from_string("max_degree: 12\niterations: 1\nblock_size: 32\nbatch_size: 1000\n"
+                                        "arc_parameters: bias_drift\narc_field_degree: 4\n", "test.yaml");
+  const Settings with_fields = Settings::read(node);
+  const Parameters low(2, 4);
+  const std::vector<double> static_low = low.values(lp.reference);
+  Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, {}, lp.settings.model, world);
+  const std::size_t day = 17280, k = static_cast<std::size_t>(low.size());
+  std::vector<std::vector<double>> truth(3);  // each day's low-degree field
+  std::vector<double> mean(k, 0.0);
+  for (std::size_t d = 0; d < 3; ++d) {
+    std::mt19937 rng(100 + static_cast<unsigned>(d));
+    std::normal_distribution<double> g;
+    Eigen::VectorXd delta(static_cast<Eigen::Index>(k));
+    for (std::size_t j = 0; j < k; ++j) delta(static_cast<Eigen::Index>(j)) = 1e-8 * g(rng);
+    const Eigen::MatrixXd a = design_rows(lp.basis, low, lp.orbit, d * day, day);
+    const Eigen::VectorXd dl = a * delta;
+    for (std::size_t i = 0; i < day; ++i) obs.l_m_s2[d * day + i] += dl(static_cast<Eigen::Index>(i));
+    for (std::size_t j = 0; j < k; ++j) {
+      truth[d].push_back(static_low[j] + delta(static_cast<Eigen::Index>(j)));
+      mean[j] += truth[d][j] / 3.0;
+    }
+  }
+  Recovery r = recover(world, grid, with_fields, lp.basis, lp.params, lp.orbit, obs);
+  ASSERT_TRUE(r.ok()) << r.problem;
+  ASSERT_EQ(r.arc_fields.size(), 3 * k);
+  ASSERT_EQ(r.x.size(), static_cast<std::size_t>(lp.params.size()));
+  double worst_arc = 0;
+  for (std::size_t d = 0; d < 3; ++d) {
+    const std::vector<double> got(r.arc_fields.begin() + static_cast<std::ptrdiff_t>(d * k),
+                                  r.arc_fields.begin() + static_cast<std::ptrdiff_t>((d + 1) * k));
+    worst_arc = std::max(worst_arc, worst_relative(got, Eigen::Map<const Eigen::VectorXd>(truth[d].data(), static_cast<Eigen::Index>(k))));
+  }
+  std::vector<double> expected = lp.params.values(lp.reference);
+  std::copy(mean.begin(), mean.end(), expected.begin());
+  const double worst = worst_relative(r.x, Eigen::Map<const Eigen::VectorXd>(expected.data(), static_cast<Eigen::Index>(expected.size())));
+  EXPECT_LT(worst_arc, 1e-8) << "an arc's field against its day's truth";
+  EXPECT_LT(worst, 1e-8) << "the solution (degrees 2..4: the days' mean) against the truth";
+  ASSERT_EQ(r.formal.size(), r.x.size());
+  for (std::size_t j = 0; j < k; ++j) EXPECT_GT(r.formal[j], 0.0);
+
+  // The file holds every arc's field under its declared name and units, the days' mean in /solution.
+  std::string dir = world.broadcast(test::temp_dir("gfr_arc_fields").string(), 0);
+  const auto path = std::filesystem::path(dir) / ("gfr_" + std::to_string(world.size()) + ".h5");
+  {
+    io::Writer out(path, io::make_provenance("gfr", "test: 1\n"), world);
+    write_recovery(out, world, with_fields, lp.params, lp.reference, lp.orbit, obs, r);
+    out.commit();
+  }
+  world.barrier();
+  {
+    namespace G = layout::gfr;
+    io::Reader in(path);
+    for (const layout::Dataset* d : {&G::arc_field_x, &G::arc_field_formal_x, &G::arc_field_start_t_tt_s}) {
+      ASSERT_TRUE(in.has(layout::path(*d))) << d->path;
+      EXPECT_EQ(in.read(layout::path(*d)).units, d->units) << d->path;
+    }
+    const io::Dataset x = in.read(layout::path(G::arc_field_x));
+    EXPECT_EQ(x.dims, (std::vector<hsize_t>{3, k}));
+    EXPECT_EQ(x.values, r.arc_fields);
+    EXPECT_EQ(in.read_strings(layout::path(G::arc_field_names)).front(), "C_2_0");
+    EXPECT_EQ(in.read(layout::path(G::arc_field_start_t_tt_s)).values, (std::vector<double>{0.0, 86400.0, 172800.0}));
+    EXPECT_EQ(in.attribute_number(G::arc_field_degree.object, G::arc_field_degree.name), 4.0);
+  }
+
+  Recovery aliased = recover(world, grid, lp.settings, lp.basis, lp.params, lp.orbit, obs);
+  ASSERT_TRUE(aliased.ok()) << aliased.problem;
+  double miss = 0, change = 0;
+  for (std::size_t j = 0; j < k; ++j) {
+    miss = std::max(miss, std::abs(aliased.x[j] - mean[j]));
+    for (std::size_t d = 0; d < 3; ++d) change = std::max(change, std::abs(truth[d][j] - mean[j]));
+  }
+  EXPECT_GT(miss, 0.01 * change) << "without per-arc fields the changes should alias into the low degrees";
+  if (world.rank() == 0)
+    std::printf("per-arc fields d/o 4 on d/o 12, 3 days, %d ranks: worst arc field %.2e, solution %.2e; without them the "
+                "low degrees miss the mean by %.2e (changes up to %.2e)\n",
+                world.size(), worst_arc, worst, miss, change);
+}
+
 // Guards: a singular normal matrix is a returned status naming the minor and parameter. An
 // equatorial orbit with the line of sight in the equator sees no C_nm/S_nm with n - m odd
 // (their value, radial and east derivatives vanish at the equator, the north one is
@@ -708,6 +798,7 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   for (const layout::Dataset* d : layout::kind("gfr").datasets) {
     if (d == &G::monthly_signal_geoid_height_m || d == &G::target_asd || d == &G::arc_parameters || d == &G::background_m_s2) continue;  // optional
     if (std::string_view(d->path).starts_with("/pairs/")) continue;  // several pairs only (cmd_gfr_test.sh)
+    if (std::string_view(d->path).starts_with("/arc_fields/")) continue;  // per-arc fields only (ArcFieldsFollow... writes them)
     ASSERT_TRUE(in.has(layout::path(*d))) << d->path;
     if (d != &G::parameter_names && d != &G::parameter_degree && d != &G::parameter_order && d != &G::parameter_is_sine) {
       EXPECT_EQ(read(*d).units, d->units) << d->path;
