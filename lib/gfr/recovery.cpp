@@ -331,8 +331,7 @@ struct PairRun {
   const Observations& obs;
   std::vector<std::size_t> arcs;
   int order = 0;                  ///< its filter order (bounded by its shortest arc)
-  std::shared_ptr<const ArcFieldDesign> fields;  ///< the per-arc fields' columns (null: none)
-  ArcWeighting weighting;
+  ArcWeighting weighting;         ///< its filter, arc polynomial and per-arc fields (weighting.fields())
   DesignRows design, model_design;  ///< buffers reused over the iterations
   double weight = 1;              ///< relative to the first pair's [1]
   PairFit fit;
@@ -344,16 +343,16 @@ struct PairRun {
       : orbit(*d.orbit),
         obs(*d.observations),
         arcs(arc_starts(orbit.size(), static_cast<std::size_t>(std::llround(s.arc_length_s / s.sampling_s)))),
-        fields(s.arc_field_degree > 0
-                   ? std::make_shared<const ArcFieldDesign>(field_basis, Parameters(s.min_degree, s.arc_field_degree), orbit)
-                   : nullptr),
-        weighting(PredictionErrorFilter(), s.arc_polynomial_degree, fields),
+        weighting(PredictionErrorFilter(), s.arc_polynomial_degree,
+                  s.arc_field_degree > 0
+                      ? std::make_shared<const ArcFieldDesign>(field_basis, Parameters(s.min_degree, s.arc_field_degree), orbit)
+                      : nullptr),
         design(basis, params, orbit),
         model_design(model_basis, model_params, orbit) {
     std::size_t shortest = orbit.size();
     for (std::size_t a = 0; a < arcs.size(); ++a) shortest = std::min(shortest, (a + 1 < arcs.size() ? arcs[a + 1] : orbit.size()) - arcs[a]);
     order = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(s.filter_order), shortest - 1));
-    if (s.stochastic->fixed()) weighting = ArcWeighting(prior_filter(s, d.budget, order), s.arc_polynomial_degree, fields);
+    if (s.stochastic->fixed()) weighting = ArcWeighting(prior_filter(s, d.budget, order), s.arc_polynomial_degree, weighting.fields());
   }
   long arc_parameters() const { return static_cast<long>(arcs.size()) * weighting.arc_parameters(); }
 };
@@ -544,7 +543,7 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
                       " give no positive definite autocovariance (all residuals zero?): cannot re-weight";
         return out;
       }
-      r.weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree, r.fields);
+      r.weighting = ArcWeighting(std::move(*next), s.arc_polynomial_degree, r.weighting.fields());
       r.weight = sigma0.front() * sigma0.front() / (sigma0[k] * sigma0[k]);
     }
   }
