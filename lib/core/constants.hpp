@@ -1,4 +1,5 @@
-// The physical and geodetic constants of graceloop, each declared once with its unit and source.
+// The physical and geodetic constants of graceloop, each declared once with its unit and source,
+// and the paper's standard satellite, the default of every stage that is given no shape.
 // Values that look alike but are different constants (the gravity models' GM and the IERS GM,
 // the gravity models' reference radius and the GRS80 semi-major axis) have their own names;
 // docs/constants.md lists them all with where they are used.
@@ -60,5 +61,20 @@ inline constexpr double earth_equatorial_radius_grs80_m = 6378137.0;
 /// Nominal mean angular velocity of the Earth [rad/s] as the rate of the Earth Rotation Angle:
 /// 2 pi * 1.00273781191135448 / 86400 to 16 digits (IERS Conventions 2010, eq. 5.15).
 inline constexpr double earth_rotation_rate_rad_s = 7.292115146706979e-5;
+
+// --- The paper's standard satellite ----------------------------------------------------------
+
+/// Leipner et al.'s standard (GRACE-FO-like) shape: the design table of the paper, as
+/// configs/shapes/standard.yaml states it (tools/make_shapes.py writes that file). The
+/// defaults of a satellite given no shape or table (dynamics/scenario.hpp) and of the noise
+/// stage's orbit conditions (sensors/orbit_conditions.hpp).
+namespace standard_shape {
+/// Mass [kg].
+inline constexpr double mass_kg = 601.214;
+/// Drag coefficient c_D [1] (the paper: 2.25 for the standard shape, 3.0 with panels).
+inline constexpr double c_d = 2.25;
+/// Inertia tensor about the centre of mass, SRF axes, row-major [kg m^2].
+inline constexpr double inertia_kg_m2[9] = {110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69};
+}  // namespace standard_shape
 
 }  // namespace graceloop::constants

@@ -34,8 +34,7 @@ Eigen::Vector3d vector3(const config::Node& n, const std::string& key, const std
 }
 
 Eigen::Matrix3d read_inertia(const config::Node& n, const std::optional<Eigen::Matrix3d>& shape) {
-  Eigen::Matrix3d d;
-  d << 110.49, -1.02, 0.35, -1.02, 580.67, 0.04, 0.35, 0.04, 649.69;  // Leipner et al.'s standard shape
+  Eigen::Matrix3d d = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(constants::standard_shape::inertia_kg_m2);
   if (shape) d = *shape;
   auto I = n.child_or_empty("inertia_kg_m2", "inertia tensor about the centre of mass, SRF axes (default: the shape's, else Leipner et al.'s standard shape)");
   double xx = I.get<double>("xx", d(0, 0), "kg m^2", "Ixx", config::positive);
@@ -61,6 +60,15 @@ SurfaceModel from_table(std::shared_ptr<const geometry::ForceTable> table) {
   m.drag = [table, convert](const Eigen::Vector3d& d) { return convert(table->drag(d)); };
   m.srp = [table, convert](const Eigen::Vector3d& d) { return convert(table->srp(d)); };
   return m;
+}
+
+/// The surface model a SurfaceSpec states: the work reading the scenario leaves undone.
+SurfaceModel build_surface(const SurfaceSpec& spec) {
+  using Kind = SurfaceSpec::Kind;
+  if (spec.kind == Kind::cannonball) return SurfaceModel::cannonball(spec.area_m2, spec.c_r, spec.cp_offset_m);
+  if (spec.kind == Kind::table) return from_table(std::make_shared<const geometry::ForceTable>(geometry::ForceTable::load(spec.file)));
+  const geometry::RayTracedForces model(geometry::load_shape(spec.file), spec.lut.sample_spacing_m);
+  return from_table(std::make_shared<const geometry::ForceTable>(geometry::ForceTable::build_logged(model, spec.lut)));
 }
 
 std::filesystem::path relative_to(const config::Node& n, const std::string& f) {
@@ -149,42 +157,43 @@ SatelliteConfig read_satellite(const config::Node& n, const std::string& name, c
   SatelliteConfig s;
   s.name = name;
   s.body.name = name;
-  std::string shape = n.get<std::string>("shape", "", "", "shape file (configs/shapes/*.yaml, relative to the scenario file): its LUT is built at start-up; empty: 'lut' or the simple 'surface'");
-  std::string lut = n.get<std::string>("lut", "", "", "force lookup table from `graceloop lut build` (HDF5, relative to the scenario file); mass, inertia and c_D default to its shape's");
-  double lut_res = n.get<double>("lut_resolution_deg", 2.0, "deg", "grid step of the LUT built from 'shape'", config::positive);
-  std::shared_ptr<const geometry::ForceTable> table;
+  const std::string shape = n.get<std::string>("shape", "", "", "shape file (configs/shapes/*.yaml, relative to the scenario file): its LUT is built at start-up; empty: 'lut' or the simple 'surface'");
+  const std::string lut = n.get<std::string>("lut", "", "", "force lookup table from `graceloop lut build` (HDF5, relative to the scenario file); mass, inertia and c_D default to its shape's");
+  s.surface.lut.resolution_deg = n.get<double>("lut_resolution_deg", s.surface.lut.resolution_deg, "deg",
+                                               "grid step of the LUT built from 'shape' (must divide 180)", geometry::resolution_problem);
   if (!shape.empty() && !lut.empty()) n.fail("lut", "give either 'shape' or 'lut', not both");
+  // What the shape or table states of the body: mass properties and c_D (the defaults below).
+  std::optional<geometry::TableBody> stated;
   if (!n.documenting() && !lut.empty()) {
-    auto path = relative_to(n, lut);
-    if (!std::filesystem::exists(path)) n.fail("lut", "file " + path.string() + " does not exist (build it with `graceloop lut build`)");
-    table = std::make_shared<const geometry::ForceTable>(geometry::ForceTable::load(path));
-    s.surface_source = path.string();
+    s.surface.kind = SurfaceSpec::Kind::table;
+    s.surface.file = relative_to(n, lut);
+    if (!std::filesystem::exists(s.surface.file))
+      n.fail("lut", "file " + s.surface.file.string() + " does not exist (build it with `graceloop lut build`)");
+    stated = geometry::read_table_body(s.surface.file);
   }
   if (!n.documenting() && !shape.empty()) {
-    auto path = relative_to(n, shape);
-    if (!std::filesystem::exists(path)) n.fail("shape", "file " + path.string() + " does not exist");
-    geometry::LutOptions opt;
-    opt.resolution_deg = lut_res;
-    if (std::abs(180.0 / lut_res - std::round(180.0 / lut_res)) > 1e-9) n.fail("lut_resolution_deg", "must divide 180");
-    geometry::RayTracedForces model(geometry::load_shape(path), opt.sample_spacing_m);
-    table = std::make_shared<const geometry::ForceTable>(geometry::ForceTable::build_logged(model, opt));
-    s.surface_source = path.string();
+    s.surface.kind = SurfaceSpec::Kind::shape;
+    s.surface.file = relative_to(n, shape);
+    if (!std::filesystem::exists(s.surface.file)) n.fail("shape", "file " + s.surface.file.string() + " does not exist");
+    const geometry::Shape body = geometry::load_shape(s.surface.file);
+    stated = geometry::TableBody{body.name(), body.mass(), body.drag_coefficient()};
   }
-  double mass0 = table ? table->mass().mass_kg : 601.214;
-  double cd0 = table && table->drag_coefficient() > 0 ? table->drag_coefficient() : 2.25;
-  s.body.c_d = n.get<double>("c_d", cd0, "1", "drag coefficient (default: the shape's, else 2.25)", config::positive);
+  s.surface_source = s.surface.file.string();
+  const double mass0 = stated ? stated->mass.mass_kg : constants::standard_shape::mass_kg;
+  const double cd0 = stated && stated->drag_coefficient > 0 ? stated->drag_coefficient : constants::standard_shape::c_d;
+  s.body.c_d = n.get<double>("c_d", cd0, "1", "drag coefficient (default: the shape's, else the standard shape's 2.25)", config::positive);
   s.body.mass_kg = n.get<double>("mass_kg", mass0, "kg", "mass (default: the shape's, else Leipner et al.'s standard shape)", config::positive);
-  s.body.inertia_kg_m2 = read_inertia(n, table ? std::optional<Eigen::Matrix3d>(table->mass().inertia_kg_m2) : std::nullopt);
+  s.body.inertia_kg_m2 = read_inertia(n, stated ? std::optional<Eigen::Matrix3d>(stated->mass.inertia_kg_m2) : std::nullopt);
   auto surf = n.child_or_empty("surface", "simple surface model used when neither shape nor lut is given");
-  std::string model = surf.get<std::string>("model", "cannonball", "", "cannonball", config::one_of({"cannonball"}));
-  double area = surf.get<double>("area_m2", 1.0, "m^2", "cross-sectional area", config::positive);
-  double c_r = surf.get<double>("c_r", 1.3, "1", "radiation pressure coefficient", config::non_negative);
-  Eigen::Vector3d cp = vector3(surf, "cp_offset_m", "m", "centre of pressure relative to the centre of mass, SRF", Eigen::Vector3d::Zero());
+  const std::string model = surf.get<std::string>("model", "cannonball", "", "cannonball", config::one_of({"cannonball"}));
+  const double area = surf.get<double>("area_m2", 1.0, "m^2", "cross-sectional area", config::positive);
+  const double c_r = surf.get<double>("c_r", 1.3, "1", "radiation pressure coefficient", config::non_negative);
+  const Eigen::Vector3d cp = vector3(surf, "cp_offset_m", "m", "centre of pressure relative to the centre of mass, SRF", Eigen::Vector3d::Zero());
   surf.finish();
-  if (table) {
-    s.body.surface = from_table(table);
-  } else {
-    s.body.surface = SurfaceModel::cannonball(area, c_r, cp);
+  if (s.surface.kind == SurfaceSpec::Kind::cannonball) {
+    s.surface.area_m2 = area;
+    s.surface.c_r = c_r;
+    s.surface.cp_offset_m = cp;
     s.surface_source = model;
   }
   if (derived) {
@@ -335,6 +344,14 @@ Scenario read_scenario(const config::Node& root) {
   return sc;
 }
 
+std::array<SatelliteBody, 2> build_bodies(const Scenario& sc) {
+  std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
+  bodies[0].surface = build_surface(sc.satellites[0].surface);
+  const bool same = sc.satellites[1].surface == sc.satellites[0].surface;
+  bodies[1].surface = same ? bodies[0].surface : build_surface(sc.satellites[1].surface);
+  return bodies;
+}
+
 ForceModel prepare_models(const Scenario& sc) {
   const Gravitation g(sc.gravity, sc.rotation, sc.epoch_utc, sc.span_s, sc.epoch_location);
   std::vector<std::unique_ptr<const FieldCorrection>> corrections = g.build(sc.corrections);
@@ -342,8 +359,7 @@ ForceModel prepare_models(const Scenario& sc) {
   if (sc.gravity.enabled || !corrections.empty())
     terms.push_back(central_field_term(g.field(), std::move(corrections), sc.gravity.enabled, sc.gravity.correction_step_s, g.instants()));
   for (const auto& [name, build] : sc.forces) terms.push_back(build(g.context()));
-  std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
-  return ForceModel(g.epoch(), g.rotation(), g.field(), std::move(terms), sc.shadow, bodies, g.sun_moon());
+  return ForceModel(g.epoch(), g.rotation(), g.field(), std::move(terms), sc.shadow, build_bodies(sc), g.sun_moon());
 }
 
 }  // namespace graceloop::dynamics

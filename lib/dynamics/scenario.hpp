@@ -25,15 +25,31 @@
 #include "dynamics/forces/gravity.hpp"
 #include "dynamics/gravitation.hpp"
 #include "dynamics/integrator.hpp"
+#include "geometry/lut.hpp"
 #include "platform/platform.hpp"
 #include "time/time.hpp"
 
 namespace graceloop::dynamics {
 
+/// Where a satellite's drag and SRP coefficients come from, as its scenario states them.
+/// Reading describes, build_bodies builds: a shape's table is ray-traced there, a table file
+/// loaded there, never while the scenario is read (so a check reads without building).
+struct SurfaceSpec {
+  enum class Kind { cannonball, table, shape };
+  Kind kind = Kind::cannonball;
+  std::filesystem::path file;     ///< the table (HDF5, `graceloop lut build`) or the shape (YAML); empty for a cannonball
+  geometry::LutOptions lut;       ///< the grid of the table built from a shape
+  double area_m2 = 1.0;           ///< cannonball: cross-sectional area [m^2]
+  double c_r = 1.3;               ///< cannonball: radiation pressure coefficient [1]
+  Eigen::Vector3d cp_offset_m = Eigen::Vector3d::Zero();  ///< cannonball: centre of pressure from the centre of mass, SRF [m]
+  bool operator==(const SurfaceSpec&) const = default;
+};
+
 struct SatelliteConfig {
   std::string name;                      ///< "A" or "B"
-  SatelliteBody body;                    ///< mass, c_D, inertia, surface model
-  std::string surface_source;            ///< shape file or "cannonball"
+  SatelliteBody body;                    ///< mass, c_D, inertia; its surface model is empty until build_bodies
+  SurfaceSpec surface;                   ///< what build_bodies makes the body's surface model of
+  std::string surface_source;            ///< shape or table file, or "cannonball"
   Eigen::Vector3d r0_gcrf_m;             ///< initial position [m]
   Eigen::Vector3d v0_gcrf_m_s;           ///< initial velocity [m/s]
   attitude::PidSettings pid;             ///< controller (gains from this satellite's inertia)
@@ -89,8 +105,14 @@ Scenario read_scenario(const std::filesystem::path& file);
 /// Same from an already loaded node (tests and documentation mode).
 Scenario read_scenario(const config::Node& root);
 
-/// The force model of a scenario, with its data loaded (EOP, gravity field, atmosphere), and
-/// the coverage checks of the epoch and span against the data (InputError at epoch_utc).
+/// The satellites' bodies with their surface models built from their SurfaceSpec: a table
+/// loaded, a shape's table ray-traced (logged, with a progress line), once when both
+/// satellites state the same.
+std::array<SatelliteBody, 2> build_bodies(const Scenario& scenario);
+
+/// The force model of a scenario, with its data loaded (EOP, gravity field, atmosphere) and
+/// its bodies built (build_bodies), and the coverage checks of the epoch and span against the
+/// data (InputError at epoch_utc).
 ForceModel prepare_models(const Scenario& scenario);
 
 }  // namespace graceloop::dynamics

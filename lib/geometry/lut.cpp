@@ -46,19 +46,19 @@ ForceCoefficients get(const std::vector<double>& t, std::size_t at) {
 
 }  // namespace
 
+std::optional<std::string> resolution_problem(const double& resolution_deg) {
+  const double k = 180.0 / resolution_deg;
+  if (!(resolution_deg > 0) || std::abs(k - std::round(k)) > 1e-9 || k < 2)
+    return "value " + std::to_string(resolution_deg) + " does not divide 180 deg into at least 2 steps";
+  if (resolution_deg < 0.25)
+    return "value " + std::to_string(resolution_deg) + " deg is below 0.25 deg (over a million directions; docs/faults.md)";
+  return std::nullopt;
+}
+
 LutOptions read_lut_options(const config::Node& node) {
   LutOptions o;
   o.resolution_deg = node.get<double>("resolution_deg", o.resolution_deg, "deg",
-                                      "grid step in theta and phi (must divide 180)", config::positive);
-  if (!node.documenting()) {
-    double k = 180.0 / o.resolution_deg;
-    if (std::abs(k - std::round(k)) > 1e-9 || k < 2)
-      node.fail("resolution_deg", "value " + std::to_string(o.resolution_deg) + " does not divide 180 deg into "
-                                                                                  "at least 2 steps");
-  }
-  if (!node.documenting() && o.resolution_deg < 0.25)
-    node.fail("resolution_deg", "value " + std::to_string(o.resolution_deg) +
-                                    " deg is below 0.25 deg (over a million directions; docs/faults.md)");
+                                      "grid step in theta and phi (must divide 180)", resolution_problem);
   o.sample_spacing_m = node.get<double>("sample_spacing_m", o.sample_spacing_m, "m",
                                         "ray sample spacing on facets that can be shadowed (>= 1 mm)", config::positive);
   if (!node.documenting() && o.sample_spacing_m < 1e-3)
@@ -76,9 +76,8 @@ Eigen::Vector3d direction_srf(double theta_rad, double phi_rad) {
 
 ForceTable ForceTable::build(const RayTracedForces& model, const LutOptions& options,
                              const std::function<void(int, int)>& progress) {
+  GRACELOOP_REQUIRE(!resolution_problem(options.resolution_deg), "the resolution is a grid step (resolution_problem)");
   const double k = 180.0 / options.resolution_deg;
-  GRACELOOP_REQUIRE(options.resolution_deg > 0 && std::abs(k - std::round(k)) < 1e-9 && k >= 2,
-                    "resolution must divide 180 deg");
   const auto t0 = std::chrono::steady_clock::now();
   ForceTable t;
   t.options_ = options;
@@ -213,17 +212,47 @@ void ForceTable::write(const std::filesystem::path& path, const io::Provenance& 
   w.commit();
 }
 
-ForceTable ForceTable::load(const std::filesystem::path& path) {
+namespace {
+
+/// The table at `path` opened for reading, its format and completeness checked.
+io::Reader open_table(const std::filesystem::path& path) {
   namespace L = layout::lut;
   io::Reader r(path);
   if (!r.has_attribute(L::format.object, L::format.name) || r.attribute(L::format.object, L::format.name) != kFormat)
     throw InputError({path.string()}, std::string("not a graceloop force lookup table (root attribute format != '") +
                                           kFormat + "')");
   r.require_complete();
+  return r;
+}
+
+TableBody read_body(const io::Reader& r) {
+  namespace L = layout::lut;
+  auto read = [&r](const layout::Dataset& d) { return r.read(layout::path(d)); };
+  TableBody b;
+  b.shape_name = r.attribute(L::shape_name.object, L::shape_name.name);
+  b.mass.mass_kg = read(L::mass).values.at(0);
+  auto com = read(L::center_of_mass).values;
+  b.mass.center_of_mass_srf_m = Eigen::Vector3d(com.at(0), com.at(1), com.at(2));
+  auto in = read(L::inertia).values;
+  for (int k = 0; k < 9; ++k) b.mass.inertia_kg_m2.data()[k] = in.at(k);
+  b.drag_coefficient = read(L::drag_coefficient).values.at(0);
+  return b;
+}
+
+}  // namespace
+
+TableBody read_table_body(const std::filesystem::path& path) { return read_body(open_table(path)); }
+
+ForceTable ForceTable::load(const std::filesystem::path& path) {
+  namespace L = layout::lut;
+  const io::Reader r = open_table(path);
   ForceTable t;
   t.options_.resolution_deg = r.attribute_number(L::resolution_deg.object, L::resolution_deg.name);
   t.options_.sample_spacing_m = r.attribute_number(L::sample_spacing_m.object, L::sample_spacing_m.name);
-  t.shape_name_ = r.attribute(L::shape_name.object, L::shape_name.name);
+  TableBody body = read_body(r);
+  t.shape_name_ = std::move(body.shape_name);
+  t.mass_ = body.mass;
+  t.c_d_ = body.drag_coefficient;
   auto read = [&r](const layout::Dataset& d) { return r.read(layout::path(d)); };
   auto theta = read(L::theta_rad), phi = read(L::phi_rad);
   t.n_theta_ = static_cast<int>(theta.values.size());
@@ -250,12 +279,6 @@ ForceTable ForceTable::load(const std::filesystem::path& path) {
   merge(t.srp_, L::srp_force, 0, 3);
   merge(t.srp_, L::srp_torque, 3, 3);
   merge(t.srp_, L::projected_area, 6, 1);
-  t.mass_.mass_kg = read(L::mass).values.at(0);
-  auto com = read(L::center_of_mass).values;
-  t.mass_.center_of_mass_srf_m = Eigen::Vector3d(com.at(0), com.at(1), com.at(2));
-  auto in = read(L::inertia).values;
-  for (int k = 0; k < 9; ++k) t.mass_.inertia_kg_m2.data()[k] = in.at(k);
-  t.c_d_ = read(L::drag_coefficient).values.at(0);
   t.triangles_m_ = read(L::triangles).values;
   t.triangle_facet_ = r.read_int(layout::path(L::triangle_facet));
   t.facet_names_ = r.read_strings(layout::path(L::facet_names));

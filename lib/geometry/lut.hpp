@@ -21,6 +21,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,10 +34,27 @@ namespace graceloop::geometry {
 struct LutOptions {
   double resolution_deg = 1.0;    ///< grid step in theta and phi [deg]; must divide 180
   double sample_spacing_m = 0.05; ///< ray sample spacing on facets that can be shadowed [m]
+  bool operator==(const LutOptions&) const = default;
 };
 
 /// Reads LutOptions from a config node (keys resolution_deg, sample_spacing_m).
 LutOptions read_lut_options(const config::Node& node);
+/// Why `resolution_deg` is no grid step of a table (it must divide 180 deg into at least 2
+/// steps and be at least 0.25 deg, over a million directions below; docs/faults.md), or
+/// nothing when it is one. A config validator (core/config.hpp) as it stands.
+std::optional<std::string> resolution_problem(const double& resolution_deg);
+
+/// What a table states of its body besides the coefficients: the shape's name, its mass
+/// properties and c_D (0 when the shape gave none).
+struct TableBody {
+  std::string shape_name;
+  MassProperties mass;
+  double drag_coefficient = 0.0;  ///< [1]
+};
+/// Reads only that much of a table written by ForceTable::write: what a scenario needs to
+/// describe a satellite without loading its coefficients. InputError{file} when the file is
+/// no table or unfinished.
+TableBody read_table_body(const std::filesystem::path& path);
 
 /// Unit direction for grid angles theta, phi [rad] (exact poles at theta = 0 and pi).
 Eigen::Vector3d direction_srf(double theta_rad, double phi_rad);

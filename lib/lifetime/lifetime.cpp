@@ -116,7 +116,7 @@ ForceModel reduced_model(const Scenario& sc, const Settings& s, const Span& span
   for (const auto& [name, build] : sc.forces)
     if (name == "drag" || (s.srp && name == "srp")) terms.push_back(build(grav.context()));
   std::array<SatelliteBody, 2> bodies;
-  bodies[k] = sc.satellites[k].body;
+  bodies[k] = span.bodies()[k];
   bodies[k].c_d *= factor;
   bodies[1 - k] = bodies[k];
   bodies[1 - k].name = "partner";
@@ -170,7 +170,8 @@ class Revolutions {
 
 Span::Span(const Scenario& sc, const Settings& s, double span_s)
     : span_s_(span_s),
-      gravitation_(std::make_unique<const Gravitation>(reduced_gravity(sc, s), reduced_rotation(sc), sc.epoch_utc, span_s, sc.epoch_location)) {}
+      gravitation_(std::make_unique<const Gravitation>(reduced_gravity(sc, s), reduced_rotation(sc), sc.epoch_utc, span_s, sc.epoch_location)),
+      bodies_(build_bodies(sc)) {}
 
 Span::~Span() = default;
 

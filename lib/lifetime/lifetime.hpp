@@ -21,6 +21,7 @@
 // The scenario's section `lifetime` holds the settings; other sections are the orbit stage's.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -64,7 +65,7 @@ struct Run {
 
 /// What every run of a scenario shares, built once (the Sun and Moon table of 25 years alone
 /// takes 9 s): the reduced field, the uniform rotation and the Sun and Moon over `span_s`, the
-/// most a run may go (max_years, or less where the data end) [s].
+/// most a run may go (max_years, or less where the data end) [s], and the satellites' bodies.
 class Span {
  public:
   Span(const dynamics::Scenario& scenario, const Settings& settings, double span_s);
@@ -73,10 +74,13 @@ class Span {
   Span& operator=(const Span&) = delete;
   double span_s() const { return span_s_; }
   const dynamics::Gravitation& gravitation() const { return *gravitation_; }
+  /// The scenario's satellites with their surface models built (dynamics::build_bodies).
+  const std::array<dynamics::SatelliteBody, 2>& bodies() const { return bodies_; }
 
  private:
   double span_s_;
   std::unique_ptr<const dynamics::Gravitation> gravitation_;
+  std::array<dynamics::SatelliteBody, 2> bodies_;
 };
 
 /// The lifetime of satellite k (0: A, 1: B) of the scenario at c_D x factor, over the span.

@@ -18,8 +18,8 @@ OrbitConditions read_orbit_conditions(const config::Node& n) {
   o.height_m = n.get<double>("height_m", 470.0e3, "m", "mean altitude h (GRACE, January 2008)", config::positive);
   o.area_m2 = n.get<double>("area_m2", 1.16, "m^2", "mean cross-sectional area A_SC (paper: 1.16 standard)",
                             config::positive);
-  o.mass_kg = n.get<double>("mass_kg", 601.214, "kg", "satellite mass M (GRACE-FO standard shape)", config::positive);
-  o.c_d = n.get<double>("c_d", 2.25, "1", "drag coefficient c_D (paper: 2.25 standard, 3.0 panels)", config::positive);
+  o.mass_kg = n.get<double>("mass_kg", constants::standard_shape::mass_kg, "kg", "satellite mass M (GRACE-FO standard shape)", config::positive);
+  o.c_d = n.get<double>("c_d", constants::standard_shape::c_d, "1", "drag coefficient c_D (paper: 2.25 standard, 3.0 panels)", config::positive);
   o.compensated_m_s2 = n.get<double>("compensated_m_s2", 0.0, "m/s^2",
                                      "RMS along-track acceleration left by drag compensation, which the actuation balances "
                                      "instead of the drag (0: free flight; the orbit file gives it)",

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 
-#include "campaign/lut_tables.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
 #include "platform/platform.hpp"
@@ -58,14 +57,9 @@ campaign::StageOutcome run_orbit_stage(const campaign::StageContext& c) {
   return {opt.output, false};
 }
 
-/// The up-front check of the orbit keys: the scenario read as the stage reads it, except that
-/// a shape's start-up table (only built when the lut stage made none) is built on a 90 deg grid.
-void check_orbit_stage(const campaign::StageContext& c) {
-  YAML::Node doc = YAML::Clone(c.config.yaml());
-  for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config))
-    if (!doc["satellites"][sat]["lut_resolution_deg"]) doc["satellites"][sat]["lut_resolution_deg"] = 90.0;
-  dynamics::read_scenario(config::Node::from_yaml(doc, c.config.file()));
-}
+/// The up-front check of the orbit keys: the scenario read as the stage reads it (reading
+/// builds no surface model, so a shape is checked without ray-tracing its table).
+void check_orbit_stage(const campaign::StageContext& c) { dynamics::read_scenario(c.config); }
 
 }  // namespace
 

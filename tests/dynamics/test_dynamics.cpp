@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include "attitude/rigid_body.hpp"
 #include "core/constants.hpp"
@@ -17,6 +18,9 @@
 #include "dynamics/simulation.hpp"
 #include "ephemeris/sun_moon.hpp"
 #include "frames/subdaily_eop.hpp"
+#include "geometry/forces.hpp"
+#include "geometry/lut.hpp"
+#include "geometry/shape.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
 #include "testing/testing.hpp"
@@ -541,6 +545,41 @@ attitude:
   }
 }
 
+// Guards "describe, then build": reading a scenario whose satellite names a shape builds
+// nothing (the shape's table on a 0.25 deg grid, a million directions, would take minutes),
+// takes the body's mass, inertia and c_D from the shape file (configs/shapes/standard.yaml:
+// 601.214 kg, c_D 2.25, Ixx 110.49 kg m^2), and build_bodies then makes the table of that
+// shape on the stated grid: at a grid node it equals the ray tracer evaluated directly
+// (geometry::RayTracedForces, the table's reference), the cannonball its closed form -A d.
+TEST(Scenario, ReadingDescribesAndBuildingBuildsTheSurfaces) {
+  const std::string shape = (test::source_dir() / "configs/shapes/standard.yaml").string();
+  const auto text = [&](double resolution_deg) {
+    std::string t = scenario_text("span_days: 0.01\noutput_step_s: 9\n", kKeplerForces);
+    const std::size_t a = t.find("surface: {area_m2: 1.0}");
+    return t.replace(a, std::string("surface: {area_m2: 1.0}").size(),
+                     "shape: " + shape + "\n    lut_resolution_deg: " + std::to_string(resolution_deg));
+  };
+  const Scenario fine = read_scenario(config::Node::from_string(text(0.25), "fine.yaml"));
+  const SatelliteConfig& a = fine.satellites[0];
+  EXPECT_EQ(a.surface.kind, SurfaceSpec::Kind::shape);
+  EXPECT_EQ(a.surface.file, shape);
+  EXPECT_EQ(a.surface.lut.resolution_deg, 0.25);
+  EXPECT_FALSE(a.body.surface.drag) << "reading built a surface model";
+  EXPECT_EQ(a.body.mass_kg, 601.214);
+  EXPECT_EQ(a.body.c_d, 2.25);
+  EXPECT_EQ(a.body.inertia_kg_m2(0, 0), 110.49);
+  EXPECT_EQ(fine.satellites[1].surface.kind, SurfaceSpec::Kind::cannonball);
+
+  const Scenario coarse = read_scenario(config::Node::from_string(text(10.0), "coarse.yaml"));
+  const std::array<SatelliteBody, 2> bodies = build_bodies(coarse);
+  const geometry::RayTracedForces direct(geometry::load_shape(shape), geometry::LutOptions{}.sample_spacing_m);
+  const Eigen::Vector3d d = geometry::direction_srf(30.0 * std::numbers::pi / 180, 40.0 * std::numbers::pi / 180);
+  const Eigen::Vector3d table = bodies[0].surface.drag(d).force_srf_m2, traced = direct.evaluate(d).drag.force_srf_m2;
+  EXPECT_LT((table - traced).norm(), 1e-9 * traced.norm()) << table.transpose() << " against " << traced.transpose();
+  EXPECT_LT((bodies[1].surface.drag(d).force_srf_m2 + d).norm(), 1e-15);
+  std::printf("built table at a node against the ray tracer: %.3g relative\n", (table - traced).norm() / traced.norm());
+}
+
 namespace {
 /// The InputError message of reading (and preparing) a scenario text, or "" if none.
 std::string input_error(const std::string& text, bool prepare = false) {
@@ -740,7 +779,7 @@ TEST(Environment, ForceModelSunAtScenarioTimeIsErfaSunAtTT) {
 // no fallback value.
 TEST(Environment, GravityModelWithoutGmIsRefused) {
   Scenario sc = read_scenario(config::Node::from_string(scenario_text("span_days: 0.01\noutput_step_s: 9\n", kKeplerForces), "no_gm.yaml"));
-  const std::array<SatelliteBody, 2> bodies{sc.satellites[0].body, sc.satellites[1].body};
+  const std::array<SatelliteBody, 2> bodies = build_bodies(sc);
   GravityModel none;
   none.name = "empty";
   try {
