@@ -29,7 +29,6 @@
 
 #include "gfr/normals.hpp"
 #include "gfr/settings.hpp"
-#include "io/hdf5.hpp"
 
 namespace graceloop::gfr {
 
@@ -163,11 +162,5 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
 /// Degree RMS in geoid height: R sqrt(sum_m (dC_nm^2 + dS_nm^2) / (2n + 1)) per degree
 /// n = 0..params.max_degree() (zero for degrees not estimated). [m]
 std::vector<double> degree_rms_geoid_m(const Parameters& params, const std::vector<double>& values, double radius_m);
-
-/// Writes the result (layout in docs/gfr.md, "Output"): collective over comm when the
-/// writer is parallel.
-void write_recovery(io::Writer& out, const parallel::Comm& comm, const Settings& settings, const Parameters& params,
-                    const Coefficients& reference, const PairOrbit& orbit, const Observations& observations,
-                    const Recovery& result);
 
 }  // namespace graceloop::gfr

@@ -389,7 +389,7 @@ inline constexpr const Attribute& f_floor_hz = declared(attributes, "f_floor_hz"
 inline constexpr const Attribute& wall_time_s = declared(attributes, "wall_time_s");
 }  // namespace noise
 
-/// The gravity field recovery file (`graceloop gfr`, gfr/recovery.cpp write_recovery, stages/gfr.cpp).
+/// The gravity field recovery file (`graceloop gfr`; its one writer: gfr/gfr_file.cpp write_gfr_file).
 /// P unknowns, maximum degree L, I iterations, F frequencies, N epochs.
 namespace gfr {
 inline constexpr Kind kind{"gfr", "graceloop gfr",

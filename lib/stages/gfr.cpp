@@ -8,6 +8,7 @@
 #include "core/datadir.hpp"
 #include "core/hash.hpp"
 #include "core/log.hpp"
+#include "gfr/gfr_file.hpp"
 #include "gfr/recovery.hpp"
 #include "gravity/icgem.hpp"
 #include "gravity/signal.hpp"
@@ -134,25 +135,6 @@ GfrInputs read_inputs(const gfr::Settings& settings, const std::vector<PairFiles
   return in;
 }
 
-/// The parts of the second and further pairs' fits in the output (layout::gfr::pair_*).
-void write_pairs(io::Writer& out, const GfrInputs& in, const std::vector<gfr::Observations>& obs, const gfr::Recovery& r) {
-  namespace G = layout::gfr;
-  out.attribute(G::pairs.object, G::pairs.name, static_cast<double>(in.pairs.size()));
-  if (in.pairs.size() < 2) return;
-  for (std::size_t k = 0; k < in.pairs.size(); ++k) {
-    const std::string id = std::to_string(k + 1);
-    const auto put = [&](const layout::Dataset& d, const std::vector<double>& v) { out.write(layout::at(d, id), v, d.units, d.description); };
-    put(G::pair_reduced_m_s2, obs[k].l_m_s2);
-    put(G::pair_noise_m_s2, obs[k].noise_m_s2);
-    put(G::pair_residuals_m_s2, r.pairs[k].residuals_m_s2);
-    put(G::pair_sigma0, r.pairs[k].sigma0_m_s2);
-    put(G::pair_weight, r.pairs[k].weight);
-    out.attribute(layout::at(G::pair_orbit_file.object, id), G::pair_orbit_file.name, in.pairs[k].files.orbit.string());
-    out.attribute(layout::at(G::pair_noise_file.object, id), G::pair_noise_file.name,
-                  in.pairs[k].files.noise.empty() ? std::string("none (noise-free)") : in.pairs[k].files.noise.string());
-  }
-}
-
 }  // namespace
 
 /// Runs the recovery over the pairs and writes `output`; returns the problem (empty on success).
@@ -193,25 +175,11 @@ std::string run_recovery(const GfrJob& job, const std::vector<PairFiles>& files,
                  i, it.max_degree, parallel::gram_flops(unknowns, static_cast<double>(epochs)) / it.assembly.total_s * 1e-9,
                  it.assembly.design_s, it.assembly.exchange_s, it.assembly.whiten_s, it.assembly.update_s);
   }
-  namespace G = layout::gfr;
-  io::Writer out(output, io::make_provenance("gfr", job.resolved), world);
-  gfr::write_recovery(out, world, settings, params, reference, in.pairs.front().orbit, obs.front(), result);
-  write_pairs(out, in, obs, result);
-  if (!in.monthly_signal_m.empty()) {
-    const layout::Dataset& signal = G::monthly_signal_geoid_height_m;
-    out.write(layout::path(signal), in.monthly_signal_m, signal.units, signal.description);
-    out.attribute(G::signal_year.object, G::signal_year.name, static_cast<double>(in.signal_year));
-  }
-  auto attr = [&out](const layout::Attribute& a, const auto& value) { out.attribute(a.object, a.name, value); };
-  attr(G::reference_field, in.reference_path);
-  attr(G::reference_time, in.reference_time);
-  attr(G::reference_tide_system, in.reference_tide_system);
-  attr(G::background, job.background.summary());
-  attr(G::aliasing, job.background.label());
-  attr(G::orbit_file, in.pairs.front().files.orbit.string());
-  attr(G::noise_file, in.pairs.front().files.noise.empty() ? std::string("none (noise-free)") : in.pairs.front().files.noise.string());
-  attr(G::wall_time_s, seconds_since(t0));
-  out.commit();
+  gfr::InputRecord record{in.reference_path, in.reference_time, in.reference_tide_system, job.background.summary(),
+                          job.background.label(), in.monthly_signal_m, in.signal_year, {}};
+  for (std::size_t k = 0; k < in.pairs.size(); ++k)
+    record.pairs.push_back({&in.pairs[k].orbit, &obs[k], in.pairs[k].files.orbit, in.pairs[k].files.noise});
+  gfr::write_gfr_file(output, io::make_provenance("gfr", job.resolved), world, settings, params, reference, record, result, t0);
   if (world.rank() == 0) spdlog::info("gfr: wrote {} in {:.1f} s", output.string(), seconds_since(t0));
   return "";
 }

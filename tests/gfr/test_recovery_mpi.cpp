@@ -5,13 +5,16 @@
 
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <chrono>
 #include <optional>
 #include <random>
 
 #include "closed_loop.hpp"
 #include "core/random.hpp"
 #include "gfr/cost_model.hpp"
+#include "gfr/gfr_file.hpp"
 #include "gfr/recovery.hpp"
+#include "io/hdf5.hpp"
 #include "io/layout.hpp"
 #include "parallel/gram.hpp"
 #include "parallel/scalapack.hpp"
@@ -34,6 +37,13 @@ void dgels_(const char* trans, const int* m, const int* n, const int* nrhs, doub
 }
 
 namespace {
+
+/// The input record of a test's one pair (no reference file, background or signal).
+InputRecord one_pair_record(const PairOrbit& orbit, const Observations& obs) {
+  InputRecord record;
+  record.pairs.push_back({&orbit, &obs, "orbit.h5", ""});
+  return record;
+}
 
 /// Serial LAPACK solve of N x = w (DPOSV), the reference for the distributed solve.
 Eigen::VectorXd lapack_solve(Eigen::MatrixXd n, Eigen::VectorXd w) {
@@ -636,11 +646,8 @@ TEST(ClosedLoop, ArcFieldsFollowAFieldThatChangesFromArcToArc) {
   // The file holds every arc's field under its declared name and units, the days' mean in /solution.
   std::string dir = world.broadcast(test::temp_dir("gfr_arc_fields").string(), 0);
   const auto path = std::filesystem::path(dir) / ("gfr_" + std::to_string(world.size()) + ".h5");
-  {
-    io::Writer out(path, io::make_provenance("gfr", "test: 1\n"), world);
-    write_recovery(out, world, with_fields, lp.params, lp.reference, lp.orbit, obs, r);
-    out.commit();
-  }
+  write_gfr_file(path, io::make_provenance("gfr", "test: 1\n"), world, with_fields, lp.params, lp.reference,
+                 one_pair_record(lp.orbit, obs), r, std::chrono::steady_clock::now());
   world.barrier();
   {
     namespace G = layout::gfr;
@@ -768,11 +775,8 @@ TEST(ClosedLoop, WritesTheDocumentedLayout) {
   ASSERT_TRUE(r.ok()) << r.problem;
   std::string dir = world.broadcast(test::temp_dir("gfr_out").string(), 0);
   auto path = std::filesystem::path(dir) / ("gfr_" + std::to_string(world.size()) + ".h5");
-  {
-    io::Writer out(path, io::make_provenance("gfr", "test: 1\n"), world);
-    write_recovery(out, world, lp.settings, lp.params, lp.reference, lp.orbit, obs, r);
-    out.commit();
-  }
+  write_gfr_file(path, io::make_provenance("gfr", "test: 1\n"), world, lp.settings, lp.params, lp.reference,
+                 one_pair_record(lp.orbit, obs), r, std::chrono::steady_clock::now());
   world.barrier();
   io::Reader in(path);
   namespace G = layout::gfr;
