@@ -53,8 +53,8 @@ app::Registration reg("gfr", "Gravity field recovery from the orbit and noise fi
                                                                      "order, or none", o->noise.size(), o->orbit.size()));
       io::check_outputs({{o->output}}, inputs, "-o");
       job = stages::gfr_job(config::Node::load_file(o->settings), "");
-      if (!job.pairs.empty())
-        throw InputError(job.pairs_at, "pairs names scenarios of a campaign; graceloop gfr takes --orbit (and --noise) once per pair instead");
+      if (!job.spec.pairs.empty())
+        throw InputError(job.spec.pairs_at, "pairs names scenarios of a campaign; graceloop gfr takes --orbit (and --noise) once per pair instead");
     });
     io::OutputClaim claim;
     parallel::collective(world, [&] {

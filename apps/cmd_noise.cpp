@@ -103,7 +103,7 @@ int run_series(const SeriesOptions& o, const parallel::Comm& world) {
   std::vector<std::filesystem::path> inputs;
   parallel::collective(world, [&] {
     job = noise_job(config::Node::load_file(o.settings), "");
-    inputs = {o.settings, job.settings.accelerometer, job.settings.lri, job.settings.orbit.value_or("")};
+    inputs = {o.settings, job.spec.settings.accelerometer, job.spec.settings.lri, job.spec.settings.orbit.value_or("")};
     io::check_outputs({{o.output}}, inputs, "-o");
   });
   io::OutputClaim claim;

@@ -12,7 +12,7 @@ namespace graceloop::campaign {
 namespace fs = std::filesystem;
 
 LutJob lut_job(const fs::path& shape_file, const config::Node& lut_section) {
-  LutJob job{shape_file, geometry::read_lut_options(lut_section), ""};
+  LutJob job{{shape_file, geometry::read_lut_options(lut_section)}, ""};
   lut_section.finish();
   auto node = config::Node::load_file(shape_file.string());
   geometry::read_shape(node, shape_file.parent_path());  // checks it, fills the resolved keys
@@ -25,8 +25,8 @@ LutJob lut_job(const fs::path& shape_file, const config::Node& lut_section) {
 
 fs::path lut_output(const fs::path& scenario_dir, const LutJob& job) {
   std::string name = layout::run::lut_table.path;  // lut/{shape}-{hash12}.h5
-  name.replace(name.find("{hash12}"), 8, sha256_hex(job.resolved).substr(0, 12));
-  name.replace(name.find("{shape}"), 7, job.shape_file.stem().string());
+  name.replace(name.find("{hash12}"), 8, job.identity().substr(0, 12));
+  name.replace(name.find("{shape}"), 7, job.spec.shape_file.stem().string());
   return scenario_dir / name;
 }
 

@@ -12,16 +12,18 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/job.hpp"
 #include "geometry/lut.hpp"
 
 namespace graceloop::campaign {
 
-/// A force table to build: the shape, the options, and the resolved text that identifies it.
-struct LutJob {
+/// A force table to build: the shape and the options.
+struct LutSpec {
   std::filesystem::path shape_file;  ///< shape YAML
   geometry::LutOptions options;      ///< grid and ray spacing
-  std::string resolved;              ///< resolved lut options and shape (its SHA-256 is the table's identity)
 };
+/// The lut stage's job (core/job.hpp): resolved = the lut options and the resolved shape.
+using LutJob = Job<LutSpec>;
 /// Reads and checks the shape and the lut options (a `lut` section or the command line's).
 LutJob lut_job(const std::filesystem::path& shape_file, const config::Node& lut_section);
 /// Where the lut stage puts a job's table: DIR/lut/<shape>-<first 12 hex of its hash>.h5.

@@ -77,47 +77,47 @@ void write_target(io::Writer& w, const TargetPlan& t, const std::vector<double>&
 /// The instruments' tables of the user's own must cover the series' band, f_floor to Nyquist:
 /// a table held flat beyond its end would shape noise nobody gave.
 void check_user_terms(const NoiseJob& job) {
-  const double lo = job.settings.f_floor_hz, hi = 0.5 / job.settings.sampling_s;
-  for (const Component& c : job.sgrs.components)
-    if (const auto* u = std::get_if<UserAsd>(&c.model)) u->check_covers(lo, hi, job.sgrs.components_location, "component " + c.name);
-  for (const UserTerm& t : job.lri.terms) t.asd.check_covers(lo, hi, job.lri.terms_location, "LRI term " + t.name);
+  const double lo = job.spec.settings.f_floor_hz, hi = 0.5 / job.spec.settings.sampling_s;
+  for (const Component& c : job.spec.sgrs.components)
+    if (const auto* u = std::get_if<UserAsd>(&c.model)) u->check_covers(lo, hi, job.spec.sgrs.components_location, "component " + c.name);
+  for (const UserTerm& t : job.spec.lri.terms) t.asd.check_covers(lo, hi, job.spec.lri.terms_location, "LRI term " + t.name);
 }
 
 }  // namespace
 
 NoiseJob noise_job(const config::Node& node, const std::string& identity_suffix) {
-  NoiseJob job{read_noise_settings(node), {}, {}, ""};
+  NoiseJob job{{read_noise_settings(node), {}, {}}, ""};
   node.finish();
-  const config::Node acc_node = config::Node::load_file(job.settings.accelerometer.string());
-  job.sgrs = read_sgrs(acc_node);
+  const config::Node acc_node = config::Node::load_file(job.spec.settings.accelerometer.string());
+  job.spec.sgrs = read_sgrs(acc_node);
   acc_node.finish();
-  const config::Node lri_node = config::Node::load_file(job.settings.lri.string());
-  job.lri = read_lri(lri_node);
+  const config::Node lri_node = config::Node::load_file(job.spec.settings.lri.string());
+  job.spec.lri = read_lri(lri_node);
   lri_node.finish();
   check_user_terms(job);
   job.resolved = node.resolved_yaml() + "\n---\n" + acc_node.resolved_yaml() + "\n---\n" + lri_node.resolved_yaml() +
-                 job.sgrs.table_identities() + job.lri.table_identities() + identity_suffix;
+                 job.spec.sgrs.table_identities() + job.spec.lri.table_identities() + identity_suffix;
   return job;
 }
 
 /// Writes the job's series to `output` on all ranks of `world` (each rank its blocks).
 void write_noise(const NoiseJob& job, const std::filesystem::path& output, const parallel::Comm& world) {
-  const NoiseSettings& s = job.settings;
-  const double separation = s.separation_m > 0 ? s.separation_m : job.lri.separation_m;
+  const NoiseSettings& s = job.spec.settings;
+  const double separation = s.separation_m > 0 ? s.separation_m : job.spec.lri.separation_m;
   const long n = s.samples();
   namespace N = layout::noise;
   std::vector<SeriesPlan> plans;
   std::vector<TargetPlan> targets;
   const std::string target_units = std::string(N::accelerometer.units) + "/sqrt(Hz)";
   for (const std::string& sat : s.satellites) {
-    const OrbitConditions oc = s.orbit ? read_orbit_file(*s.orbit, sat, job.sgrs.orbit.c_d) : job.sgrs.orbit;
+    const OrbitConditions oc = s.orbit ? read_orbit_file(*s.orbit, sat, job.spec.sgrs.orbit.c_d) : job.spec.sgrs.orbit;
     SeriesPlan p{layout::at(N::accelerometer, sat), N::accelerometer.units, N::accelerometer.description, {}, {}};
     TargetPlan axes{layout::at(N::target_accelerometer_axes, sat), target_units, N::target_accelerometer_axes.description, {}};
     for (int axis = 0; axis < 3; ++axis) {
-      auto asd = [&sgrs = job.sgrs, oc, axis](double f) { return total_asd(sgrs, oc, f, axis); };
+      auto asd = [&sgrs = job.spec.sgrs, oc, axis](double f) { return total_asd(sgrs, oc, f, axis); };
       p.keys.push_back({s.seed, s.scenario, sat, "sgrs", axis_names[axis]});
       // Axes of one budget share one filter (the same bits as before budgets could differ).
-      p.filters.push_back(axis > 0 && job.sgrs.axes_alike()
+      p.filters.push_back(axis > 0 && job.spec.sgrs.axes_alike()
                               ? p.filters.front()
                               : std::make_shared<const ShapingFilter>(design_filter(asd, s.sampling_s, s.f_floor_hz)));
       axes.asd.push_back(asd);
@@ -127,11 +127,11 @@ void write_noise(const NoiseJob& job, const std::filesystem::path& output, const
     plans.push_back(std::move(p));
     if (world.rank() == 0)
       spdlog::info("noise {} {}: A_SC {:.3f} m^2, c_D {:.2f}, rho {:.3e} kg/m^3, SGRS ASD at 1 mHz {:.3e} m/s^2/sqrt(Hz) (x{})",
-                   s.scenario, sat, oc.area_m2, oc.c_d, oc.density_kg_m3, total_asd(job.sgrs, oc, 1e-3, 0),
-                   job.sgrs.axes_alike() ? ", y and z alike" : fmt::format(", y {:.3e}, z {:.3e}", total_asd(job.sgrs, oc, 1e-3, 1),
-                                                                           total_asd(job.sgrs, oc, 1e-3, 2)));
+                   s.scenario, sat, oc.area_m2, oc.c_d, oc.density_kg_m3, total_asd(job.spec.sgrs, oc, 1e-3, 0),
+                   job.spec.sgrs.axes_alike() ? ", y and z alike" : fmt::format(", y {:.3e}, z {:.3e}", total_asd(job.spec.sgrs, oc, 1e-3, 1),
+                                                                           total_asd(job.spec.sgrs, oc, 1e-3, 2)));
   }
-  auto lri_asd = [&lri = job.lri, separation](double f) { return lri_acceleration_asd(lri, separation, f); };
+  auto lri_asd = [&lri = job.spec.lri, separation](double f) { return lri_acceleration_asd(lri, separation, f); };
   plans.push_back({layout::path(N::lri), N::lri.units, N::lri.description, {StreamKey{s.seed, s.scenario, "pair", "lri", "range"}},
                    {std::make_shared<const ShapingFilter>(design_filter(lri_asd, s.sampling_s, s.f_floor_hz))}});
   targets.push_back({layout::path(N::target_lri), std::string(N::lri.units) + "/sqrt(Hz)", "target one-sided ASD of " + plans.back().dataset,

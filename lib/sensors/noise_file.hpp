@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/config.hpp"
+#include "core/job.hpp"
 #include "parallel/mpi.hpp"
 #include "sensors/lri.hpp"
 #include "sensors/settings.hpp"
@@ -16,13 +17,14 @@
 
 namespace graceloop::sensors {
 
-/// A noise file to write: the settings, the instruments and the resolved text that identifies it.
-struct NoiseJob {
-  NoiseSettings settings;
-  SgrsBudget sgrs;
-  LriModel lri;
-  std::string resolved;  ///< settings + instruments (+ input identities); its hash identifies the file
+/// A noise file to write: the settings and the instruments.
+struct NoiseSpec {
+  NoiseSettings settings;  ///< the noise series keys
+  SgrsBudget sgrs;         ///< the accelerometer budget the settings name
+  LriModel lri;            ///< the LRI model they name
 };
+/// The noise stage's job (core/job.hpp): resolved = settings, instruments, input identities.
+using NoiseJob = Job<NoiseSpec>;
 
 /// Reads the settings `node` (`noise series` keys, docs/config.md) and the instrument files
 /// it names; `identity_suffix` (input files' identities) is appended to the resolved text.

@@ -35,20 +35,20 @@ std::string with_variant(std::string name, const std::string& variant) {
 
 /// The keys of a gfr section, the section background among them.
 GfrJob read_gfr_job(const config::Node& node) {
-  GfrJob job{gfr::Settings::read(node), {}, {}, {}, ""};
+  GfrJob job{{gfr::Settings::read(node), {}, {}, {}}, ""};
   const config::Node section = node.child_or_empty(
       "background", "the background models the observations are reduced by (docs/gfr.md, \"Truth and background\"); "
                     "absent: the truth, the orbit's own models");
-  job.background = background::Settings::read(section);
+  job.spec.background = background::Settings::read(section);
   section.finish();
-  job.pairs = node.get<std::vector<std::string>>(
+  job.spec.pairs = node.get<std::vector<std::string>>(
       "pairs", {}, "",
       "in a campaign: other scenarios of it (by name) whose pair joins this recovery, e.g. MAGIC's inclined pair beside the "
       "polar one; each pair's normal equations are weighted by its own stochastic model (docs/gfr.md, \"Several pairs\"); "
       "{variant} stands for this scenario's variant (the campaign's variants). "
       "graceloop gfr takes --orbit (and --noise) once per pair instead");
-  job.pairs_at = node.location("pairs");
-  for (const std::string& name : job.pairs)
+  job.spec.pairs_at = node.location("pairs");
+  for (const std::string& name : job.spec.pairs)
     if (auto problem = config::plain_name(with_variant(name, "v"))) node.fail("pairs", "'" + name + "' " + *problem);
   return job;
 }
@@ -140,7 +140,7 @@ GfrInputs read_inputs(const gfr::Settings& settings, const std::vector<PairFiles
 /// Runs the recovery over the pairs and writes `output`; returns the problem (empty on success).
 std::string run_recovery(const GfrJob& job, const std::vector<PairFiles>& files, const fs::path& output, const parallel::Comm& world) {
   const auto t0 = std::chrono::steady_clock::now();
-  const gfr::Settings& settings = job.settings;
+  const gfr::Settings& settings = job.spec.settings;
   GfrInputs in = read_inputs(settings, files, world);
   gfr::Coefficients reference = in.reference.truncated(settings.max_degree);
   gfr::Parameters params(settings.min_degree, settings.max_degree);
@@ -159,7 +159,7 @@ std::string run_recovery(const GfrJob& job, const std::vector<PairFiles>& files,
   std::vector<gfr::Observations> obs;
   for (const PairInputs& p : in.pairs) {
     const std::vector<double> mismatch =
-        job.background.is_truth() ? std::vector<double>{} : background::mismatch(job.background, p.orbit, world);
+        job.spec.background.is_truth() ? std::vector<double>{} : background::mismatch(job.spec.background, p.orbit, world);
     obs.push_back(gfr::synthesise(basis, params, reference, p.orbit, p.noise, settings.model, world, settings.model_degree, mismatch));
   }
   std::vector<gfr::PairData> pairs;
@@ -175,8 +175,8 @@ std::string run_recovery(const GfrJob& job, const std::vector<PairFiles>& files,
                  i, it.max_degree, parallel::gram_flops(unknowns, static_cast<double>(epochs)) / it.assembly.total_s * 1e-9,
                  it.assembly.design_s, it.assembly.exchange_s, it.assembly.whiten_s, it.assembly.update_s);
   }
-  gfr::InputRecord record{in.reference_path, in.reference_time, in.reference_tide_system, job.background.summary(),
-                          job.background.label(), in.monthly_signal_m, in.signal_year, {}};
+  gfr::InputRecord record{in.reference_path, in.reference_time, in.reference_tide_system, job.spec.background.summary(),
+                          job.spec.background.label(), in.monthly_signal_m, in.signal_year, {}};
   for (std::size_t k = 0; k < in.pairs.size(); ++k)
     record.pairs.push_back({&in.pairs[k].orbit, &obs[k], in.pairs[k].files.orbit, in.pairs[k].files.noise});
   gfr::write_gfr_file(output, io::make_provenance("gfr", job.resolved), world, settings, params, reference, record, result, t0);
@@ -207,9 +207,9 @@ campaign::StageOutcome run_gfr_stage(const campaign::StageContext& c) {
     spdlog::warn("gfr {}: noise-free recovery (the campaign has no noise stage)", c.scenario.name);
   std::vector<PairFiles> files{{orbit, with_noise ? noise : fs::path()}};
   const GfrJob keys = read_gfr_job(gfr_section(c));
-  for (const std::string& given : keys.pairs) {
+  for (const std::string& given : keys.spec.pairs) {
     const std::string name = with_variant(given, c.scenario.variant);
-    if (name == c.scenario.name) throw InputError(keys.pairs_at, "'" + name + "' is this scenario itself; name the other pairs' scenarios");
+    if (name == c.scenario.name) throw InputError(keys.spec.pairs_at, "'" + name + "' is this scenario itself; name the other pairs' scenarios");
     const fs::path dir = c.directory.parent_path() / name;
     const PairFiles other{dir / layout::run::orbit.path, with_noise ? dir / layout::run::noise.path : fs::path()};
     for (const fs::path& f : {other.orbit, other.noise})
@@ -223,7 +223,7 @@ campaign::StageOutcome run_gfr_stage(const campaign::StageContext& c) {
     for (const fs::path& p : {f.orbit, f.noise})
       if (!p.empty()) inputs.push_back(p);
   const GfrJob job = gfr_job(gfr_section(c), input_identity(inputs));
-  if (io::is_complete_output(out, sha256_hex(job.resolved), c.comm)) return {out, true};
+  if (io::is_complete_output(out, job.identity(), c.comm)) return {out, true};
   std::string problem = run_recovery(job, files, out, c.comm);
   if (!problem.empty()) throw Error("gfr " + c.scenario.name + ": " + problem);
   return {out, false};
@@ -234,14 +234,14 @@ campaign::StageOutcome run_gfr_stage(const campaign::StageContext& c) {
 /// field's header and unknowns against observations) on the epochs the orbit stage will write.
 void check_gfr_stage(const campaign::StageContext& c) {
   const GfrJob job = gfr_job(gfr_section(c), "");
-  const fs::path ref = data_file(job.settings.reference_field);
+  const fs::path ref = data_file(job.spec.settings.reference_field);
   const int degree = gravity::read_icgem_header(ref).max_degree;
   const PlannedEpochs epochs = planned_epochs(c);
   const gfr::ObservationPlan plan{epochs.count, epochs.step_s, "the scenario's output_step_s",
                                   fmt::format("the scenario's span of {:g} d at {:g} s, both ends included", epochs.span_days,
                                               epochs.step_s)};
-  gfr::check_request(job.settings, plan, degree, ref.string());
-  gfr::check_memory(job.settings, static_cast<std::size_t>(epochs.count), c.comm.size(), io::physical_memory_bytes());
+  gfr::check_request(job.spec.settings, plan, degree, ref.string());
+  gfr::check_memory(job.spec.settings, static_cast<std::size_t>(epochs.count), c.comm.size(), io::physical_memory_bytes());
 }
 
 }  // namespace
@@ -252,7 +252,7 @@ std::string recovery_to_file(const config::Node& settings, const fs::path& orbit
                              const parallel::Comm& world) {
   GfrJob job;
   parallel::collective(world, [&] { job = gfr_job(settings, input_identity({orbit, noise})); });
-  if (io::is_complete_output(output, sha256_hex(job.resolved), world)) return "";
+  if (io::is_complete_output(output, job.identity(), world)) return "";
   return run_recovery(job, {{orbit, noise}}, output, world);
 }
 

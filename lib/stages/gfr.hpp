@@ -9,20 +9,22 @@
 
 #include "background/background.hpp"
 #include "core/config.hpp"
+#include "core/job.hpp"
 #include "gfr/settings.hpp"
 #include "parallel/mpi.hpp"
 #include "stages/stage.hpp"
 
 namespace graceloop::stages {
 
-/// A recovery to run: its settings and the resolved text that identifies its output.
-struct GfrJob {
-  gfr::Settings settings;
+/// A recovery to run: its settings, the background it reduces by, the pairs that join it.
+struct GfrSpec {
+  gfr::Settings settings;           ///< the recovery's keys
   background::Settings background;  ///< the section background: what the observations are reduced by
   std::vector<std::string> pairs;   ///< key pairs: the other scenarios of the campaign whose pairs join the recovery
-  InputLocation pairs_at;
-  std::string resolved;  ///< settings (+ input identities); its hash identifies the output
+  InputLocation pairs_at;           ///< where pairs is given
 };
+/// The gfr stage's job (core/job.hpp): resolved = the section's keys and the input identities.
+using GfrJob = Job<GfrSpec>;
 
 /// The keys of a gfr section (the section background among them), not yet finished (other keys
 /// may follow); `resolved` empty.

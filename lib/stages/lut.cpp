@@ -20,11 +20,11 @@ namespace fs = std::filesystem;
 
 /// Builds one job's table and writes it to `out` (temporary name until complete).
 void build_lut_table(const campaign::LutJob& job, const fs::path& out) {
-  auto node = config::Node::load_file(job.shape_file.string());
-  geometry::Shape shape = geometry::read_shape(node, job.shape_file.parent_path());
-  geometry::RayTracedForces model(std::move(shape), job.options.sample_spacing_m);
+  auto node = config::Node::load_file(job.spec.shape_file.string());
+  geometry::Shape shape = geometry::read_shape(node, job.spec.shape_file.parent_path());
+  geometry::RayTracedForces model(std::move(shape), job.spec.options.sample_spacing_m);
   auto t0 = std::chrono::steady_clock::now();
-  auto table = geometry::ForceTable::build_logged(model, job.options);
+  auto table = geometry::ForceTable::build_logged(model, job.spec.options);
   double seconds = seconds_since(t0);
   table.write(out, io::make_provenance("lut", job.resolved));
   spdlog::info("lut {}: {} x {} directions, {} rays per direction at most, {:.1f} s -> {}", model.shape().name(),
@@ -51,7 +51,7 @@ campaign::StageOutcome run_lut_stage(const campaign::StageContext& c) {
   for (const auto& [sat, shape_file] : campaign::satellite_shapes(c.config)) {
     const campaign::LutJob job = campaign::lut_job(shape_file, c.config.child_or_empty("lut", "lookup-table settings"));
     const fs::path out = campaign::lut_output(c.directory, job);
-    const std::string hash = sha256_hex(job.resolved);
+    const std::string hash = job.identity();
     const bool built_already = std::any_of(tables.begin(), tables.end(), [&](const auto& t) { return t.table == out; });
     tables.push_back({sat, shape_file, out, hash});
     outcome.output = out;

@@ -50,7 +50,7 @@ campaign::StageOutcome run_noise_stage(const campaign::StageContext& c) {
   const std::filesystem::path out = c.directory / layout::run::noise.path, orbit = c.directory / layout::run::orbit.path;
   const bool with_orbit = std::filesystem::exists(orbit);
   const NoiseJob job = noise_job(noise_section(c, orbit), with_orbit ? input_identity({orbit}) : "");
-  if (io::is_complete_output(out, sha256_hex(job.resolved), c.comm)) return {out, true};
+  if (io::is_complete_output(out, job.identity(), c.comm)) return {out, true};
   std::filesystem::create_directories(c.directory);
   write_noise(job, out, c.comm);
   return {out, false};
@@ -59,7 +59,7 @@ campaign::StageOutcome run_noise_stage(const campaign::StageContext& c) {
 /// The up-front check of the noise stage: its keys, and its satellites against the orbit's.
 void check_noise_stage(const campaign::StageContext& c) {
   const NoiseJob job = noise_job(noise_section(c, c.directory / layout::run::orbit.path), "");
-  check_satellites(job.settings, {layout::orbit::satellites.begin(), layout::orbit::satellites.end()},
+  check_satellites(job.spec.settings, {layout::orbit::satellites.begin(), layout::orbit::satellites.end()},
                    "the scenario's orbit");
 }
 
@@ -70,7 +70,7 @@ Stage noise_stage() { return {"noise", run_noise_stage, check_noise_stage}; }
 bool noise_to_file(const config::Node& settings, const std::filesystem::path& output, const parallel::Comm& world) {
   sensors::NoiseJob job;
   parallel::collective(world, [&] { job = sensors::noise_job(settings, ""); });
-  if (io::is_complete_output(output, sha256_hex(job.resolved), world)) return true;
+  if (io::is_complete_output(output, job.identity(), world)) return true;
   sensors::write_noise(job, output, world);
   return false;
 }
