@@ -1,18 +1,15 @@
 // `graceloop lifetime SCENARIO.yaml [-o OUT.h5]`: how long each satellite of a scenario stays up
 // (lib/lifetime/lifetime.hpp), with the sensitivity to c_D; the runs shared over the MPI ranks
 // and resumed from their part files (lib/lifetime/runs.hpp) when the command is run again.
-#include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <optional>
 
 #include "command.hpp"
 #include "core/config.hpp"
 #include "core/error.hpp"
-#include "core/hash.hpp"
 #include "dynamics/scenario.hpp"
 #include "io/guard.hpp"
-#include "io/hdf5.hpp"
-#include "io/layout.hpp"
 #include "lifetime/lifetime.hpp"
 #include "lifetime/runs.hpp"
 #include "stages/lifetime.hpp"

@@ -5,28 +5,18 @@
 //   check LUT.h5 SHAPE.yaml      interpolation error against direct ray tracing at random
 //                                directions, and lookup time (JSON)
 //   plot LUT.h5... -o DIR        figures (PNG) via tools/plot_lut.py (python3, matplotlib, h5py)
-#include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
-#include <random>
 
 #include "command.hpp"
 #include "io/guard.hpp"
-#include "core/hash.hpp"
 #include "geometry/lut.hpp"
 #include "geometry/lut_check.hpp"
-#include "graceloop_version.hpp"
-#include "io/hdf5.hpp"
-#include "io/provenance.hpp"
-#include "io/signal_cleanup.hpp"
 #include "campaign/lut_tables.hpp"
 #include "core/install.hpp"
 #include "stages/lut.hpp"

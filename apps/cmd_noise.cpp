@@ -5,17 +5,13 @@
 // ASDs; blocks are shared out among the ranks, the bits do not depend on how many.
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cstdio>
-#include <functional>
 #include <optional>
 
 #include "command.hpp"
-#include "core/hash.hpp"
 #include "core/config.hpp"
 #include "io/guard.hpp"
 #include "io/hdf5.hpp"
-#include "io/layout.hpp"
 #include "sensors/lri.hpp"
 #include "sensors/noise.hpp"
 #include "sensors/budget_file.hpp"

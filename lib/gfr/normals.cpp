@@ -33,15 +33,20 @@ class ArcElimination {
     d_.noalias() += bw.transpose() * bw;
   }
 
-  /// G = L^-1 C^T (arc_parameters() x columns), D = L L^T: N -= G_A^T G_A and so on.
-  Eigen::MatrixXd reduction() const {
+  /// G = L^-1 C^T (arc_parameters() x columns), D = L L^T: N -= G_A^T G_A and so on; nothing
+  /// when D is not positive definite (the arc's observations do not determine its parameters).
+  std::optional<Eigen::MatrixXd> reduction() const {
     Eigen::LLT<Eigen::MatrixXd> llt(d_);
-    if (llt.info() != Eigen::Success)
-      throw Error("the normal matrix of an arc's own parameters (" + std::to_string(weighting_.polynomial_parameters()) +
-                  " polynomial, " + std::to_string(weighting_.field_parameters()) +
-                  " field coefficients) is not positive definite: one arc's observations do not determine them "
-                  "(a lower arc_field_degree, or longer arcs)");
+    if (llt.info() != Eigen::Success) return std::nullopt;
     return llt.matrixL().solve(c_.transpose());
+  }
+
+  /// Why reduction() gave nothing for the arc starting at epoch `lo`.
+  std::string problem(std::size_t lo) const {
+    return "the normal matrix of the own parameters of the arc starting at epoch " + std::to_string(lo) + " (" +
+           std::to_string(weighting_.polynomial_parameters()) + " polynomial, " + std::to_string(weighting_.field_parameters()) +
+           " field coefficients) is not positive definite: the arc's observations do not determine them "
+           "(a lower arc_field_degree, or longer arcs)";
   }
 
  private:
@@ -131,6 +136,7 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
   const int np = params.size();
   AssemblyResult out{{parallel::BlockCyclicMatrix<parallel::Structure::symmetric_upper>(grid, np, np, block_size),
                       parallel::BlockCyclicMatrix<parallel::Structure::general>(grid, np, 1, block_size), 0.0, 0},
+                     {},
                      {}};
   NormalEquations& ne = out.normals;
   // Each rank computes a share of every batch's rows and receives from the other ranks of its
@@ -196,7 +202,12 @@ AssemblyResult assemble(const parallel::Comm& comm, const parallel::BlacsGrid& g
     }
     if (weighting.arc_parameters() > 0) {
       auto t0 = clock::now();
-      update.add(ne, elimination.reduction(), -1.0);
+      const std::optional<Eigen::MatrixXd> g = elimination.reduction();
+      if (!g) {  // the same on every rank: D is summed from the same rows in the same order
+        out.problem = elimination.problem(lo);
+        return out;
+      }
+      update.add(ne, *g, -1.0);
       out.timing.update_s += seconds_since(t0);
     }
   }

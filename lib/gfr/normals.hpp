@@ -11,6 +11,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "gfr/observations.hpp"
@@ -41,6 +42,8 @@ struct AssemblyTiming {
 struct AssemblyResult {
   NormalEquations normals;
   AssemblyTiming timing;
+  std::string problem;  ///< empty, or why an arc's own parameters could not be eliminated (normals then incomplete)
+  bool ok() const { return problem.empty(); }
 };
 
 /// First epoch index of each arc of `arc_epochs` epochs; a remainder shorter than half an arc

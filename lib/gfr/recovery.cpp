@@ -456,6 +456,11 @@ Recovery recover(const parallel::Comm& comm, const parallel::BlacsGrid& grid, co
     std::optional<NormalEquations> normals;
     for (PairRun& r : runs) {
       AssemblyResult a = assemble(comm, grid, b, p, r.orbit, l(r), r.arcs, r.weighting, s.block_size, s.batch_size);
+      if (!a.ok()) {
+        out.failed_iteration = it;
+        out.problem = "iteration " + std::to_string(it) + ": " + a.problem;
+        return out;
+      }
       add(sum.assembly, a.timing);
       if (!normals) normals = std::move(a.normals);
       else accumulate(*normals, a.normals, r.weight);

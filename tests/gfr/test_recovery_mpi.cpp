@@ -599,6 +599,26 @@ TEST(ClosedLoop, ArcPolynomialEliminationEqualsExplicitProjection) {
 // to 1e-8 relative (the exact least-squares answer: the observations hold nothing else).
 // Without per-arc fields the changes alias: the low degrees miss the days' mean by more than
 // 1 % of the changes (so the test can fail).
+// Guards that arcs too short for their own parameters end the recovery with a status, not an
+// exception: 10-minute arcs (121 epochs) cannot determine 2 polynomial and 117 field
+// coefficients of degrees 2..10 together (B^T B of the arc is singular), on every rank alike.
+TEST(ClosedLoop, ArcsTooShortForTheirFieldsAreAStatus) {
+  auto world = parallel::Comm::world();
+  auto grid = parallel::BlacsGrid::squarest(world);
+  Loop lp = make_loop(12, 0.05);
+  auto node = config::Node::from_string("max_degree: 12\niterations: 1\nblock_size: 32\nbatch_size: 1000\narc_length_s: 600\n"
+                                        "arc_parameters: bias_drift\narc_field_degree: 10\n", "test.yaml");
+  const Settings short_arcs = Settings::read(node);
+  const Observations obs = synthesise(lp.basis, lp.params, lp.reference, lp.orbit, {}, lp.settings.model, world);
+  const Recovery r = recover(world, grid, short_arcs, lp.basis, lp.params, lp.orbit, obs);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.failed_iteration, 0);
+  EXPECT_NE(r.problem.find("iteration 0: the normal matrix of the own parameters of the arc starting at epoch 0 "
+                           "(2 polynomial, 117 field coefficients) is not positive definite"),
+            std::string::npos)
+      << r.problem;
+}
+
 TEST(ClosedLoop, ArcFieldsFollowAFieldThatChangesFromArcToArc) {
   auto world = parallel::Comm::world();
   auto grid = parallel::BlacsGrid::squarest(world);
