@@ -40,6 +40,21 @@ PlannedEpochs planned_epochs(const campaign::StageContext& context) {
   return e;
 }
 
+Sampling sampling_of(const campaign::StageContext& context, const std::filesystem::path& orbit) {
+  if (!std::filesystem::exists(orbit)) {
+    const PlannedEpochs planned = planned_epochs(context);
+    return {planned.step_s, planned.count, false};
+  }
+  const io::Reader r(orbit);
+  const std::string time = layout::path(layout::orbit::t_tt_s);
+  const std::vector<hsize_t> dims = r.dims(time);
+  if (dims.size() != 1 || dims[0] < 2) throw InputError({orbit.string(), 0, time}, "expected at least two epochs");
+  const std::vector<double> t = r.read_slab(time, {0}, {2});
+  const double step = t[1] - t[0];
+  if (!(step > 0)) throw InputError({orbit.string(), 0, time}, "epochs not increasing");
+  return {step, static_cast<std::size_t>(dims[0]), true};
+}
+
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,
                                      const std::function<campaign::StageOutcome()>& work) {
   campaign::StageOutcome out;

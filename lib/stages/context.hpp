@@ -44,6 +44,17 @@ struct PlannedEpochs {
 };
 PlannedEpochs planned_epochs(const campaign::StageContext& context);
 
+/// The epochs the stages after the orbit sample, one fact for all of them: the orbit file's own
+/// (/time/t_tt_s: its count and uniform step) once the orbit stage has written `orbit`, else
+/// the planned ones (checking a plan). InputError naming the file when its epochs are fewer
+/// than two or not increasing.
+struct Sampling {
+  double step_s = 0;             ///< [s]
+  std::size_t count = 0;         ///< epochs, both ends of the span [1]
+  bool from_orbit_file = false;  ///< read from `orbit` (else planned)
+};
+Sampling sampling_of(const campaign::StageContext& context, const std::filesystem::path& orbit);
+
 /// Runs a serial stage's work on the group's first rank only; the others wait for it (idle),
 /// and an error of the first rank is thrown on every rank (parallel::collective).
 campaign::StageOutcome on_first_rank(const campaign::StageContext& context,

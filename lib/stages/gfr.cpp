@@ -186,11 +186,12 @@ std::string run_recovery(const GfrJob& job, const std::vector<PairFiles>& files,
 
 namespace {
 
-/// The gfr stage: the scenario's `gfr` section with the orbit's sampling, from the scenario's
-/// orbit.h5 and (when the noise stage wrote it) noise.h5, on all ranks of the context.
+/// The gfr stage: the scenario's `gfr` section with the orbit's sampling (sampling_of: the
+/// orbit file's once written), from the scenario's orbit.h5 and (when the noise stage wrote
+/// it) noise.h5, on all ranks of the context.
 config::Node gfr_section(const campaign::StageContext& c) {
   YAML::Node derived;
-  if (c.config.yaml()["output_step_s"]) derived["sampling_s"] = c.config.yaml()["output_step_s"];
+  derived["sampling_s"] = sampling_of(c, c.directory / layout::run::orbit.path).step_s;
   return section_with(c, "gfr", derived);
 }
 

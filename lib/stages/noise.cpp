@@ -1,6 +1,5 @@
 #include "stages/noise.hpp"
 
-#include "core/hash.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
 #include "sensors/noise_file.hpp"
@@ -13,36 +12,16 @@ namespace {
 
 using namespace graceloop::sensors;
 
-/// One noise sample per epoch of the orbit file, as the orbit file states its epochs
-/// (/time/t_tt_s: count and uniform step): (sampling_s, duration_s = count * step).
-std::pair<double, double> sampling_of_orbit(const std::filesystem::path& orbit) {
-  const io::Reader r(orbit);
-  const std::string time = layout::path(layout::orbit::t_tt_s);
-  const std::vector<hsize_t> dims = r.dims(time);
-  if (dims.size() != 1 || dims[0] < 2) throw InputError({orbit.string(), 0, time}, "expected at least two epochs");
-  const std::vector<double> t = r.read_slab(time, {0}, {2});
-  const double step = t[1] - t[0];
-  if (!(step > 0)) throw InputError({orbit.string(), 0, time}, "epochs not increasing");
-  return {step, static_cast<double>(dims[0]) * step};
-}
-
 /// The noise stage: the scenario's `noise` section; name, sampling, span and the orbit file
 /// come from the scenario's orbit file (its own epochs) unless the section sets them; before
 /// the orbit exists (checking a plan), from the scenario's keys.
 config::Node noise_section(const campaign::StageContext& c, const std::filesystem::path& orbit) {
   YAML::Node derived;
   derived["scenario"] = c.scenario.name;
-  if (std::filesystem::exists(orbit)) {
-    const auto [step_s, duration_s] = sampling_of_orbit(orbit);
-    derived["sampling_s"] = step_s;
-    derived["duration_s"] = duration_s;
-    derived["orbit"] = std::filesystem::absolute(orbit).string();
-  } else {
-    // One sample per orbit epoch, both ends of the span included.
-    const PlannedEpochs epochs = planned_epochs(c);
-    derived["sampling_s"] = epochs.step_s;
-    derived["duration_s"] = static_cast<double>(epochs.count) * epochs.step_s;
-  }
+  const Sampling sampling = sampling_of(c, orbit);
+  derived["sampling_s"] = sampling.step_s;
+  derived["duration_s"] = static_cast<double>(sampling.count) * sampling.step_s;
+  if (sampling.from_orbit_file) derived["orbit"] = std::filesystem::absolute(orbit).string();
   return section_with(c, "noise", derived);
 }
 
