@@ -8,6 +8,17 @@ if(DEFINED ENV{GRACELOOP_DATA})
 else()
   get_filename_component(graceloop_test_data ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 endif()
+# Test programs are compiled at -O1 in optimised builds: every fresh clone builds them to run
+# them once, and their heavy work is in the libraries (-O3). -O1 takes about 0.75 of -O3's
+# compile time on these files (docs/performance.md, "Test suite and CI"). Benchmarks keep the
+# build type's flags (graceloop_benchmark below).
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  add_compile_options(-O1)
+endif()
+# A benchmark program: compiled with the build type's optimisation, not the tests' -O1.
+function(graceloop_benchmark name)
+  target_compile_options(${name} PRIVATE -O3)
+endfunction()
 file(GLOB test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(list ${test_lists})
   get_filename_component(dir ${list} DIRECTORY)

@@ -16,6 +16,7 @@ target_compile_options(test_gfr_mpi PRIVATE -Wno-maybe-uninitialized)
 
 # Benchmark (label bench, excluded from the default run): docs/performance.md.
 add_executable(bench_gfr bench_gfr.cpp)
+graceloop_benchmark(bench_gfr)
 target_link_libraries(bench_gfr PRIVATE graceloop::gfr)
 target_compile_options(bench_gfr PRIVATE -Wno-maybe-uninitialized)
 graceloop_mpi_test(gfr.bench_assembly_1rank RANKS 1 COMMAND $<TARGET_FILE:bench_gfr> LABELS bench)

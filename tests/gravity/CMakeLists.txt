@@ -7,6 +7,7 @@ graceloop_test(test_gravity SOURCES test_icgem.cpp test_field.cpp test_basis.cpp
 add_dependencies(test_gravity graceloop)
 target_compile_definitions(test_gravity PRIVATE GRACELOOP_EXE="$<TARGET_FILE:graceloop>")
 add_executable(bench_gravity bench_gravity.cpp reference.cpp)
+graceloop_benchmark(bench_gravity)
 target_link_libraries(bench_gravity PRIVATE graceloop::gravity graceloop::testing PkgConfig::GEOGRAPHICLIB)
 add_test(NAME gravity.bench COMMAND bench_gravity)
 set_tests_properties(gravity.bench PROPERTIES LABELS bench)
