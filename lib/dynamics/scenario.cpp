@@ -243,12 +243,12 @@ Scenario read_scenario(const config::Node& root) {
   std::string epoch = root.get<std::string>("epoch_utc", "2008-01-08T00:00:00", "", "start epoch (UTC, ISO 8601)");
   sc.epoch_utc = root.documenting() ? time::TimeUTC() : time::parse_utc(epoch, sc.file.string() + ": epoch_utc");
   sc.span_location = root.location("span_days");
-  sc.span_s = root.get<double>("span_days", 30.0, "d", "simulated span (at most 3660 d)",
+  sc.span_s = root.get<double>("span_days", default_span_days, "d", "simulated span (at most 3660 d)",
                                [](const double& v) -> std::optional<std::string> {
                                  if (!(v > 0 && v <= 3660)) return "must be > 0 and <= 3660 d (ten years)";
                                  return std::nullopt;
                                }) * time::seconds_per_day;
-  sc.output_step_s = root.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
+  sc.output_step_s = root.get<double>("output_step_s", default_output_step_s, "s", "output sampling step", config::positive);
 
   auto att = root.child_or_empty("attitude", "attitude dynamics and LoS control");
   sc.attitude.enabled = att.get<bool>("enabled", true, "", "integrate the attitude (off: exact LoS reference attitude)");

@@ -69,12 +69,17 @@ struct AttitudeConfig {
   Eigen::Vector3d initial_rate_offset_rad_s = Eigen::Vector3d::Zero();
 };
 
+/// The defaults of the keys span_days and output_step_s, declared once: read_scenario and
+/// the later stages' plan of the orbit's epochs (stages::planned_epochs) take them from here.
+inline constexpr double default_span_days = 30.0;
+inline constexpr double default_output_step_s = 5.0;
+
 struct Scenario {
   std::string name;
   std::filesystem::path file;
   time::TimeUTC epoch_utc;
   double span_s = 0;              ///< simulated span [s]
-  double output_step_s = 5;       ///< output sampling [s]
+  double output_step_s = default_output_step_s;  ///< output sampling [s]
   std::array<SatelliteConfig, 2> satellites;
   GravityConfig gravity;          ///< the central field (forces.gravity)
   /// The registered force models that are on, in the order of the sum: name and builder.

@@ -5,8 +5,10 @@
 
 #include "campaign/lut_tables.hpp"
 #include "core/error.hpp"
+#include "dynamics/scenario.hpp"
 #include "io/hdf5.hpp"
 #include "io/layout.hpp"
+#include "time/time.hpp"
 
 namespace graceloop::stages {
 
@@ -34,9 +36,9 @@ std::string input_identity(const std::vector<std::filesystem::path>& inputs) {
 PlannedEpochs planned_epochs(const campaign::StageContext& context) {
   const config::Node& n = context.config;
   PlannedEpochs e;
-  e.step_s = n.get<double>("output_step_s", 5.0, "s", "output sampling step", config::positive);
-  e.span_days = n.get<double>("span_days", 30.0, "d", "simulated span", config::positive);
-  e.count = static_cast<std::size_t>(std::llround(e.span_days * 86400.0 / e.step_s)) + 1;
+  e.step_s = n.get<double>("output_step_s", dynamics::default_output_step_s, "s", "output sampling step", config::positive);
+  e.span_days = n.get<double>("span_days", dynamics::default_span_days, "d", "simulated span", config::positive);
+  e.count = static_cast<std::size_t>(std::llround(e.span_days * time::seconds_per_day / e.step_s)) + 1;
   return e;
 }
 
