@@ -3,6 +3,12 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(graceloop main.cpp command.cpp ${command_sources})
 target_include_directories(graceloop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The program's files only parse command lines and call the libraries (-O3), so they are
+# compiled at -O1: CLI11, header-only, is most of each file's compile time, and -O1 takes two thirds of -O3's
+# (docs/performance.md, "Test suite and CI").
+if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  target_compile_options(graceloop PRIVATE -O1)
+endif()
 file(GLOB domain_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/lib/*)
 set(domain_libs "")
 foreach(dir ${domain_dirs})
