@@ -101,9 +101,7 @@ ForceTable ForceTable::build(const RayTracedForces& model, const LutOptions& opt
     if (progress) progress(i + 1, t.n_theta_);
   }
   const Shape& s = model.shape();
-  t.shape_name_ = s.name();
-  t.mass_ = s.mass();
-  t.c_d_ = s.drag_coefficient();
+  t.body_ = {s.name(), s.mass(), s.drag_coefficient()};
   for (const auto& tri : s.triangles()) {
     for (const auto* p : {&tri.a_srf_m, &tri.b_srf_m, &tri.c_srf_m})
       for (int c = 0; c < 3; ++c) t.triangles_m_.push_back((*p)(c));
@@ -189,17 +187,17 @@ void ForceTable::write(const std::filesystem::path& path, const io::Provenance& 
   put(w, L::drag_torque, split(drag_, 3, 3), {nt, np, 3});
   put(w, L::srp_force, split(srp_, 0, 3), {nt, np, 3});
   put(w, L::srp_torque, split(srp_, 3, 3), {nt, np, 3});
-  put(w, L::mass, {mass_.mass_kg}, {1});
-  put(w, L::center_of_mass, std::vector<double>(mass_.center_of_mass_srf_m.data(), mass_.center_of_mass_srf_m.data() + 3), {3});
-  Eigen::Matrix3d in = mass_.inertia_kg_m2;
+  put(w, L::mass, {body_.mass.mass_kg}, {1});
+  put(w, L::center_of_mass, std::vector<double>(body_.mass.center_of_mass_srf_m.data(), body_.mass.center_of_mass_srf_m.data() + 3), {3});
+  Eigen::Matrix3d in = body_.mass.inertia_kg_m2;
   put(w, L::inertia, std::vector<double>(in.data(), in.data() + 9), {3, 3});
-  put(w, L::drag_coefficient, {c_d_}, {1});
+  put(w, L::drag_coefficient, {body_.drag_coefficient}, {1});
   put(w, L::triangles, triangles_m_, {triangle_facet_.size(), 3, 3});
   w.write_int(layout::path(L::triangle_facet), triangle_facet_, {triangle_facet_.size()}, L::triangle_facet.units,
               L::triangle_facet.description);
   w.write_strings(layout::path(L::facet_names), facet_names_, L::facet_names.description);
   attr(w, L::format, std::string(kFormat));
-  attr(w, L::shape_name, shape_name_);
+  attr(w, L::shape_name, body_.shape_name);
   attr(w, L::direction_convention, std::string(kDirectionConvention));
   attr(w, L::drag_convention, std::string(kDragConvention));
   attr(w, L::srp_convention, std::string(kSrpConvention));
@@ -249,10 +247,7 @@ ForceTable ForceTable::load(const std::filesystem::path& path) {
   ForceTable t;
   t.options_.resolution_deg = r.attribute_number(L::resolution_deg.object, L::resolution_deg.name);
   t.options_.sample_spacing_m = r.attribute_number(L::sample_spacing_m.object, L::sample_spacing_m.name);
-  TableBody body = read_body(r);
-  t.shape_name_ = std::move(body.shape_name);
-  t.mass_ = body.mass;
-  t.c_d_ = body.drag_coefficient;
+  t.body_ = read_body(r);
   auto read = [&r](const layout::Dataset& d) { return r.read(layout::path(d)); };
   auto theta = read(L::theta_rad), phi = read(L::phi_rad);
   t.n_theta_ = static_cast<int>(theta.values.size());

@@ -81,10 +81,10 @@ class ForceTable {
   int n_phi() const { return n_phi_; }
   double resolution_deg() const { return options_.resolution_deg; }
   const LutOptions& options() const { return options_; }
-  const std::string& shape_name() const { return shape_name_; }
-  const MassProperties& mass() const { return mass_; }
+  const std::string& shape_name() const { return body_.shape_name; }
+  const MassProperties& mass() const { return body_.mass; }
   /// c_D given with the shape [1] (0 when none).
-  double drag_coefficient() const { return c_d_; }
+  double drag_coefficient() const { return body_.drag_coefficient; }
   /// Grid values at node (i, j) (no interpolation), for tests.
   DirectionCoefficients node(int i, int j) const;
 
@@ -96,9 +96,7 @@ class ForceTable {
   int n_theta_ = 0, n_phi_ = 0;
   double step_rad_ = 0.0;
   std::vector<double> drag_, srp_;  // [n_theta][n_phi][kValues]
-  std::string shape_name_;
-  MassProperties mass_;
-  double c_d_ = 0.0;
+  TableBody body_;  // the shape's name, mass properties and c_D
   double build_s_ = 0.0;              // wall time of build() [s] (0 for a loaded table)
   std::vector<double> triangles_m_;   // [n_tri][3][3] for plots
   std::vector<long> triangle_facet_;  // facet index of each triangle
