@@ -19,6 +19,9 @@ endif()
 function(graceloop_benchmark name)
   target_compile_options(${name} PRIVATE -O3)
 endfunction()
+# Tests that take more than ~7 s state their time on 2 cores (seconds, measured) as COST: ctest
+# starts the costliest first, and a fresh clone has no CTestCostData yet, so without it the
+# slowest tests, declared late (slurm/), ran alone at the end while the other core idled.
 file(GLOB test_lists CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
 foreach(list ${test_lists})
   get_filename_component(dir ${list} DIRECTORY)

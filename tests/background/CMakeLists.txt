@@ -5,4 +5,5 @@ target_link_libraries(test_background_mpi PRIVATE graceloop::background graceloo
 target_compile_options(test_background_mpi PRIVATE -Wno-maybe-uninitialized)
 foreach(ranks 1 2)
   graceloop_mpi_test(background.mismatch_${ranks}ranks RANKS ${ranks} COMMAND $<TARGET_FILE:test_background_mpi> LABELS data)
+  set_tests_properties(background.mismatch_${ranks}ranks PROPERTIES COST 8)
 endforeach()

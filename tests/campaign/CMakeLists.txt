@@ -5,7 +5,7 @@ graceloop_test(test_campaign SOURCES test_campaign.cpp DEPS graceloop::campaign 
 add_test(NAME campaign.run_kill_rerun_2ranks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_kill_rerun.sh $<TARGET_FILE:graceloop> ${MPIEXEC_EXECUTABLE} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/run)
-set_tests_properties(campaign.run_kill_rerun_2ranks PROPERTIES LABELS "mpi" TIMEOUT 600)
+set_tests_properties(campaign.run_kill_rerun_2ranks PROPERTIES LABELS "mpi" TIMEOUT 600 COST 15)
 # Every campaign of jobs/ passes its up-front checks (`graceloop run JOB --check`: every
 # scenario read for every stage, nothing written): a job whose scenarios name a missing
 # instrument or thruster file, an unknown key or a bad value fails here, not an hour into a run.

@@ -7,6 +7,7 @@ add_executable(test_gfr_mpi test_recovery_mpi.cpp)
 target_link_libraries(test_gfr_mpi PRIVATE graceloop::gfr graceloop::testing graceloop::gtest_mpi_main)
 foreach(ranks 1 2 4)
   graceloop_mpi_test(gfr.recovery_${ranks}ranks RANKS ${ranks} COMMAND $<TARGET_FILE:test_gfr_mpi>)
+  set_tests_properties(gfr.recovery_${ranks}ranks PROPERTIES COST 25)
 endforeach()
 # GCC 12 reports -Wmaybe-uninitialized inside Eigen 3.4's AVX-512 GEMM kernels (a false
 # positive in the intrinsics headers, not in this code); the tests use Eigen products as
@@ -26,7 +27,7 @@ graceloop_mpi_test(gfr.bench_assembly_2ranks RANKS 2 COMMAND $<TARGET_FILE:bench
 add_test(NAME gfr.command_2ranks
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmd_gfr_test.sh $<TARGET_FILE:graceloop> $<TARGET_FILE:bench_gfr> ${graceloop_test_data}
           ${CMAKE_CURRENT_BINARY_DIR}/cmd_gfr ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
-set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300 SKIP_RETURN_CODE 77
+set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300 COST 14 SKIP_RETURN_CODE 77
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Issue 12's Monte Carlo acceptance: 8 realisations of the quick campaign's standard scenario
@@ -35,5 +36,5 @@ set_tests_properties(gfr.command_2ranks PROPERTIES LABELS "mpi;data" TIMEOUT 300
 add_test(NAME gfr.montecarlo_formal_equals_true
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/montecarlo_test.sh $<TARGET_FILE:graceloop> ${PROJECT_SOURCE_DIR} ${graceloop_test_data}
           ${CMAKE_CURRENT_BINARY_DIR}/montecarlo ${MPIEXEC_EXECUTABLE} -n 2 --oversubscribe --allow-run-as-root -x OPENBLAS_NUM_THREADS=1)
-set_tests_properties(gfr.montecarlo_formal_equals_true PROPERTIES LABELS "montecarlo" TIMEOUT 1500 SKIP_RETURN_CODE 77
+set_tests_properties(gfr.montecarlo_formal_equals_true PROPERTIES LABELS "montecarlo" TIMEOUT 1500 COST 110 SKIP_RETURN_CODE 77
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

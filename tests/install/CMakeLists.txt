@@ -4,4 +4,4 @@
 add_test(NAME install.prefix_runs_outside_the_source_tree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/installed_prefix.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${graceloop_test_data} ${CMAKE_CURRENT_BINARY_DIR}/work ${MPIEXEC_EXECUTABLE})
-set_tests_properties(install.prefix_runs_outside_the_source_tree PROPERTIES LABELS "mpi" TIMEOUT 600 SKIP_RETURN_CODE 77)
+set_tests_properties(install.prefix_runs_outside_the_source_tree PROPERTIES LABELS "mpi" TIMEOUT 600 COST 9 SKIP_RETURN_CODE 77)
