@@ -2,6 +2,7 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -92,7 +93,16 @@ NoiseGenerator::~NoiseGenerator() = default;
 std::vector<double> NoiseGenerator::block(long k) {
   const long L = filter_->taps, n2 = 2 * L;
   // Overlap-save: inputs z[kB-(L-1) .. kB+L-1] (2L-1 samples), outputs at circular indices L-1 .. 2L-2.
-  const std::vector<double> z = stream_.samples(static_cast<std::int64_t>(k) * L - (L - 1), 2 * L - 1);
+  // After block k-1 the first L-1 of them are its last L-1: only the L new ones are drawn.
+  std::vector<double>& z = inputs_;
+  if (k == last_block_ + 1 && !z.empty()) {
+    std::copy(z.begin() + L, z.end(), z.begin());
+    const std::vector<double> fresh = stream_.samples(static_cast<std::int64_t>(k) * L, L);
+    std::copy(fresh.begin(), fresh.end(), z.begin() + (L - 1));
+  } else {
+    z = stream_.samples(static_cast<std::int64_t>(k) * L - (L - 1), 2 * L - 1);
+  }
+  last_block_ = k;
   double* r = fft_->real.get();
   for (long i = 0; i < 2 * L - 1; ++i) r[i] = z[i];
   r[n2 - 1] = 0.0;

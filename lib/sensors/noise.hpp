@@ -61,7 +61,8 @@ class NoiseGenerator {
   ~NoiseGenerator();
   NoiseGenerator(const NoiseGenerator&) = delete;
   NoiseGenerator& operator=(const NoiseGenerator&) = delete;
-  /// Output samples [k B, (k+1) B) of the series, B = block_length() [unit].
+  /// Output samples [k B, (k+1) B) of the series, B = block_length() [unit]; the same bits in
+  /// any order of calls (after block k-1 it draws only the L white samples block k adds).
   std::vector<double> block(long k);
   long block_length() const { return filter_->taps; }
 
@@ -70,6 +71,8 @@ class NoiseGenerator {
   std::shared_ptr<const ShapingFilter> filter_;
   GaussianStream stream_;
   std::unique_ptr<Fft> fft_;
+  std::vector<double> inputs_;  ///< the white inputs of block last_block_ (2L - 1) [1]
+  long last_block_ = -2;        ///< the block last made (-2: none)
 };
 
 /// Samples [0, n) of a series, block by block (for tests and small series) [unit].

@@ -45,3 +45,13 @@ add_test(NAME sensors.user_asd_series
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/user_asd_series.sh $<TARGET_FILE:graceloop> ${GRACELOOP_SYSTEM_PYTHON}
           ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/user_asd)
 set_tests_properties(sensors.user_asd_series PROPERTIES LABELS "unit" TIMEOUT 120)
+
+# Benchmark (label bench): the month's series made in-process against its limits measured in
+# the same run (Philox draws and FFTW pairs alone, FFTW_MEASURE plans, the FMA peak, a plain
+# write and SHA-256 of the same bytes); docs/performance.md, "Benchmarks and their limits".
+add_executable(bench_noise bench_noise.cpp)
+graceloop_benchmark(bench_noise)
+target_link_libraries(bench_noise PRIVATE graceloop::sensors graceloop::testing PkgConfig::FFTW)
+target_compile_definitions(bench_noise PRIVATE GRACELOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sensors.bench_noise COMMAND bench_noise)
+set_tests_properties(sensors.bench_noise PROPERTIES LABELS bench)

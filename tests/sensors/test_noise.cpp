@@ -43,7 +43,8 @@ TEST(GaussianStream, ReproducibleBySampleIndex) {
 }
 
 // Guards rank independence at the library level: blocks computed by separate generators in
-// any order equal the series generated in one go, bit for bit.
+// any order equal the series generated in one go, bit for bit; and a generator that reuses
+// the previous block's white inputs (block k after k-1) gives the bits of one that draws all.
 TEST(NoiseGenerator, BlocksIndependentOfOrder) {
   auto asd = [](double f) { return 1e-12 * std::sqrt(1 + std::pow(1e-3 / f, 4)); };
   auto filter = std::make_shared<const ShapingFilter>(design_filter(asd, 5.0, 1e-4));
@@ -56,6 +57,14 @@ TEST(NoiseGenerator, BlocksIndependentOfOrder) {
   for (long j = 0; j < B; ++j) {
     EXPECT_EQ(b0[j], y[j]);
     EXPECT_EQ(b2[j], y[2 * B + j]);
+  }
+  const std::vector<double> b3 = g2.block(3);  // after block 2: reuses its inputs
+  for (long j = 0; j < 17; ++j) EXPECT_EQ(b3[j], y[3 * B + j]);
+  const std::vector<double> b1 = g2.block(1);  // backwards: draws all its inputs
+  const std::vector<double> b2_again = g2.block(2);
+  for (long j = 0; j < B; ++j) {
+    EXPECT_EQ(b1[j], y[B + j]);
+    EXPECT_EQ(b2_again[j], y[2 * B + j]);
   }
 }
 
