@@ -15,9 +15,14 @@ endif()
 if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   add_compile_options(-O1)
 endif()
-# A benchmark program: compiled with the build type's optimisation, not the tests' -O1.
+# A benchmark program: compiled with the build type's own optimisation level (Release -O3), not
+# the tests' -O1; a build type without one (Debug) leaves it unoptimised like the rest.
 function(graceloop_benchmark name)
-  target_compile_options(${name} PRIVATE -O3)
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" config)
+  string(REGEX MATCH "-O[0-3sg]" level "${CMAKE_CXX_FLAGS_${config}}")
+  if(level)
+    target_compile_options(${name} PRIVATE ${level})
+  endif()
 endfunction()
 # Tests that take more than ~7 s state their time on 2 cores (seconds, measured) as COST: ctest
 # starts the costliest first, and a fresh clone has no CTestCostData yet, so without it the

@@ -23,6 +23,10 @@ Progress::Progress(std::string what, double total, double log_interval_s)
       terminal_(isatty(fileno(stderr)) && std::getenv("SLURM_JOB_ID") == nullptr),
       start_(std::chrono::steady_clock::now()), last_(start_) {}
 
+Progress::~Progress() {
+  if (!finished_ && terminal_ && reported_) std::fprintf(stderr, "\r\033[K");
+}
+
 double Progress::elapsed_s() const {
   return seconds_since(start_);
 }

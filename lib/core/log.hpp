@@ -27,6 +27,11 @@ class Progress {
  public:
   /// `what` names the work ("orbit standard"); `total` in the caller's units (e.g. seconds).
   Progress(std::string what, double total, double log_interval_s = 60.0);
+  /// Clears an unfinished terminal line (work that ended by an error or a stop), so that what
+  /// is printed next starts on a clean line; prints no "done".
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
   /// Reports that `done` units out of `total` are complete (cheap to call often).
   void update(double done);
   /// Final line with the elapsed time.
