@@ -95,7 +95,7 @@ std::vector<double> NoiseGenerator::block(long k) {
   // Overlap-save: inputs z[kB-(L-1) .. kB+L-1] (2L-1 samples), outputs at circular indices L-1 .. 2L-2.
   // After block k-1 the first L-1 of them are its last L-1: only the L new ones are drawn.
   std::vector<double>& z = inputs_;
-  if (k == last_block_ + 1 && !z.empty()) {
+  if (k == last_block_ + 1) {
     std::copy(z.begin() + L, z.end(), z.begin());
     const std::vector<double> fresh = stream_.samples(static_cast<std::int64_t>(k) * L, L);
     std::copy(fresh.begin(), fresh.end(), z.begin() + (L - 1));

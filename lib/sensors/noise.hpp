@@ -17,6 +17,7 @@
 #include <complex>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,7 +73,7 @@ class NoiseGenerator {
   GaussianStream stream_;
   std::unique_ptr<Fft> fft_;
   std::vector<double> inputs_;  ///< the white inputs of block last_block_ (2L - 1) [1]
-  long last_block_ = -2;        ///< the block last made (-2: none)
+  long last_block_ = std::numeric_limits<long>::min();  ///< the block last made (min: none)
 };
 
 /// Samples [0, n) of a series, block by block (for tests and small series) [unit].

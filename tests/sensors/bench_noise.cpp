@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/log.hpp"
 #include "core/random.hpp"
 #include "io/content.hpp"
 #include "parallel/mpi.hpp"
@@ -37,7 +38,6 @@ using namespace graceloop;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Best of `passes` wall times of f() [s].
 double best_of(int passes, const std::function<void()>& f) {

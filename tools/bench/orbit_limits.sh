@@ -32,7 +32,7 @@ printf '%s\n%s\n' "$line" "$bench" | awk '
   /time-variable \(interpolated/ { for (i = 1; i <= NF; ++i) if ($i == "time-variable") tv = $(i + 4) }
   /^d\/o 90 U\+a: / { for (i = 1; i <= NF; ++i) if ($i == "%" && $(i + 1) == "of" && $(i + 4) == "FMA") peak_share = $(i - 1) }
   END {
-    if (wall == "" || tv == "" || evals == "") { print "orbit_limits: could not read the orbit log or bench_gravity" > "/dev/stderr"; exit 1 }
+    if (wall == "" || g == "" || evals == "" || tv == "" || peak_share == "") { print "orbit_limits: could not read the orbit log or bench_gravity" > "/dev/stderr"; exit 1 }
     per_point = g * 1e9 / (2 * evals)
     printf "| orbit stage, 4 days, pair | %.1f s, %d f-evals |\n", wall, evals
     printf "| gravity in the stage | %.2f s = %.0f ns per point (2 per f-eval), %.0f %% of the stage |\n", g, per_point, 100 * g / wall
